@@ -1,0 +1,85 @@
+// cmotion: animate a person in a still photo with someone else's motion, and
+// repair missing frames of a person in a video. One binary, a table of
+// subcommands; each is a thin RunX() over the library.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
+
+#include "cmotion/core/check.h"
+#include "cmotion/core/error.h"
+#include "cmotion/exe/commands.h"
+#include "cmotion/version.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int, char**);
+  const char* summary;
+};
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> kCommands = {
+      {"synth", cmotion::RunSynth, "render the ground-truth figure performing a motion"},
+      {"eval", cmotion::RunEval, "score predicted masks and frames against the truth"},
+  };
+  return kCommands;
+}
+
+void PrintUsage(std::FILE* out) {
+  std::fprintf(out,
+               "cmotion %s: example-based human motion extrapolation and repair\n\n"
+               "usage: cmotion <command> [options]   (cmotion <command> --help)\n\n"
+               "commands:\n",
+               CMOTION_VERSION);
+  for (const Command& c : Commands()) std::fprintf(out, "  %-12s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Errors reach the user as cmotion's own one-line messages.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  if (argc < 2) {
+    std::fprintf(stderr, "cmotion: error: no command given (see cmotion --help)\n");
+    return cmotion::kExitBadInput;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    PrintUsage(stdout);
+    return 0;
+  }
+  if (name == "--version" || name == "version") {
+    std::printf("cmotion %s\n", CMOTION_VERSION);
+    return 0;
+  }
+  for (const Command& c : Commands()) {
+    if (name != c.name) continue;
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const cmotion::InputError& e) {
+      std::fprintf(stderr, "cmotion %s: error: %s\n", c.name, e.what());
+      return cmotion::kExitBadInput;
+    } catch (const cv::Exception& e) {
+      std::fprintf(stderr, "cmotion %s: error: OpenCV: %s\n", c.name, e.err.c_str());
+      return cmotion::kExitBadInput;
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "cmotion %s: error: out of memory\n", c.name);
+      return 1;
+    } catch (const cmotion::CheckError& e) {
+      std::fprintf(stderr, "cmotion %s: internal error: %s\n", c.name, e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "cmotion %s: error: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "cmotion: error: unknown command '%s' (see cmotion --help)\n",
+               name.c_str());
+  return cmotion::kExitBadInput;
+}

@@ -1,0 +1,11 @@
+// The subcommands of the `cmotion` binary. Each RunX parses its flags and
+// calls the library; it returns the exit status. Errors propagate as
+// exceptions and are turned into one line by main().
+#pragma once
+
+namespace cmotion {
+
+int RunSynth(int argc, char** argv);
+int RunEval(int argc, char** argv);
+
+}  // namespace cmotion

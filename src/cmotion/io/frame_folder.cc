@@ -1,0 +1,129 @@
+#include "cmotion/io/frame_folder.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <map>
+#include <regex>
+
+#include "cmotion/core/error.h"
+#include "cmotion/io/image_io.h"
+
+namespace cmotion {
+namespace fs = std::filesystem;
+
+bool NaturalLess(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const bool da = std::isdigit(static_cast<unsigned char>(a[i])) != 0;
+    const bool db = std::isdigit(static_cast<unsigned char>(b[j])) != 0;
+    if (da && db) {
+      std::size_t ie = i, je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+      // Compare by value: skip leading zeros, then by length, then lexically.
+      std::size_t is = i, js = j;
+      while (is + 1 < ie && a[is] == '0') ++is;
+      while (js + 1 < je && b[js] == '0') ++js;
+      if (ie - is != je - js) return ie - is < je - js;
+      const int c = a.compare(is, ie - is, b, js, je - js);
+      if (c != 0) return c < 0;
+      if (ie - i != je - j) return ie - i < je - j;  // fewer leading zeros first
+      i = ie;
+      j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+std::string FrameName(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "frame_%04d.png", index);
+  return buf;
+}
+
+std::string MaskName(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "mask_%04d.png", index);
+  return buf;
+}
+
+bool HasImageExtension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" ||
+         ext == ".tif" || ext == ".tiff" || ext == ".pgm" || ext == ".ppm" ||
+         ext == ".webp";
+}
+
+std::vector<FrameEntry> ListFrameFolder(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::exists(folder, ec)) throw InputError(folder.string(), "no such folder");
+  if (!fs::is_directory(folder, ec)) {
+    throw InputError(folder.string(), "is not a folder");
+  }
+  static const std::regex kNumbered(R"((frame|mask)_(\d+)\.[A-Za-z]+)");
+  std::map<int, FrameEntry> numbered;
+  std::vector<fs::path> others;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (!entry.is_regular_file() || !HasImageExtension(entry.path())) continue;
+    const std::string name = entry.path().filename().string();
+    if (!name.empty() && name[0] == '.') continue;
+    std::smatch m;
+    if (std::regex_match(name, m, kNumbered)) {
+      const std::string digits = m[2].str();
+      if (digits.size() > 8) {
+        throw InputError(entry.path().string(), "frame number is too large");
+      }
+      const int index = std::stoi(digits);
+      FrameEntry& e = numbered[index];
+      e.index = index;
+      (m[1].str() == "frame" ? e.image : e.mask) = entry.path();
+    } else {
+      others.push_back(entry.path());
+    }
+  }
+  if (ec) throw InputError(folder.string(), "cannot be listed: " + ec.message());
+  std::vector<FrameEntry> frames;
+  if (!numbered.empty()) {
+    for (auto& [index, e] : numbered) frames.push_back(e);
+  } else {
+    std::sort(others.begin(), others.end(), [](const fs::path& a, const fs::path& b) {
+      return NaturalLess(a.filename().string(), b.filename().string());
+    });
+    for (std::size_t i = 0; i < others.size(); ++i) {
+      frames.push_back({static_cast<int>(i), others[i], {}});
+    }
+  }
+  if (frames.empty()) throw InputError(folder.string(), "holds no image");
+  return frames;
+}
+
+MaskSequence ReadMaskFolder(const fs::path& folder) {
+  MaskSequence seq;
+  cv::Size size;
+  for (const FrameEntry& e : ListFrameFolder(folder)) {
+    const fs::path& source = !e.mask.empty() ? e.mask : e.image;
+    cv::Mat mask = ReadMask(source);
+    if (seq.masks.empty()) {
+      size = mask.size();
+    } else if (mask.size() != size) {
+      throw InputError(source.string(),
+                       "is " + std::to_string(mask.cols) + "x" +
+                           std::to_string(mask.rows) +
+                           " but the folder's first mask is " +
+                           std::to_string(size.width) + "x" +
+                           std::to_string(size.height));
+    }
+    seq.indices.push_back(e.index);
+    seq.masks.push_back(std::move(mask));
+  }
+  return seq;
+}
+
+}  // namespace cmotion

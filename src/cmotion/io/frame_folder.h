@@ -1,0 +1,45 @@
+// Frame folders: `frame_NNNN.png` and `mask_NNNN.png`, where the number is
+// the 0-based frame index (a missing number is a missing frame). Images with
+// other names are taken in natural sort order and numbered 0, 1, 2, ...
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace cmotion {
+
+/// One frame of a folder. `image` or `mask` may be empty (absent).
+struct FrameEntry {
+  int index = 0;
+  std::filesystem::path image;
+  std::filesystem::path mask;
+};
+
+/// Lists `folder`, sorted by index. Throws InputError when the folder is
+/// missing, is not a folder, or holds no image.
+std::vector<FrameEntry> ListFrameFolder(const std::filesystem::path& folder);
+
+/// Natural order: "a2" < "a10"; digit runs compare by value.
+bool NaturalLess(const std::string& a, const std::string& b);
+
+/// "frame_0007.png" style names.
+std::string FrameName(int index);
+std::string MaskName(int index);
+
+/// True for file names with an image extension cmotion reads.
+bool HasImageExtension(const std::filesystem::path& path);
+
+/// A frame folder's masks in index order: mask_NNNN where present, else the
+/// alpha (or grey level) of the frame image, else the other-named images
+/// themselves taken as masks. Throws InputError on an unreadable file or
+/// masks of different sizes.
+struct MaskSequence {
+  std::vector<int> indices;
+  std::vector<cv::Mat> masks;  // CV_8UC1, 0/255
+};
+MaskSequence ReadMaskFolder(const std::filesystem::path& folder);
+
+}  // namespace cmotion

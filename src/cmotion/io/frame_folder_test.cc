@@ -1,0 +1,95 @@
+#include "cmotion/io/frame_folder.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cmotion/core/error.h"
+
+namespace cmotion {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cmotion_ff_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(NaturalLess, ComparesDigitRunsByValue) {
+  EXPECT_TRUE(NaturalLess("img2.png", "img10.png"));
+  EXPECT_FALSE(NaturalLess("img10.png", "img2.png"));
+  EXPECT_TRUE(NaturalLess("a.png", "b.png"));
+  EXPECT_TRUE(NaturalLess("x1", "x1a"));
+  EXPECT_TRUE(NaturalLess("x01", "x1") != NaturalLess("x1", "x01"));
+  EXPECT_FALSE(NaturalLess("same", "same"));
+}
+
+TEST(FrameFolder, NumberedNamesGiveIndicesWithGaps) {
+  const fs::path dir = FreshDir("numbered");
+  const cv::Mat m(3, 3, CV_8UC1, cv::Scalar(255));
+  for (int i : {0, 1, 4}) cv::imwrite((dir / FrameName(i)).string(), m);
+  for (int i : {1, 4, 7}) cv::imwrite((dir / MaskName(i)).string(), m);
+  cv::imwrite((dir / "notes.png").string(), m);  // ignored beside numbered names
+  const auto frames = ListFrameFolder(dir);
+  ASSERT_EQ(frames.size(), 4u);
+  EXPECT_EQ(frames[0].index, 0);
+  EXPECT_TRUE(frames[0].mask.empty());
+  EXPECT_EQ(frames[2].index, 4);
+  EXPECT_FALSE(frames[2].image.empty());
+  EXPECT_FALSE(frames[2].mask.empty());
+  EXPECT_EQ(frames[3].index, 7);
+  EXPECT_TRUE(frames[3].image.empty());
+  fs::remove_all(dir);
+}
+
+TEST(FrameFolder, OtherNamesInNaturalOrder) {
+  const fs::path dir = FreshDir("natural");
+  const cv::Mat m(3, 3, CV_8UC1, cv::Scalar(255));
+  for (const char* name : {"p10.png", "p2.png", "p1.jpg"}) cv::imwrite((dir / name).string(), m);
+  const auto frames = ListFrameFolder(dir);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].image.filename(), "p1.jpg");
+  EXPECT_EQ(frames[1].image.filename(), "p2.png");
+  EXPECT_EQ(frames[2].image.filename(), "p10.png");
+  EXPECT_EQ(frames[2].index, 2);
+  fs::remove_all(dir);
+}
+
+TEST(FrameFolder, EmptyMissingAndFileAreErrors) {
+  const fs::path dir = FreshDir("empty");
+  EXPECT_THROW(ListFrameFolder(dir), InputError);
+  EXPECT_THROW(ListFrameFolder(dir / "missing"), InputError);
+  cv::imwrite((dir / "a.png").string(), cv::Mat(2, 2, CV_8UC1));
+  EXPECT_THROW(ListFrameFolder(dir / "a.png"), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(FrameFolder, MasksOfDifferentSizesAreRefused) {
+  const fs::path dir = FreshDir("sizes");
+  cv::imwrite((dir / MaskName(0)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
+  cv::imwrite((dir / MaskName(1)).string(), cv::Mat(4, 5, CV_8UC1, cv::Scalar(255)));
+  try {
+    ReadMaskFolder(dir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.subject(), (dir / MaskName(1)).string());
+  }
+  fs::remove_all(dir);
+}
+
+TEST(FrameFolder, MaskFromAlphaWhenNoMaskFile) {
+  const fs::path dir = FreshDir("alpha");
+  cv::Mat rgba(4, 4, CV_8UC4, cv::Scalar(50, 60, 70, 0));
+  rgba.at<cv::Vec4b>(2, 3)[3] = 255;
+  cv::imwrite((dir / FrameName(3)).string(), rgba);
+  const MaskSequence seq = ReadMaskFolder(dir);
+  ASSERT_EQ(seq.masks.size(), 1u);
+  EXPECT_EQ(seq.indices[0], 3);
+  EXPECT_EQ(cv::countNonZero(seq.masks[0]), 1);
+  EXPECT_EQ(seq.masks[0].at<uchar>(2, 3), 255);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cmotion

@@ -1,0 +1,129 @@
+#include "cmotion/io/image_io.h"
+
+#include <fstream>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/core/check.h"
+#include "cmotion/core/error.h"
+#include "cmotion/io/atomic_output.h"
+
+namespace cmotion {
+namespace {
+
+cv::Mat DecodeFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError(path.string(), "no such file");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path.string(), "is a folder, expected an image file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot be opened for reading");
+  std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)),
+                           std::istreambuf_iterator<char>());
+  if (bytes.empty()) throw InputError(path.string(), "is empty");
+  cv::Mat decoded;
+  try {
+    decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    decoded.release();
+  }
+  if (decoded.empty()) {
+    throw InputError(path.string(),
+                     "is not a readable image (corrupt or unknown format)");
+  }
+  return decoded;
+}
+
+cv::Mat To8Bit(const cv::Mat& image, const std::filesystem::path& path) {
+  switch (image.depth()) {
+    case CV_8U:
+      return image;
+    case CV_16U: {
+      cv::Mat out;
+      image.convertTo(out, CV_8U, 1.0 / 257.0);
+      return out;
+    }
+    case CV_32F: {
+      cv::Mat out;
+      image.convertTo(out, CV_8U, 255.0);
+      return out;
+    }
+    default:
+      throw InputError(path.string(), "has an unsupported pixel depth");
+  }
+}
+
+}  // namespace
+
+cv::Mat ReadImage(const std::filesystem::path& path) {
+  cv::Mat image = To8Bit(DecodeFile(path), path);
+  switch (image.channels()) {
+    case 1: {
+      cv::Mat bgr;
+      cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+      return bgr;
+    }
+    case 3:
+    case 4:
+      return image;
+    default:
+      throw InputError(path.string(), "has " +
+                                          std::to_string(image.channels()) +
+                                          " channels, expected 1, 3 or 4");
+  }
+}
+
+cv::Mat MaskFromImage(const cv::Mat& image) {
+  CMOTION_CHECK_EQ(image.depth(), CV_8U);
+  cv::Mat grey;
+  switch (image.channels()) {
+    case 1:
+      grey = image;
+      break;
+    case 3:
+      cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+      break;
+    case 4:
+      cv::extractChannel(image, grey, 3);
+      break;
+    default:
+      CMOTION_CHECK(false) << "unsupported channel count " << image.channels();
+  }
+  cv::Mat mask;
+  cv::threshold(grey, mask, 127, 255, cv::THRESH_BINARY);
+  return mask;
+}
+
+cv::Mat ReadMask(const std::filesystem::path& path) {
+  cv::Mat image = To8Bit(DecodeFile(path), path);
+  if (image.channels() != 1 && image.channels() != 3 && image.channels() != 4) {
+    throw InputError(path.string(), "has an unsupported channel count");
+  }
+  return MaskFromImage(image);
+}
+
+void CheckSameSize(const cv::Mat& mask, const cv::Size& size,
+                   const std::filesystem::path& path) {
+  if (mask.size() != size) {
+    throw InputError(path.string(),
+                     "is " + std::to_string(mask.cols) + "x" +
+                         std::to_string(mask.rows) + " but its image is " +
+                         std::to_string(size.width) + "x" +
+                         std::to_string(size.height));
+  }
+}
+
+void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) {
+    throw InputError(path.string(), "cannot encode image as PNG");
+  }
+  WriteFileAtomically(path, bytes.data(), bytes.size());
+}
+
+}  // namespace cmotion

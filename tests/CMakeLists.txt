@@ -1,0 +1,20 @@
+include(GoogleTest)
+
+# Unit tests live beside the code (src/cmotion/<module>/*_test.cc).
+set(CMOTION_TEST_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/cmotion/core/check_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/io/image_io_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/io/frame_folder_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/io/video_io_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/puppet/puppet_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/eval/metrics_test.cc
+)
+add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
+target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval
+  GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json cmotion_build_flags)
+gtest_discover_tests(cmotion_tests DISCOVERY_TIMEOUT 120)
+
+# End-to-end tests of the binary: exit codes, one-line errors, no partial output.
+add_test(NAME cli_end_to_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cmotion>)
+set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# End-to-end tests of the cmotion binary: determinism of synth, eval's exact
+# values, and bad input: exit status 2, one line on stderr, nothing written.
+set -u
+bin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+pass() { passes=$((passes + 1)); }
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_bad_input NAME OUTPUT_PATH -- command...: exit 2, exactly one line on
+# stderr naming the problem, and OUTPUT_PATH not created.
+expect_bad_input() {
+  local name=$1 out=$2
+  shift 3
+  local err="$work/stderr"
+  "$@" >/dev/null 2>"$err"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$err")
+  if [ "$rc" -ne 2 ]; then fail "$name: exit $rc, expected 2 ($(head -c 300 "$err"))"; return; fi
+  if [ "$lines" -ne 1 ]; then fail "$name: $lines lines on stderr, expected 1:"; cat "$err"; return; fi
+  if [ -n "$out" ] && [ -e "$out" ]; then fail "$name: left $out behind"; return; fi
+  if ls -a "$work" | grep -q '\.tmp-'; then fail "$name: left a temporary"; return; fi
+  pass
+}
+
+# --- synth is deterministic ---------------------------------------------------
+"$bin" synth --motion walk --body stocky --frames 40 --output "$work/a" -q || fail "synth a"
+"$bin" synth --motion walk --body stocky --frames 40 --output "$work/b" -q || fail "synth b"
+if diff -r "$work/a" "$work/b" >/dev/null; then pass; else fail "synth twice differs"; fi
+n=$(ls "$work/a" | grep -c '^frame_')
+[ "$n" -eq 40 ] && pass || fail "synth wrote $n frames, expected 40"
+[ -f "$work/a/meta.json" ] && pass || fail "no meta.json"
+
+# --- eval --------------------------------------------------------------------
+out=$("$bin" eval --pred "$work/a" --truth "$work/b" --json) || fail "eval identical"
+iou=$(printf '%s' "$out" | python3 -c 'import json,sys; print(json.load(sys.stdin)["mean"]["iou"])')
+[ "$iou" = "1.0" ] && pass || fail "eval of identical folders: iou $iou"
+tex=$(printf '%s' "$out" | python3 -c 'import json,sys; print(json.load(sys.stdin)["mean"]["texture_error"])')
+[ "$tex" = "0.0" ] && pass || fail "eval of identical folders: texture error $tex"
+
+# A known shift: truth = 30x40 rectangle, prediction shifted by 6 px:
+# IoU = 24/36, Dice = 24/30.
+mkdir -p "$work/pt" "$work/pp"
+python3 - "$work" <<'PY'
+import sys, zlib, struct
+def png(path, w, h, on):
+    raw = b''.join(b'\x00' + bytes(255 if on(x, y) else 0 for x in range(w)) for y in range(h))
+    def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+    data = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 0, 0, 0, 0)) \
+        + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b'')
+    open(path, 'wb').write(data)
+w = sys.argv[1]
+png(w + '/pt/mask_0000.png', 100, 80, lambda x, y: 10 <= x < 40 and 10 <= y < 50)
+png(w + '/pp/mask_0000.png', 100, 80, lambda x, y: 16 <= x < 46 and 10 <= y < 50)
+PY
+out=$("$bin" eval --pred "$work/pp" --truth "$work/pt" --json) || fail "eval shifted"
+printf '%s' "$out" | python3 -c '
+import json, sys
+m = json.load(sys.stdin)["mean"]
+assert abs(m["iou"] - 24/36) < 1e-12, m
+assert abs(m["dice"] - 24/30) < 1e-12, m
+' && pass || fail "eval of a shifted mask: $out"
+
+# --- bad input ---------------------------------------------------------------
+mkdir -p "$work/empty" "$work/ro"
+printf 'garbage' >"$work/corrupt.png"
+cp "$work/a/mask_0000.png" "$work/pp/mask_0001.png"   # 360x300 ...
+cp "$work/pt/mask_0000.png" "$work/pt/mask_0001.png"  # ... against 100x80
+mkdir -p "$work/a3" && cp "$work/a/mask_000"[0-2].png "$work/a3/"
+expect_bad_input "no arguments" "" -- "$bin"
+expect_bad_input "unknown command" "" -- "$bin" frobnicate
+expect_bad_input "unknown flag" "$work/o1" -- "$bin" synth --motion walk --output "$work/o1" --bogus
+expect_bad_input "missing --output" "" -- "$bin" synth --motion walk
+expect_bad_input "unknown motion" "$work/o2" -- "$bin" synth --motion moonwalk --output "$work/o2"
+expect_bad_input "unknown body" "$work/o3" -- "$bin" synth --body giant --output "$work/o3"
+expect_bad_input "bad size" "$work/o4" -- "$bin" synth --size 10 --output "$work/o4"
+expect_bad_input "zero frames" "$work/o5" -- "$bin" synth --frames 0 --output "$work/o5"
+expect_bad_input "output parent missing" "$work/no/such/o6" -- "$bin" synth --frames 2 --output "$work/no/such/o6"
+expect_bad_input "bad video extension" "$work/o7.webm" -- "$bin" synth --frames 2 --output "$work/o7.webm"
+expect_bad_input "eval missing truth" "$work/ov1" -- "$bin" eval --pred "$work/a" --truth "$work/missing" --overlay "$work/ov1"
+expect_bad_input "eval empty folder" "$work/ov2" -- "$bin" eval --pred "$work/empty" --truth "$work/a" --overlay "$work/ov2"
+expect_bad_input "eval corrupt mask" "$work/ov3" -- bash -c "mkdir -p '$work/c' && cp '$work/corrupt.png' '$work/c/mask_0000.png' && '$bin' eval --pred '$work/c' --truth '$work/a' --overlay '$work/ov3'"
+expect_bad_input "eval size mismatch" "$work/ov4" -- "$bin" eval --pred "$work/pp" --truth "$work/pt" --overlay "$work/ov4"
+expect_bad_input "eval missing frame" "$work/ov5" -- "$bin" eval --pred "$work/a3" --truth "$work/a" --overlay "$work/ov5"
+# A folder holding files cmotion did not write is never replaced.
+mkdir -p "$work/precious" && echo keep >"$work/precious/notes.txt.bak"
+expect_bad_input "foreign output folder" "" -- "$bin" synth --frames 2 --output "$work/precious"
+[ -f "$work/precious/notes.txt.bak" ] && pass || fail "foreign folder was touched"
+# Unwritable output folder (skipped as root, who can write anywhere).
+if [ "$(id -u)" -ne 0 ]; then
+  chmod 500 "$work/ro"
+  expect_bad_input "unwritable output" "$work/ro/o8" -- "$bin" synth --frames 2 --output "$work/ro/o8"
+  chmod 700 "$work/ro"
+fi
+# An output that is the input itself.
+expect_bad_input "overlay onto input" "" -- "$bin" eval --pred "$work/a" --truth "$work/b" --overlay "$work/a"
+
+# --- help and version ----------------------------------------------------------
+"$bin" --version | grep -q '^cmotion [0-9]' && pass || fail "--version"
+"$bin" synth --help | grep -q -- '--motion' && pass || fail "synth --help"
+"$bin" eval --help | grep -q -- '--truth' && pass || fail "eval --help"
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
