@@ -8,6 +8,7 @@ packages=(
   libopencv-dev libeigen3-dev libspectra-dev libcgal-dev libgmp-dev libmpfr-dev
   libcli11-dev nlohmann-json3-dev libgif-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3  # tests/cli_test.sh writes PNGs and reads JSON with it
 )
 
 missing=()
