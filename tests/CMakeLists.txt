@@ -8,9 +8,15 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/video_io_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/puppet/puppet_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/eval/metrics_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/contour/contour_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/match/shape_context_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/match/assignment_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/match/tps_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/match/correspondence_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/match/shape_distance_test.cc
 )
 add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
-target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval
+target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match
   GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json cmotion_build_flags)
 gtest_discover_tests(cmotion_tests DISCOVERY_TIMEOUT 120)
 

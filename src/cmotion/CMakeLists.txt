@@ -1,7 +1,7 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/cmotion/version.h @ONLY)
 
 # Layers, each depending only on those below it:
-#   core -> io -> puppet, eval -> exe
+#   core -> io, contour -> match -> puppet, eval -> exe
 cmotion_add_library(cmotion_core
   SOURCES core/error.cc core/progress.cc
   DEPS Eigen3::Eigen)
@@ -14,12 +14,34 @@ cmotion_add_library(cmotion_puppet
   SOURCES puppet/body.cc puppet/motion.cc puppet/puppet.cc puppet/sequence.cc
   DEPS cmotion_io nlohmann_json::nlohmann_json)
 
+cmotion_add_library(cmotion_contour
+  SOURCES contour/contour.cc
+  DEPS cmotion_core opencv_core opencv_imgproc)
+
+cmotion_add_library(cmotion_match
+  SOURCES match/shape_context.cc match/assignment.cc match/tps.cc match/correspondence.cc
+          match/shape_distance.cc
+  DEPS cmotion_contour)
+
 cmotion_add_library(cmotion_eval
-  SOURCES eval/metrics.cc
-  DEPS cmotion_io)
+  SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc
+  DEPS cmotion_io cmotion_contour cmotion_match cmotion_puppet)
 
 add_executable(cmotion
-  exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc)
+  exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc
+  exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval CLI11::CLI11
+target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match CLI11::CLI11
   nlohmann_json::nlohmann_json cmotion_build_flags)
+
+if(CMOTION_BUILD_BENCHMARKS)
+  # The benchmarks are linked whole into the binary so `cmotion bench` finds
+  # their static registrations.
+  add_library(cmotion_bench OBJECT ${PROJECT_SOURCE_DIR}/bench/correspondence_bench.cc)
+  target_link_libraries(cmotion_bench PRIVATE cmotion_match cmotion_puppet benchmark::benchmark
+    cmotion_build_flags)
+  target_include_directories(cmotion_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_sources(cmotion PRIVATE $<TARGET_OBJECTS:cmotion_bench>)
+  target_link_libraries(cmotion PRIVATE benchmark::benchmark)
+  target_compile_definitions(cmotion PRIVATE CMOTION_HAVE_BENCHMARKS)
+endif()

@@ -27,6 +27,9 @@ const std::vector<Command>& Commands() {
   static const std::vector<Command> kCommands = {
       {"synth", cmotion::RunSynth, "render the ground-truth figure performing a motion"},
       {"eval", cmotion::RunEval, "score predicted masks and frames against the truth"},
+      {"correspond", cmotion::RunCorrespond, "match two silhouettes' contours (paper Fig. 4)"},
+      {"bench", cmotion::RunBench, "run the speed benchmarks (Google Benchmark)"},
+      {"measure", cmotion::RunMeasure, "measure accuracy on the figure generator's truth"},
   };
   return kCommands;
 }

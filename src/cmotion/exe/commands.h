@@ -7,5 +7,8 @@ namespace cmotion {
 
 int RunSynth(int argc, char** argv);
 int RunEval(int argc, char** argv);
+int RunMeasure(int argc, char** argv);
+int RunCorrespond(int argc, char** argv);
+int RunBench(int argc, char** argv);
 
 }  // namespace cmotion

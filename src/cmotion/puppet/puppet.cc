@@ -181,7 +181,12 @@ Material Pose::MaterialOnBoundary(const Vec2& p) const {
     const double d = std::abs(parts[part].Distance(p));
     if (d < best_abs) best_abs = d, best = part;
   }
-  Material m = MaterialFor(best, parts[best], p);
+  return SurfaceMaterial(best, p);
+}
+
+Material Pose::SurfaceMaterial(int part, const Vec2& p) const {
+  CMOTION_CHECK(part >= 0 && part < kPartCount);
+  Material m = MaterialFor(part, parts[part], p);
   const double norm = std::hypot(m.e_along, m.e_perp);
   if (norm > 1e-12) {
     m.e_along /= norm;

@@ -83,6 +83,8 @@ struct Pose {
   /// Material of the part whose surface passes closest to `p` (for points on
   /// the silhouette's outline), projected onto that surface (|e| = 1).
   Material MaterialOnBoundary(const Eigen::Vector2d& p) const;
+  /// Material of `p` relative to part `part`, projected onto its surface.
+  Material SurfaceMaterial(int part, const Eigen::Vector2d& p) const;
   /// The part covering `p` front-most, or -1.
   int PartAt(const Eigen::Vector2d& p) const;
   /// Largest y of any foot or shin point (the sole).

@@ -1,0 +1,69 @@
+// The outer boundary of the person in a mask, and arc-length resampling.
+//
+// Convention: the contour is the outline of the largest 8-connected
+// foreground component (smaller blobs and specks dropped, holes ignored),
+// through the boundary pixels' centres moved half a pixel outward, lightly
+// smoothed. It runs clockwise as seen on screen (positive shoelace area in
+// image coordinates, y down) and starts at its topmost point (leftmost of
+// ties): for a standing person, the top of the head.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "cmotion/core/types.h"
+
+namespace cmotion {
+
+struct ContourOptions {
+  /// Number of points after uniform arc-length resampling.
+  int points = 200;
+  /// Gaussian smoothing of the raw boundary, in raw points (~pixels); 0: none.
+  double smoothing_sigma = 1.0;
+  /// Smallest foreground component taken as a person, in pixels.
+  int min_area = 30;
+  void Check() const;
+};
+
+/// The outline of the largest foreground component of `mask` (CV_8UC1,
+/// foreground > 127), unresampled: one point per boundary pixel. Throws
+/// InputError naming `source` when the mask has no component of min_area.
+Contour ExtractBoundary(const cv::Mat& mask, const ContourOptions& options,
+                        const std::string& source = "mask");
+
+/// `ExtractBoundary` resampled to options.points points.
+Contour ExtractContour(const cv::Mat& mask, const ContourOptions& options = {},
+                       const std::string& source = "mask");
+
+/// Uniform arc-length resampling of the closed polygon `polygon` to `n`
+/// points, the first at polygon's first point.
+Contour ResampleClosed(const Contour& polygon, int n);
+
+/// Perimeter of the closed polygon.
+double Perimeter(const Contour& polygon);
+
+/// Twice the signed area (shoelace) of the closed polygon; positive for the
+/// convention above.
+double SignedArea2(const Contour& polygon);
+
+/// Cumulative arc length at each vertex (0 at the first), n values.
+Eigen::VectorXd ArcLengths(const Contour& polygon);
+
+/// The point at arc length `s` (taken modulo the perimeter) along the closed
+/// polygon with cumulative arc lengths `arc` (from ArcLengths).
+Eigen::Vector2d PointAtArc(const Contour& polygon, const Eigen::VectorXd& arc, double s);
+
+/// The nearest point to `q` on the closed polygon, searching the segments
+/// that start at vertices first..first+count-1 (cyclic; count = n: all).
+/// Returns its arc length; `*distance` gets the distance when not null.
+double ProjectToPolygon(const Contour& polygon, const Eigen::VectorXd& arc,
+                        const Eigen::Vector2d& q, int first, int count,
+                        double* distance = nullptr);
+
+/// Fills the closed polygon into a CV_8UC1 0/255 mask of `size` (pixel
+/// centres inside the polygon).
+cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size);
+
+}  // namespace cmotion

@@ -1,0 +1,110 @@
+#include "cmotion/contour/contour.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/core/error.h"
+#include "cmotion/eval/metrics.h"
+#include "cmotion/puppet/sequence.h"
+
+namespace cmotion {
+namespace {
+
+cv::Mat RectMask(int x, int y, int w, int h) {
+  cv::Mat m(100, 120, CV_8UC1, cv::Scalar(0));
+  m(cv::Rect(x, y, w, h)).setTo(255);
+  return m;
+}
+
+TEST(Contour, RectangleOutlineFollowsThePixelEdges) {
+  ContourOptions o;
+  o.smoothing_sigma = 0;
+  const Contour c = ExtractBoundary(RectMask(20, 10, 40, 30), o);
+  // Corners are cut by the half-pixel offset of a diagonal step, so the
+  // area is a little under 40 x 30 and the perimeter a little under 140.
+  EXPECT_GT(SignedArea2(c), 0);
+  EXPECT_NEAR(0.5 * SignedArea2(c), 40 * 30, 6);
+  EXPECT_NEAR(Perimeter(c), 140, 3);
+  // Starts at the top edge (y = 10), leftmost.
+  EXPECT_NEAR(c(1, 0), 10.0, 1e-9);
+  EXPECT_LT(c(0, 0), 22.0);
+  for (int i = 0; i < c.cols(); ++i) {
+    EXPECT_GE(c(0, i), 20.0 - 1e-9);
+    EXPECT_LE(c(0, i), 60.0 + 1e-9);
+    EXPECT_GE(c(1, i), 10.0 - 1e-9);
+    EXPECT_LE(c(1, i), 40.0 + 1e-9);
+  }
+}
+
+TEST(Contour, ResamplingIsUniformInArcLength) {
+  const Contour raw = ExtractBoundary(RectMask(20, 10, 40, 30), {});
+  const Contour c = ResampleClosed(raw, 200);
+  ASSERT_EQ(c.cols(), 200);
+  const double spacing = Perimeter(raw) / 200;
+  for (int i = 0; i < 200; ++i) {
+    // Chords on a rectangle equal the arc spacing except across corners.
+    const double chord = (c.col((i + 1) % 200) - c.col(i)).norm();
+    EXPECT_GT(chord, 0.7 * spacing);
+    EXPECT_LT(chord, 1.0001 * spacing);
+  }
+}
+
+TEST(Contour, LargestComponentWinsAndHolesAreIgnored) {
+  cv::Mat m = RectMask(10, 10, 50, 50);
+  m(cv::Rect(25, 25, 10, 10)).setTo(0);   // a hole
+  m(cv::Rect(80, 80, 5, 5)).setTo(255);   // a speck
+  const Contour c = ExtractBoundary(m, {});
+  EXPECT_NEAR(0.5 * SignedArea2(c), 2500, 20);
+  EXPECT_LT(c.row(0).maxCoeff(), 61);
+}
+
+TEST(Contour, EmptyAndTinyMasksAreInputErrors) {
+  cv::Mat empty(50, 50, CV_8UC1, cv::Scalar(0));
+  EXPECT_THROW(ExtractContour(empty, {}, "m.png"), InputError);
+  cv::Mat tiny = empty.clone();
+  tiny(cv::Rect(3, 3, 3, 3)).setTo(255);
+  try {
+    ExtractContour(tiny, {}, "m.png");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.subject(), "m.png");
+  }
+}
+
+TEST(Contour, RegionTouchingTheBorderCloses) {
+  const Contour c = ExtractBoundary(RectMask(0, 0, 30, 20), {});
+  EXPECT_NEAR(0.5 * SignedArea2(c), 600, 10);
+}
+
+// The contour of a puppet frame, filled again, reproduces the mask.
+TEST(Contour, RasterizedContourReproducesAFigureMask) {
+  puppet::SequenceOptions o;
+  o.motion = "jumpingjack";
+  o.frames = 8;
+  const puppet::Sequence seq = puppet::GenerateSequence(o);
+  cv::Mat mask;
+  puppet::RenderPose(seq.poses[6], o.render, nullptr, &mask);
+  ContourOptions co;
+  co.points = 600;
+  const Contour c = ExtractContour(mask, co);
+  EXPECT_GT(CompareMasks(RasterizeContour(c, mask.size()), mask).iou, 0.95);
+}
+
+TEST(Contour, ArcHelpersAgree) {
+  const Contour c = ExtractContour(RectMask(20, 10, 40, 30), {});
+  const Eigen::VectorXd arc = ArcLengths(c);
+  const double perimeter = Perimeter(c);
+  for (double f : {0.0, 0.1, 0.55, 0.99}) {
+    const double s = f * perimeter;
+    const Eigen::Vector2d p = PointAtArc(c, arc, s);
+    double d = 1;
+    const double back = ProjectToPolygon(c, arc, p, 0, static_cast<int>(c.cols()), &d);
+    EXPECT_LT(d, 1e-9);
+    EXPECT_NEAR(back, s, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace cmotion

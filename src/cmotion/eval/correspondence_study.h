@@ -1,0 +1,54 @@
+// The correspondence measurement on the figure generator's truth: every
+// motion and body, consecutive frames, frames 5 apart, and the same pose on
+// two bodies, scored at each stage (assignment, corrected, final).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/match/correspondence.h"
+
+namespace cmotion {
+
+enum class PairKind { kConsecutive, kFiveApart, kCrossBody };
+const char* PairKindName(PairKind kind);
+
+struct StageAccuracy {
+  double assignment = 0;  // (a) eq. 1 alone
+  double corrected = 0;   // (b) with eq. 3–4
+  double final = 0;       // (c) the full method
+  int pairs = 0;
+  int points = 0;      // scored points
+  int junctions = 0;   // left out: ambiguous material
+  int hidden = 0;      // left out: material not on the other contour
+};
+
+struct CorrespondenceStudyRow {
+  std::string motion;
+  PairKind kind;
+  StageAccuracy accuracy;
+};
+
+struct CorrespondenceStudyOptions {
+  ContourOptions contour;
+  CorrespondenceOptions correspondence;
+  /// Frames sampled per motion and body (start frames of the pairs).
+  std::vector<int> start_frames = {1, 5, 9, 13, 17};
+  /// Body of the reference for the cross-body pairs; every other preset is
+  /// an object body.
+  std::string reference_body = "adult";
+  /// Per-point jitter of the mask boundary (±pixels, 0: clean), for the
+  /// noise-robustness measurement; applied to both masks.
+  double boundary_jitter = 0;
+  unsigned seed = 1;
+};
+
+/// Runs the study; rows per motion and pair kind, accuracy averaged over
+/// pairs (each pair weighted by its scored points).
+std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(const CorrespondenceStudyOptions& options);
+
+/// Totals per pair kind over all motions.
+StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, PairKind kind);
+
+}  // namespace cmotion

@@ -1,0 +1,101 @@
+// cmotion correspond: the paper's Fig. 4 for two silhouettes, as a picture
+// and as JSON.
+#include <cmath>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/core/error.h"
+#include "cmotion/exe/cli_util.h"
+#include "cmotion/exe/commands.h"
+#include "cmotion/io/atomic_output.h"
+#include "cmotion/io/image_io.h"
+#include "cmotion/match/correspondence.h"
+
+namespace cmotion {
+namespace {
+
+cv::Point ToCanvas(const Eigen::Vector2d& p, double scale) {
+  return {static_cast<int>(std::lround(p.x() * scale)), static_cast<int>(std::lround(p.y() * scale))};
+}
+
+void DrawContour(cv::Mat& canvas, const Contour& c, double scale, const cv::Scalar& colour) {
+  for (Eigen::Index i = 0; i < c.cols(); ++i) {
+    const Eigen::Index j = (i + 1) % c.cols();
+    cv::line(canvas, ToCanvas(c.col(i), scale), ToCanvas(c.col(j), scale), colour, 2, cv::LINE_AA);
+  }
+}
+
+}  // namespace
+
+int RunCorrespond(int argc, char** argv) {
+  CLI::App app("Correspondence between two silhouettes (paper Fig. 4): contour A in blue, "
+               "B in green, a grey line per final match, red lines for the error-matches "
+               "of the assignment (eq. 3) and orange for their re-estimates (eq. 4).",
+               "cmotion correspond");
+  std::string path_a, path_b, output;
+  int points = 200;
+  bool json = false;
+  app.add_option("A", path_a, "first mask (grey > 127, or an RGBA image's alpha)")->required();
+  app.add_option("B", path_b, "second mask")->required();
+  app.add_option("--output", output, "picture to write (.png)")->required();
+  app.add_option("--points", points, "contour points")->capture_default_str();
+  app.add_flag("--json", json,
+               "print {\"pairs\": [[ax, ay, bx, by], ...], \"error_matches\": [i, ...]} on stdout");
+  int exit_code = 0;
+  if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  if (points < 8 || points > 5000) throw InputError("--points", "must be 8..5000");
+  CheckOutputTarget(output, {path_a, path_b});
+
+  ContourOptions contour_options;
+  contour_options.points = points;
+  const cv::Mat mask_a = ReadMask(path_a), mask_b = ReadMask(path_b);
+  const Contour a = ExtractContour(mask_a, contour_options, path_a);
+  const Contour b = ExtractContour(mask_b, contour_options, path_b);
+  const Correspondence c = Correspond(a, b);
+
+  const double scale = 2.0;
+  const cv::Size size(std::max(mask_a.cols, mask_b.cols), std::max(mask_a.rows, mask_b.rows));
+  cv::Mat canvas(cv::Size(static_cast<int>(size.width * scale), static_cast<int>(size.height * scale)),
+                 CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int i = 0; i < a.cols(); ++i) {
+    cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(c.target_points.col(i), scale),
+             cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
+  }
+  for (int i = 0; i < a.cols(); ++i) {
+    if (!c.error_match[i]) continue;
+    if (c.assignment[i] >= 0) {
+      cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(b.col(c.assignment[i]), scale),
+               cv::Scalar(40, 40, 230), 1, cv::LINE_AA);
+    }
+    cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(b.col(c.corrected[i]), scale),
+             cv::Scalar(0, 150, 255), 1, cv::LINE_AA);
+  }
+  DrawContour(canvas, a, scale, cv::Scalar(200, 90, 20));
+  DrawContour(canvas, b, scale, cv::Scalar(40, 160, 40));
+  cv::circle(canvas, ToCanvas(a.col(0), scale), 5, cv::Scalar(200, 90, 20), -1, cv::LINE_AA);
+  cv::circle(canvas, ToCanvas(b.col(0), scale), 5, cv::Scalar(40, 160, 40), -1, cv::LINE_AA);
+  WritePng(output, canvas);
+
+  if (json) {
+    nlohmann::json pairs = nlohmann::json::array(), errors = nlohmann::json::array();
+    for (int i = 0; i < a.cols(); ++i) {
+      pairs.push_back({a(0, i), a(1, i), c.target_points(0, i), c.target_points(1, i)});
+      if (c.error_match[i]) errors.push_back(i);
+    }
+    std::cout << nlohmann::json{{"pairs", pairs},
+                                {"error_matches", errors},
+                                {"assignment", c.assignment},
+                                {"corrected", c.corrected},
+                                {"target_arc", std::vector<double>(c.target_arc.data(),
+                                                                   c.target_arc.data() + c.target_arc.size())}}
+                     .dump()
+              << "\n";
+  }
+  return 0;
+}
+
+}  // namespace cmotion

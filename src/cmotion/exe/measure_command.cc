@@ -1,0 +1,74 @@
+// cmotion measure: the measurements behind the numbers in docs/ and the
+// issue notes, on the figure generator's ground truth.
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cmotion/core/error.h"
+#include "cmotion/eval/correspondence_study.h"
+#include "cmotion/exe/cli_util.h"
+#include "cmotion/exe/commands.h"
+
+namespace cmotion {
+
+int RunMeasure(int argc, char** argv) {
+  CLI::App app("Measure cmotion against the figure generator's ground truth.", "cmotion measure");
+  std::string what;
+  CorrespondenceStudyOptions study;
+  bool json = false;
+  app.add_option("what", what, "what to measure: correspondence")->required();
+  app.add_option("--points", study.contour.points, "contour points")->capture_default_str();
+  app.add_option("--jitter", study.boundary_jitter, "boundary jitter of the masks, ±pixels")
+      ->capture_default_str();
+  app.add_option("--stretch-penalty", study.correspondence.stretch_penalty)->capture_default_str();
+  app.add_option("--refine", study.correspondence.refine_iterations)->capture_default_str();
+  app.add_option("--geometric-weight", study.correspondence.geometric_weight)->capture_default_str();
+  app.add_option("--refine-lambda", study.correspondence.refine_lambda)->capture_default_str();
+  app.add_option("--density", study.correspondence.density)->capture_default_str();
+  app.add_option("--smoothing", study.correspondence.smoothing)->capture_default_str();
+  app.add_flag("--json", json, "print JSON on stdout");
+  int exit_code = 0;
+  if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  if (what != "correspondence") {
+    throw InputError("what", "unknown measurement '" + what + "' (known: correspondence)");
+  }
+  if (study.contour.points < 8 || study.contour.points > 5000) {
+    throw InputError("--points", "must be 8..5000");
+  }
+  if (study.correspondence.density < 1 || study.correspondence.density > 16) {
+    throw InputError("--density", "must be 1..16");
+  }
+  const auto rows = RunCorrespondenceStudy(study);
+  const PairKind kinds[] = {PairKind::kConsecutive, PairKind::kFiveApart, PairKind::kCrossBody};
+  if (json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& r : rows) {
+      out.push_back({{"motion", r.motion},
+                     {"pairs", PairKindName(r.kind)},
+                     {"assignment", r.accuracy.assignment},
+                     {"corrected", r.accuracy.corrected},
+                     {"final", r.accuracy.final},
+                     {"pair_count", r.accuracy.pairs},
+                     {"points", r.accuracy.points},
+                     {"junctions", r.accuracy.junctions},
+                     {"hidden", r.accuracy.hidden}});
+    }
+    std::cout << out.dump(1) << "\n";
+    return 0;
+  }
+  std::printf("correspondence accuracy (match within one sample spacing of the truth), n = %d\n",
+              study.contour.points);
+  std::printf("%-12s %-12s %6s %11s %10s %7s %6s %8s %6s\n", "motion", "pairs", "count",
+              "(a)assign", "(b)corr", "(c)final", "points", "junction", "hidden");
+  auto print = [](const std::string& motion, const char* kind, const StageAccuracy& a) {
+    std::printf("%-12s %-12s %6d %11.3f %10.3f %7.3f %6d %8d %6d\n", motion.c_str(), kind, a.pairs,
+                a.assignment, a.corrected, a.final, a.points, a.junctions, a.hidden);
+  };
+  for (const auto& r : rows) print(r.motion, PairKindName(r.kind), r.accuracy);
+  for (PairKind k : kinds) print("ALL", PairKindName(k), TotalForKind(rows, k));
+  return 0;
+}
+
+}  // namespace cmotion

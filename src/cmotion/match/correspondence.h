@@ -1,0 +1,74 @@
+// Posture correspondence (paper §II.A.1): shape-context assignment (eq. 1–2),
+// error-match detection by cyclic order (eq. 3), TPS re-estimation of the
+// error-matches (eq. 4), and a sub-sample refinement on the target contour.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cmotion/core/types.h"
+#include "cmotion/match/shape_context.h"
+
+namespace cmotion {
+
+struct CorrespondenceOptions {
+  ShapeContextOptions shape_context;
+  /// Eq. 3–4: detect the points outside the longest cyclically
+  /// order-preserving subset and re-estimate them with a TPS.
+  bool correct_order = true;
+  /// TPS smoothing λ (normalized units) for re-estimation and refinement.
+  double tps_lambda = 0.5;
+  /// Final stage: an order-preserving alignment of the two cycles on the
+  /// shape-context costs that, unlike the one-to-one assignment, lets a
+  /// stretch of one contour map onto a longer or shorter stretch of the
+  /// other; each point's match is the mean of the target samples aligned to
+  /// it, so matches fall between samples (see docs/paper-map.md).
+  bool subsample = true;
+  /// The alignment runs against b resampled `density` times more densely
+  /// (the resolution of the final matches, in fractions of a sample).
+  int density = 2;
+  /// Weight of the squared relative stretch of each alignment step.
+  double stretch_penalty = 0.05;
+  /// Gaussian smoothing of the final match positions along the source, in
+  /// samples; 0: none.
+  double smoothing = 1.0;
+  /// Refinement rounds: warp the source by the TPS of the current matches
+  /// and realign on shape-context cost plus `geometric_weight` times the
+  /// squared distance (in target sample spacings) of the warped source
+  /// point to each target point.
+  int refine_iterations = 1;
+  double geometric_weight = 0.02;
+  /// TPS smoothing λ of the refinement warps.
+  double refine_lambda = 5.0;
+  void Check() const;
+};
+
+/// Matches from the points of contour a (2 by n_a) to contour b (2 by n_b),
+/// one per point of a, in a's order.
+struct Correspondence {
+  /// Eq. 1: π(i), the index in b assigned to a_i (-1 for a dummy when
+  /// n_a > n_b).
+  std::vector<int> assignment;
+  /// Eq. 3: true where a_i's match breaks the cyclic order.
+  std::vector<bool> error_match;
+  /// Eq. 4: π'(i) after re-estimating the error-matches (an index in b).
+  std::vector<int> corrected;
+  /// Final match of a_i as arc length along b's closed polygon.
+  Eigen::VectorXd target_arc;
+  /// Final matched points on b, 2 by n_a.
+  Points2 target_points;
+};
+
+/// Runs the stages of `options` on contours a and b (closed, same
+/// orientation, at least 8 points each).
+Correspondence Correspond(const Contour& a, const Contour& b,
+                          const CorrespondenceOptions& options = {});
+
+/// Eq. 3 on a closed contour: the largest set of indices i (in a's cyclic
+/// order) whose matches `match[i]` (indices into a cycle of `target_size`,
+/// -1 = none) are in the same cyclic order. Returns true for the members.
+/// Exact: every rotation of a is tried, O(n² log n).
+std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int target_size);
+
+}  // namespace cmotion

@@ -1,0 +1,135 @@
+#include "cmotion/match/correspondence.h"
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/eval/correspondence_truth.h"
+#include "cmotion/puppet/sequence.h"
+
+namespace cmotion {
+namespace {
+
+// Brute force of eq. 3 on a cycle: the largest subset whose matches are in
+// cyclic order (at most one descent going once around, wrap included).
+int BruteForceCyclicOrder(const std::vector<int>& match, int m) {
+  const int n = static_cast<int>(match.size());
+  int best = 0;
+  for (int mask = 1; mask < (1 << n); ++mask) {
+    std::vector<int> v;
+    for (int i = 0; i < n; ++i) {
+      if (mask & (1 << i)) v.push_back(match[i]);
+    }
+    int descents = 0;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v.size() > 1 && v[(k + 1) % v.size()] <= v[k]) ++descents;
+    }
+    if (v.size() == 1 || descents <= 1) best = std::max(best, static_cast<int>(v.size()));
+  }
+  (void)m;
+  return best;
+}
+
+TEST(CyclicOrder, MatchesBruteForce) {
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 3 + trial % 8;
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    const std::vector<bool> member = LongestCyclicOrderedSubset(perm, n);
+    const int size = static_cast<int>(std::count(member.begin(), member.end(), true));
+    EXPECT_EQ(size, BruteForceCyclicOrder(perm, n)) << "trial " << trial;
+    // The members themselves are in cyclic order.
+    std::vector<int> v;
+    for (int i = 0; i < n; ++i) {
+      if (member[i]) v.push_back(perm[i]);
+    }
+    int descents = 0;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v.size() > 1 && v[(k + 1) % v.size()] <= v[k]) ++descents;
+    }
+    EXPECT_LE(descents, 1);
+  }
+}
+
+TEST(CyclicOrder, RotationIsFullyOrderedAndASwapIsFound) {
+  const int n = 50;
+  std::vector<int> match(n);
+  for (int i = 0; i < n; ++i) match[i] = (i + 13) % n;
+  auto member = LongestCyclicOrderedSubset(match, n);
+  EXPECT_EQ(std::count(member.begin(), member.end(), true), n);
+  std::swap(match[20], match[30]);
+  member = LongestCyclicOrderedSubset(match, n);
+  EXPECT_EQ(std::count(member.begin(), member.end(), true), n - 2);
+}
+
+// The same contour with its start moved: every final match is exact.
+TEST(Correspondence, RecoversACyclicShift) {
+  puppet::SequenceOptions o;
+  o.motion = "wave";
+  o.frames = 4;
+  const puppet::Sequence seq = puppet::GenerateSequence(o);
+  cv::Mat mask;
+  puppet::RenderPose(seq.poses[2], o.render, nullptr, &mask);
+  const Contour a = ExtractContour(mask);
+  Contour b(2, a.cols());
+  for (int i = 0; i < a.cols(); ++i) b.col(i) = a.col((i + 37) % a.cols());
+  const Correspondence c = Correspond(a, b);
+  int exact = 0;
+  for (int i = 0; i < a.cols(); ++i) {
+    exact += c.corrected[i] == ((i - 37) % a.cols() + a.cols()) % a.cols();
+  }
+  EXPECT_GE(exact, a.cols() - 2);
+  // Final matches are sub-sample and smoothed: within a third of a spacing.
+  EXPECT_LT((c.target_points - a).cwiseAbs().maxCoeff(), Perimeter(a) / a.cols() / 3);
+}
+
+struct PairCase {
+  const char* motion;
+  const char* body_a;
+  const char* body_b;
+  int frame_a, frame_b;
+  double min_accuracy;
+};
+
+class CorrespondenceAccuracy : public ::testing::TestWithParam<PairCase> {};
+
+// Guards against regressions on a few pairs; the full table is printed by
+// `cmotion measure correspondence`.
+TEST_P(CorrespondenceAccuracy, FinalBeatsAssignmentAndMeetsTheFloor) {
+  const PairCase& p = GetParam();
+  auto contour_of = [](const char* motion, const char* body, int frame, puppet::Pose* pose) {
+    puppet::SequenceOptions o;
+    o.motion = motion;
+    o.body = puppet::BodyPreset(body);
+    o.frames = frame + 1;
+    const puppet::Sequence seq = puppet::GenerateSequence(o);
+    cv::Mat mask;
+    puppet::RenderPose(seq.poses[frame], o.render, nullptr, &mask);
+    *pose = seq.poses[frame];
+    return ExtractContour(mask);
+  };
+  puppet::Pose pa, pb;
+  const Contour a = contour_of(p.motion, p.body_a, p.frame_a, &pa);
+  const Contour b = contour_of(p.motion, p.body_b, p.frame_b, &pb);
+  const CorrespondenceTruth truth = TrueCorrespondence(pa, a, pb, b);
+  const Correspondence c = Correspond(a, b);
+  const double assigned = MatchAccuracy(ArcOfIndices(c.assignment, b), truth, b);
+  const double final_acc = MatchAccuracy(c.target_arc, truth, b);
+  EXPECT_GE(final_acc, p.min_accuracy);
+  EXPECT_GE(final_acc, assigned);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Pairs, CorrespondenceAccuracy,
+    // Floors a little under what the method measured when they were set.
+    ::testing::Values(PairCase{"walk", "adult", "adult", 3, 4, 0.80},
+                      PairCase{"jumpingjack", "child", "child", 2, 7, 0.35},
+                      PairCase{"squat", "adult", "stocky", 5, 5, 0.75}));
+
+}  // namespace
+}  // namespace cmotion

@@ -1,0 +1,42 @@
+// Shape context descriptors (Belongie, Malik & Puzicha 2002) and the χ²
+// matching cost of the paper's eq. 2.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "cmotion/core/types.h"
+
+namespace cmotion {
+
+struct ShapeContextOptions {
+  int radial_bins = 5;
+  int angular_bins = 12;
+  /// Radial bin edges run log-uniformly from r_inner to r_outer, in units of
+  /// the shape's mean pairwise point distance. Closer points fall in the
+  /// first bin, farther ones are not counted.
+  double r_inner = 0.125;
+  double r_outer = 2.0;
+  /// Measure angles from each point's contour tangent (rotation invariant)
+  /// instead of from the image x axis.
+  bool tangent_relative = false;
+  void Check() const;
+  int bins() const { return radial_bins * angular_bins; }
+};
+
+/// One normalized log-polar histogram per point of the closed contour
+/// `points` (2 by n): returns n by bins(), rows summing to 1. Bin index is
+/// radial * angular_bins + angular.
+Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& options = {});
+
+/// Histograms of the contour `points` seen from arbitrary `queries` (2 by q):
+/// the same bins and scale unit as ShapeContexts(points), with the query's
+/// tangent taken from `query_tangents` (2 by q) when tangent_relative. A
+/// point of `points` closer than 1e-9 to the query is not counted (itself).
+Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tangents,
+                                const Contour& points, const ShapeContextOptions& options = {});
+
+/// Eq. 2: cost(i, j) = 1/2 Σ_k (a_ik - b_jk)² / (a_ik + b_jk), over bins where
+/// the denominator is > 0. `a` is n_a by K, `b` n_b by K; returns n_a by n_b.
+Eigen::MatrixXd ChiSquaredCosts(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
+}  // namespace cmotion

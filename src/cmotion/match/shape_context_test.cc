@@ -1,0 +1,78 @@
+#include "cmotion/match/shape_context.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace cmotion {
+namespace {
+
+Contour Ellipse(int n, double rx, double ry, double cx, double cy, double phase = 0) {
+  Contour c(2, n);
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n + phase;
+    c(0, i) = cx + rx * std::cos(t);
+    c(1, i) = cy + ry * std::sin(t);
+  }
+  return c;
+}
+
+TEST(ShapeContext, HistogramsAreNormalizedAndInvariantToTranslationAndScale) {
+  const Contour a = Ellipse(80, 30, 50, 100, 100);
+  const Contour b = (a * 2.5).colwise() + Eigen::Vector2d(-40, 17);
+  const Eigen::MatrixXd ha = ShapeContexts(a), hb = ShapeContexts(b);
+  ASSERT_EQ(ha.cols(), 60);
+  for (int i = 0; i < ha.rows(); ++i) EXPECT_NEAR(ha.row(i).sum(), 1.0, 1e-12);
+  // Identical but for points exactly on a bin edge, which rounding may put
+  // on either side: at most a count or two per histogram.
+  EXPECT_LE((ha - hb).cwiseAbs().maxCoeff(), 2.0 / 79 + 1e-12);
+  EXPECT_LT(ChiSquaredCosts(ha, hb).diagonal().maxCoeff(), 0.03);
+}
+
+// Eq. 2 written out directly, against the fast evaluation.
+TEST(ShapeContext, ChiSquaredMatchesEquationTwo) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::MatrixXd a(7, 20), b(9, 20);
+  for (int i = 0; i < a.size(); ++i) a.data()[i] = u(rng) < 0.4 ? 0.0 : u(rng);
+  for (int i = 0; i < b.size(); ++i) b.data()[i] = u(rng) < 0.4 ? 0.0 : u(rng);
+  for (int i = 0; i < a.rows(); ++i) a.row(i) /= a.row(i).sum();
+  for (int i = 0; i < b.rows(); ++i) b.row(i) /= b.row(i).sum();
+  const Eigen::MatrixXd cost = ChiSquaredCosts(a, b);
+  for (int i = 0; i < a.rows(); ++i) {
+    for (int j = 0; j < b.rows(); ++j) {
+      double direct = 0;
+      for (int k = 0; k < 20; ++k) {
+        const double s = a(i, k) + b(j, k);
+        if (s > 0) direct += 0.5 * (a(i, k) - b(j, k)) * (a(i, k) - b(j, k)) / s;
+      }
+      EXPECT_NEAR(cost(i, j), direct, 1e-6);  // single-precision inner sum
+      EXPECT_GE(cost(i, j), -1e-6);
+      EXPECT_LE(cost(i, j), 1 + 1e-6);
+    }
+  }
+  EXPECT_LT(ChiSquaredCosts(a, a).diagonal().cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(ShapeContext, DistinctPointsOfAShapeHaveDistinctDescriptors) {
+  const Contour a = Ellipse(60, 20, 60, 0, 0);
+  const Eigen::MatrixXd h = ShapeContexts(a);
+  const Eigen::MatrixXd cost = ChiSquaredCosts(h, h);
+  // The end of the long axis differs from the middle of the side.
+  EXPECT_GT(cost(0, 15), 0.2);
+}
+
+TEST(ShapeContext, TangentRelativeAnglesAreRotationInvariant) {
+  ShapeContextOptions o;
+  o.tangent_relative = true;
+  const Contour a = Ellipse(72, 30, 50, 0, 0);
+  Eigen::Matrix2d rot;
+  rot << std::cos(0.7), -std::sin(0.7), std::sin(0.7), std::cos(0.7);
+  const Contour b = rot * a;
+  const Eigen::MatrixXd cost = ChiSquaredCosts(ShapeContexts(a, o), ShapeContexts(b, o));
+  // Bin boundaries may split a few counts differently; the diagonal stays small.
+  EXPECT_LT(cost.diagonal().mean(), 0.05);
+}
+
+}  // namespace
+}  // namespace cmotion
