@@ -14,6 +14,7 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/tps_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/correspondence_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/shape_distance_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/match/trajectories_test.cc
 )
 add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
 target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match

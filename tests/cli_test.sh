@@ -100,6 +100,35 @@ fi
 # An output that is the input itself.
 expect_bad_input "overlay onto input" "" -- "$bin" eval --pred "$work/a" --truth "$work/b" --overlay "$work/a"
 
+# --- correspond ---------------------------------------------------------------
+"$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/corr.png" --json --points 120 >"$work/corr.json" \
+  && pass || fail "correspond"
+python3 - "$work/corr.json" <<'PY' && pass || fail "correspond JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert len(j["pairs"]) == 120 and all(len(p) == 4 for p in j["pairs"]), "pairs"
+assert all(0 <= i < 120 for i in j["error_matches"]), "error_matches"
+# Consecutive frames: every match is near its source point.
+assert max(abs(p[0] - p[2]) + abs(p[1] - p[3]) for p in j["pairs"]) < 80, "far match"
+PY
+[ -s "$work/corr.png" ] && pass || fail "correspond picture"
+python3 - "$work" <<'PY'
+import sys, zlib, struct
+raw = b''.join(b'\x00' + bytes(100) for y in range(80))
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+open(sys.argv[1] + '/blank.png', 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 100, 80, 8, 0, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
+PY
+expect_bad_input "correspond empty mask" "$work/c1.png" -- "$bin" correspond "$work/blank.png" "$work/a/mask_0004.png" --output "$work/c1.png"
+expect_bad_input "correspond missing file" "$work/c2.png" -- "$bin" correspond "$work/nope.png" "$work/a/mask_0004.png" --output "$work/c2.png"
+expect_bad_input "correspond onto input" "" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/a/mask_0003.png"
+
+# --- bench and measure ------------------------------------------------------------
+"$bin" bench --filter 'BM_LapjvRandom/200' --repetitions 1 --json >"$work/bench.json" && pass || fail "bench"
+python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["benchmarks"]; assert b and b[0]["name"].startswith("BM_LapjvRandom/200")' "$work/bench.json" \
+  && pass || fail "bench JSON"
+expect_bad_input "bench unknown filter" "" -- "$bin" bench --filter 'NoSuchBenchmark' --repetitions 1
+expect_bad_input "measure unknown" "" -- "$bin" measure everything
+
 # --- help and version ----------------------------------------------------------
 "$bin" --version | grep -q '^cmotion [0-9]' && pass || fail "--version"
 "$bin" synth --help | grep -q -- '--motion' && pass || fail "synth --help"

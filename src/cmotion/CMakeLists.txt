@@ -20,11 +20,11 @@ cmotion_add_library(cmotion_contour
 
 cmotion_add_library(cmotion_match
   SOURCES match/shape_context.cc match/assignment.cc match/tps.cc match/correspondence.cc
-          match/shape_distance.cc
+          match/shape_distance.cc match/trajectories.cc
   DEPS cmotion_contour)
 
 cmotion_add_library(cmotion_eval
-  SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc
+  SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
   DEPS cmotion_io cmotion_contour cmotion_match cmotion_puppet)
 
 add_executable(cmotion

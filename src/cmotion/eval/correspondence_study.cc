@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmotion/eval/correspondence_truth.h"
+#include "cmotion/eval/noise.h"
+#include "cmotion/match/trajectories.h"
 #include "cmotion/puppet/sequence.h"
 
 namespace cmotion {
@@ -17,39 +19,11 @@ struct Frame {
   Contour contour;
 };
 
-// Moves boundary pixels in or out by up to `jitter` pixels (a blotchy,
-// segmentation-like edge), deterministically from `seed`.
-cv::Mat JitterBoundary(const cv::Mat& mask, double jitter, unsigned seed) {
-  if (jitter <= 0) return mask;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  cv::Mat noise(mask.size(), CV_32F);
-  for (int y = 0; y < noise.rows; ++y) {
-    for (int x = 0; x < noise.cols; ++x) noise.at<float>(y, x) = static_cast<float>(u(rng));
-  }
-  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 2.0);
-  double lo = 0, hi = 0;
-  cv::minMaxLoc(noise, &lo, &hi);
-  noise *= static_cast<float>(jitter / std::max(std::abs(lo), std::abs(hi)));
-  cv::Mat inside, outside;
-  cv::distanceTransform(mask, inside, cv::DIST_L2, 3);
-  cv::distanceTransform(255 - mask, outside, cv::DIST_L2, 3);
-  cv::Mat out(mask.size(), CV_8UC1);
-  for (int y = 0; y < mask.rows; ++y) {
-    for (int x = 0; x < mask.cols; ++x) {
-      const float signed_dist = mask.at<uchar>(y, x) ? inside.at<float>(y, x) - 0.5f
-                                                     : -(outside.at<float>(y, x) - 0.5f);
-      out.at<uchar>(y, x) = signed_dist + noise.at<float>(y, x) > 0 ? 255 : 0;
-    }
-  }
-  return out;
-}
-
 Frame MakeFrame(const puppet::Sequence& seq, const puppet::SequenceOptions& o, int t,
                 const CorrespondenceStudyOptions& study, unsigned salt) {
   cv::Mat mask;
   puppet::RenderPose(seq.poses[t], o.render, nullptr, &mask);
-  mask = JitterBoundary(mask, study.boundary_jitter, study.seed * 7919u + salt);
+  mask = JitterMaskBoundary(mask, study.boundary_jitter, study.seed * 7919u + salt);
   return {seq.poses[t], ExtractContour(mask, study.contour)};
 }
 
@@ -129,6 +103,50 @@ std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(const CorrespondenceS
     rows.push_back({motion, PairKind::kConsecutive, consecutive});
     rows.push_back({motion, PairKind::kFiveApart, five});
     rows.push_back({motion, PairKind::kCrossBody, cross});
+  }
+  return rows;
+}
+
+std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOptions& study,
+                                                   int frames, bool tracked) {
+  std::vector<TrajectoryStudyRow> rows;
+  for (const std::string& motion : puppet::MotionNames()) {
+    std::vector<double> sum(frames, 0.0);
+    int bodies = 0;
+    for (const std::string& body : puppet::BodyPresetNames()) {
+      puppet::SequenceOptions o;
+      o.motion = motion;
+      o.body = puppet::BodyPreset(body);
+      o.frames = frames;
+      o.timing.travel = 0.5;
+      const puppet::Sequence seq = puppet::GenerateSequence(o);
+      std::vector<Frame> f;
+      std::vector<Contour> contours;
+      for (int t = 0; t < frames; ++t) {
+        f.push_back(MakeFrame(seq, o, t, study, static_cast<unsigned>(t)));
+        contours.push_back(f.back().contour);
+      }
+      const std::vector<Points2> traj = ChainTrajectories(
+          contours, study.correspondence, tracked ? ChainMode::kTracked : ChainMode::kOwnSamples);
+      for (int t = 0; t < frames; ++t) {
+        // Truth: frame 0's points followed by their material.
+        const CorrespondenceTruth truth =
+            TrueCorrespondence(f[0].pose, f[0].contour, f[t].pose, f[t].contour);
+        const Eigen::VectorXd arc = ArcLengths(f[t].contour);
+        Eigen::VectorXd predicted(traj[t].cols());
+        for (Eigen::Index i = 0; i < traj[t].cols(); ++i) {
+          predicted(i) = ProjectToPolygon(f[t].contour, arc, traj[t].col(i), 0,
+                                          static_cast<int>(f[t].contour.cols()));
+        }
+        sum[t] += MatchAccuracy(predicted, truth, f[t].contour);
+      }
+      ++bodies;
+    }
+    TrajectoryStudyRow row;
+    row.motion = motion;
+    for (int t = 0; t < frames; ++t) row.accuracy_at.push_back(sum[t] / bodies);
+    for (int t = 1; t < frames; ++t) row.mean += row.accuracy_at[t] / (frames - 1);
+    rows.push_back(row);
   }
   return rows;
 }

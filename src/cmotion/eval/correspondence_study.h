@@ -48,6 +48,16 @@ struct CorrespondenceStudyOptions {
 /// pairs (each pair weighted by its scored points).
 std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(const CorrespondenceStudyOptions& options);
 
+/// Accuracy of chained trajectories (match/trajectories.h) against the
+/// material of frame 0's points, per motion, for one chaining mode.
+struct TrajectoryStudyRow {
+  std::string motion;
+  std::vector<double> accuracy_at;  // accuracy at each frame t (t = 0 .. m-1)
+  double mean = 0;                  // over frames 1 .. m-1
+};
+std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOptions& options,
+                                                   int frames, bool tracked);
+
 /// Totals per pair kind over all motions.
 StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, PairKind kind);
 

@@ -40,7 +40,9 @@ int RunBench(int argc, char** argv) {
   int bench_argc = static_cast<int>(cargs.size());
   benchmark::Initialize(&bench_argc, cargs.data());
   if (benchmark::RunSpecifiedBenchmarks() == 0) {
-    throw InputError("--filter", "matches no benchmark");
+    // Google Benchmark has already said so in one line, naming the regex.
+    benchmark::Shutdown();
+    return kExitBadInput;
   }
   benchmark::Shutdown();
   return 0;

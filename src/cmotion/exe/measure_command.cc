@@ -1,5 +1,6 @@
 // cmotion measure: the measurements behind the numbers in docs/ and the
 // issue notes, on the figure generator's ground truth.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -18,7 +19,9 @@ int RunMeasure(int argc, char** argv) {
   std::string what;
   CorrespondenceStudyOptions study;
   bool json = false;
-  app.add_option("what", what, "what to measure: correspondence")->required();
+  int frames = 24;
+  app.add_option("what", what, "what to measure: correspondence, trajectories")->required();
+  app.add_option("--frames", frames, "frames per sequence (trajectories)")->capture_default_str();
   app.add_option("--points", study.contour.points, "contour points")->capture_default_str();
   app.add_option("--jitter", study.boundary_jitter, "boundary jitter of the masks, ±pixels")
       ->capture_default_str();
@@ -31,14 +34,45 @@ int RunMeasure(int argc, char** argv) {
   app.add_flag("--json", json, "print JSON on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
-  if (what != "correspondence") {
-    throw InputError("what", "unknown measurement '" + what + "' (known: correspondence)");
+  if (what != "correspondence" && what != "trajectories") {
+    throw InputError("what", "unknown measurement '" + what +
+                                 "' (known: correspondence, trajectories)");
   }
+  if (frames < 2 || frames > 1000) throw InputError("--frames", "must be 2..1000");
   if (study.contour.points < 8 || study.contour.points > 5000) {
     throw InputError("--points", "must be 8..5000");
   }
   if (study.correspondence.density < 1 || study.correspondence.density > 16) {
     throw InputError("--density", "must be 1..16");
+  }
+  if (what == "trajectories") {
+    nlohmann::json out = nlohmann::json::object();
+    if (!json) {
+      std::printf("trajectory accuracy (chained from frame 0; within one sample spacing of the "
+                  "material's true position), n = %d, %d frames\n",
+                  study.contour.points, frames);
+      std::printf("%-12s %-12s %7s %7s %7s %7s %7s\n", "motion", "chaining", "t=1", "t=5",
+                  "t=10", "t=last", "mean");
+    }
+    for (bool tracked : {false, true}) {
+      const char* mode = tracked ? "tracked" : "own-samples";
+      const auto rows = RunTrajectoryStudy(study, frames, tracked);
+      double total = 0;
+      for (const auto& r : rows) {
+        auto at = [&](int t) { return r.accuracy_at[std::min<int>(t, frames - 1)]; };
+        if (json) {
+          out[mode][r.motion] = {{"accuracy_at", r.accuracy_at}, {"mean", r.mean}};
+        } else {
+          std::printf("%-12s %-12s %7.3f %7.3f %7.3f %7.3f %7.3f\n", r.motion.c_str(), mode, at(1),
+                      at(5), at(10), at(frames - 1), r.mean);
+        }
+        total += r.mean / rows.size();
+      }
+      if (json) out[mode]["ALL"] = total;
+      else std::printf("%-12s %-12s %47.3f\n", "ALL", mode, total);
+    }
+    if (json) std::cout << out.dump(1) << "\n";
+    return 0;
   }
   const auto rows = RunCorrespondenceStudy(study);
   const PairKind kinds[] = {PairKind::kConsecutive, PairKind::kFiveApart, PairKind::kCrossBody};

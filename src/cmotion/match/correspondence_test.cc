@@ -5,9 +5,11 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/eval/correspondence_truth.h"
+#include "cmotion/eval/noise.h"
 #include "cmotion/puppet/sequence.h"
 
 namespace cmotion {
@@ -130,6 +132,46 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(PairCase{"walk", "adult", "adult", 3, 4, 0.80},
                       PairCase{"jumpingjack", "child", "child", 2, 7, 0.35},
                       PairCase{"squat", "adult", "stocky", 5, 5, 0.75}));
+
+}  // namespace
+}  // namespace cmotion
+
+namespace cmotion {
+namespace {
+
+// Boundary jitter of ±2 px, a small hole and a speck keep the final
+// accuracy within 3 points of the clean figure's.
+TEST(CorrespondenceNoise, NoisySilhouettesKeepAccuracy) {
+  double clean_sum = 0, noisy_sum = 0;
+  int pairs = 0;
+  for (const char* motion : {"walk", "squat", "wave"}) {
+    puppet::SequenceOptions o;
+    o.motion = motion;
+    o.frames = 12;
+    const puppet::Sequence seq = puppet::GenerateSequence(o);
+    for (int t : {2, 8}) {
+      cv::Mat ma, mb;
+      puppet::RenderPose(seq.poses[t], o.render, nullptr, &ma);
+      puppet::RenderPose(seq.poses[t + 1], o.render, nullptr, &mb);
+      auto score = [&](const cv::Mat& a_mask, const cv::Mat& b_mask) {
+        const Contour a = ExtractContour(a_mask), b = ExtractContour(b_mask);
+        const CorrespondenceTruth truth =
+            TrueCorrespondence(seq.poses[t], a, seq.poses[t + 1], b);
+        return MatchAccuracy(Correspond(a, b).target_arc, truth, b);
+      };
+      cv::Mat na = JitterMaskBoundary(ma, 2.0, 11u + t), nb = JitterMaskBoundary(mb, 2.0, 12u + t);
+      // A small hole inside the torso and a speck beside the figure.
+      const Eigen::Vector2d torso = seq.poses[t].parts[static_cast<int>(puppet::Part::kTorso)].b;
+      cv::circle(na, cv::Point(int(torso.x()), int(torso.y() + 20)), 3, cv::Scalar(0), -1);
+      cv::rectangle(nb, cv::Rect(5, 5, 3, 3), cv::Scalar(255), -1);
+      clean_sum += score(ma, mb);
+      noisy_sum += score(na, nb);
+      ++pairs;
+    }
+  }
+  EXPECT_GE(noisy_sum / pairs, clean_sum / pairs - 0.03)
+      << "clean " << clean_sum / pairs << " noisy " << noisy_sum / pairs;
+}
 
 }  // namespace
 }  // namespace cmotion

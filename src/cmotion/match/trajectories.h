@@ -1,0 +1,28 @@
+// Point trajectories through a sequence (paper §II.A.2's input): the
+// frame-to-frame correspondences chained from the first frame on.
+#pragma once
+
+#include <vector>
+
+#include "cmotion/core/types.h"
+#include "cmotion/match/correspondence.h"
+
+namespace cmotion {
+
+/// How frame t+1's points are chosen.
+enum class ChainMode {
+  /// Frame t+1 keeps its own uniform samples; point i moves to the sample
+  /// its frame-t sample was matched to (eq. 4's π', a permutation).
+  kOwnSamples,
+  /// Points are carried: point i at frame t+1 is the final (sub-sample)
+  /// match on frame t+1's contour of point i at frame t.
+  kTracked,
+};
+
+/// Trajectories of the points of contours[0] through every contour (each
+/// closed, same orientation). Returns one 2 by n block per frame: column i
+/// is point i in that frame.
+std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
+                                       const CorrespondenceOptions& options, ChainMode mode);
+
+}  // namespace cmotion
