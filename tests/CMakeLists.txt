@@ -15,9 +15,11 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/correspondence_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/shape_distance_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/trajectories_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/olpp_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/isomap_lle_test.cc
 )
 add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
-target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match
+target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
   GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json cmotion_build_flags)
 gtest_discover_tests(cmotion_tests DISCOVERY_TIMEOUT 120)
 

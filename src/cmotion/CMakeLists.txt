@@ -23,6 +23,10 @@ cmotion_add_library(cmotion_match
           match/shape_distance.cc match/trajectories.cc
   DEPS cmotion_contour)
 
+cmotion_add_library(cmotion_manifold
+  SOURCES manifold/pca.cc manifold/olpp.cc manifold/isomap_lle.cc
+  DEPS cmotion_core)
+
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
   DEPS cmotion_io cmotion_contour cmotion_match cmotion_puppet)
