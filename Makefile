@@ -29,7 +29,7 @@ test: build
 # The same tests under AddressSanitizer and UndefinedBehaviorSanitizer.
 test-sanitize: deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMOTION_ENABLE_ASAN=ON -DCMOTION_ENABLE_UBSAN=ON -DCMOTION_BUILD_BENCHMARKS=OFF
+	  -DCMOTION_ENABLE_ASAN=ON -DCMOTION_ENABLE_UBSAN=ON
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)

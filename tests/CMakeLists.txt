@@ -17,6 +17,7 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/trajectories_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/olpp_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/isomap_lle_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/contour_manifold_test.cc
 )
 add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
 target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold

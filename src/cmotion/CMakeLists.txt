@@ -24,25 +24,29 @@ cmotion_add_library(cmotion_match
   DEPS cmotion_contour)
 
 cmotion_add_library(cmotion_manifold
-  SOURCES manifold/pca.cc manifold/olpp.cc manifold/isomap_lle.cc
+  SOURCES manifold/pca.cc manifold/olpp.cc manifold/isomap_lle.cc manifold/contour_manifold.cc
   DEPS cmotion_core)
 
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
-  DEPS cmotion_io cmotion_contour cmotion_match cmotion_puppet)
+          eval/manifold_study.cc
+  DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet)
 
 add_executable(cmotion
   exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc
-  exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc)
+  exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc
+  exe/manifold_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match CLI11::CLI11
+target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold CLI11::CLI11
   nlohmann_json::nlohmann_json cmotion_build_flags)
 
 if(CMOTION_BUILD_BENCHMARKS)
   # The benchmarks are linked whole into the binary so `cmotion bench` finds
   # their static registrations.
-  add_library(cmotion_bench OBJECT ${PROJECT_SOURCE_DIR}/bench/correspondence_bench.cc)
-  target_link_libraries(cmotion_bench PRIVATE cmotion_match cmotion_puppet benchmark::benchmark
+  add_library(cmotion_bench OBJECT ${PROJECT_SOURCE_DIR}/bench/correspondence_bench.cc
+    ${PROJECT_SOURCE_DIR}/bench/manifold_bench.cc)
+  target_link_libraries(cmotion_bench PRIVATE cmotion_match cmotion_puppet cmotion_manifold
+    cmotion_eval benchmark::benchmark
     cmotion_build_flags)
   target_include_directories(cmotion_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_sources(cmotion PRIVATE $<TARGET_OBJECTS:cmotion_bench>)

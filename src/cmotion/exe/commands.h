@@ -10,5 +10,6 @@ int RunEval(int argc, char** argv);
 int RunMeasure(int argc, char** argv);
 int RunCorrespond(int argc, char** argv);
 int RunBench(int argc, char** argv);
+int RunManifold(int argc, char** argv);
 
 }  // namespace cmotion

@@ -9,6 +9,7 @@
 
 #include "cmotion/core/error.h"
 #include "cmotion/eval/correspondence_study.h"
+#include "cmotion/eval/manifold_study.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
 
@@ -20,6 +21,10 @@ int RunMeasure(int argc, char** argv) {
   CorrespondenceStudyOptions study;
   bool json = false;
   int frames = 24;
+  double pca_tolerance = 1e-2;
+  int window = 3;  // the library default
+  app.add_option("--window", window, "manifold: temporal radius w of the window feature")->capture_default_str();
+  app.add_option("--pca-tolerance", pca_tolerance, "manifold: PCA variance cut-off")->capture_default_str();
   app.add_option("what", what, "what to measure: correspondence, trajectories")->required();
   app.add_option("--frames", frames, "frames per sequence (trajectories)")->capture_default_str();
   app.add_option("--points", study.contour.points, "contour points")->capture_default_str();
@@ -34,9 +39,9 @@ int RunMeasure(int argc, char** argv) {
   app.add_flag("--json", json, "print JSON on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
-  if (what != "correspondence" && what != "trajectories") {
+  if (what != "correspondence" && what != "trajectories" && what != "manifold") {
     throw InputError("what", "unknown measurement '" + what +
-                                 "' (known: correspondence, trajectories)");
+                                 "' (known: correspondence, trajectories, manifold)");
   }
   if (frames < 2 || frames > 1000) throw InputError("--frames", "must be 2..1000");
   if (study.contour.points < 8 || study.contour.points > 5000) {
@@ -44,6 +49,38 @@ int RunMeasure(int argc, char** argv) {
   }
   if (study.correspondence.density < 1 || study.correspondence.density > 16) {
     throw InputError("--density", "must be 1..16");
+  }
+  if (what == "manifold") {
+    ManifoldStudyOptions mo;
+    mo.points = study.contour.points;
+    mo.frames = frames;
+    mo.jitter = study.boundary_jitter > 0 ? study.boundary_jitter : 2.0;
+    mo.manifold.pca_tolerance = pca_tolerance;
+    mo.manifold.temporal_radius = window;
+    const auto rows = RunManifoldStudy(mo);
+    nlohmann::json out = nlohmann::json::array();
+    if (!json) {
+      std::printf("contour manifold: back-projection RMS error (px) against the true trajectories, "
+                  "n = %d, %d frames;\nbefore/after: trajectories from masks with ±%.1f px jitter "
+                  "and %d damaged arms, against the clean truth\n",
+                  mo.points, mo.frames, mo.jitter, mo.damaged_frames);
+      std::printf("%-12s %-8s %3s %9s %9s %9s %9s\n", "motion", "feature", "k", "clean", "before",
+                  "after", "reduction");
+    }
+    for (const auto& r : rows) {
+      const char* feature = r.feature == FeatureMap::kLiteral ? "literal" : "window";
+      const double reduction = 1.0 - r.denoised_rms / r.noisy_rms;
+      if (json) {
+        out.push_back({{"motion", r.motion}, {"feature", feature}, {"k", r.dims},
+                       {"clean_rms", r.clean_rms}, {"before_rms", r.noisy_rms},
+                       {"after_rms", r.denoised_rms}, {"reduction", reduction}});
+      } else {
+        std::printf("%-12s %-8s %3d %9.3f %9.3f %9.3f %8.1f%%\n", r.motion.c_str(), feature, r.dims,
+                    r.clean_rms, r.noisy_rms, r.denoised_rms, 100 * reduction);
+      }
+    }
+    if (json) std::cout << out.dump(1) << "\n";
+    return 0;
   }
   if (what == "trajectories") {
     nlohmann::json out = nlohmann::json::object();

@@ -1,0 +1,175 @@
+#include "cmotion/manifold/contour_manifold.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cmotion/core/check.h"
+
+namespace cmotion {
+namespace {
+
+int Wrap(int i, int n) { return ((i % n) + n) % n; }
+
+}  // namespace
+
+void ContourManifoldOptions::Check() const {
+  CMOTION_CHECK_GE(dims, 1) << "ContourManifoldOptions.dims";
+  CMOTION_CHECK_GE(temporal_radius, 0) << "ContourManifoldOptions.temporal_radius";
+  CMOTION_CHECK_GE(spatial_radius, 0) << "ContourManifoldOptions.spatial_radius";
+  CMOTION_CHECK(time_scale > 0) << "ContourManifoldOptions.time_scale";
+  CMOTION_CHECK(kappa >= 0) << "ContourManifoldOptions.kappa";
+  CMOTION_CHECK(pca_tolerance >= 0 && pca_tolerance < 1) << "ContourManifoldOptions.pca_tolerance";
+}
+
+Eigen::SparseMatrix<double> ContourGraph(int frames, int points) {
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(frames) * points * 4);
+  for (int f = 0; f < frames; ++f) {
+    for (int i = 0; i < points; ++i) {
+      const int node = f * points + i;
+      t.emplace_back(node, f * points + Wrap(i + 1, points), 1.0);
+      t.emplace_back(node, f * points + Wrap(i - 1, points), 1.0);
+      if (f + 1 < frames) t.emplace_back(node, node + points, 1.0);
+      if (f > 0) t.emplace_back(node, node - points, 1.0);
+    }
+  }
+  Eigen::SparseMatrix<double> g(frames * points, frames * points);
+  g.setFromTriplets(t.begin(), t.end(), [](double a, double) { return a; });
+  return g;
+}
+
+Eigen::MatrixXd NodeFeatures(const std::vector<Points2>& traj, const ContourManifoldOptions& options) {
+  const int frames = static_cast<int>(traj.size());
+  CMOTION_CHECK_GE(frames, 1);
+  const int points = static_cast<int>(traj[0].cols());
+  const int nodes = frames * points;
+  if (options.feature == FeatureMap::kLiteral) {
+    Eigen::MatrixXd f(3, nodes);
+    for (int t = 0; t < frames; ++t) {
+      for (int i = 0; i < points; ++i) {
+        f.col(t * points + i) << traj[t](0, i), traj[t](1, i), options.time_scale * t;
+      }
+    }
+    return f;
+  }
+  const int w = options.temporal_radius, s = options.spatial_radius;
+  const int cells = (2 * w + 1) * (2 * s + 1);
+  Eigen::MatrixXd f(2 * cells, nodes);
+  for (int t = 0; t < frames; ++t) {
+    for (int i = 0; i < points; ++i) {
+      Eigen::VectorXd col(2 * cells);
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      int c = 0;
+      for (int dt = -w; dt <= w; ++dt) {
+        const int tt = std::clamp(t + dt, 0, frames - 1);
+        for (int ds = -s; ds <= s; ++ds, ++c) {
+          const Eigen::Vector2d p = traj[tt].col(Wrap(i + ds, points));
+          col.segment<2>(2 * c) = p;
+          mean += p;
+        }
+      }
+      mean /= cells;
+      for (int q = 0; q < cells; ++q) col.segment<2>(2 * q) -= mean;
+      f.col(t * points + i) = col;
+    }
+  }
+  return f;
+}
+
+std::vector<Points2> ContourManifold::BackProject(const Eigen::MatrixXd& features,
+                                                  const std::vector<Points2>& traj) const {
+  const Eigen::MatrixXd& a = olpp_.projection;
+  const Eigen::MatrixXd recon = (a * (a.transpose() * (features.colwise() - olpp_.mean))).colwise() +
+                                olpp_.mean;
+  std::vector<Points2> out(m_, Points2::Zero(2, n_));
+  if (options_.feature == FeatureMap::kLiteral) {
+    for (int t = 0; t < m_; ++t) {
+      for (int i = 0; i < n_; ++i) out[t].col(i) = recon.block<2, 1>(0, t * n_ + i);
+    }
+    return out;
+  }
+  // Overlap-add: every window's estimate of each position it holds.
+  const int w = options_.temporal_radius, s = options_.spatial_radius;
+  const int cells = (2 * w + 1) * (2 * s + 1);
+  std::vector<Eigen::VectorXd> weight(m_, Eigen::VectorXd::Zero(n_));
+  for (int t = 0; t < m_; ++t) {
+    for (int i = 0; i < n_; ++i) {
+      // The window's mean comes back from the input positions.
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (int dt = -w; dt <= w; ++dt) {
+        const int tt = std::clamp(t + dt, 0, m_ - 1);
+        for (int ds = -s; ds <= s; ++ds) mean += traj[tt].col(Wrap(i + ds, n_));
+      }
+      mean /= cells;
+      int c = 0;
+      for (int dt = -w; dt <= w; ++dt) {
+        const int tt = t + dt;
+        for (int ds = -s; ds <= s; ++ds, ++c) {
+          if (tt < 0 || tt >= m_) continue;  // clamped copies are not estimates
+          const int ii = Wrap(i + ds, n_);
+          out[tt].col(ii) += recon.block<2, 1>(2 * c, t * n_ + i) + mean;
+          weight[tt](ii) += 1;
+        }
+      }
+    }
+  }
+  for (int t = 0; t < m_; ++t) {
+    for (int i = 0; i < n_; ++i) out[t].col(i) /= weight[t](i);
+  }
+  return out;
+}
+
+ContourManifold::ContourManifold(const std::vector<Points2>& trajectories,
+                                 const ContourManifoldOptions& options)
+    : options_(options) {
+  options_.Check();
+  m_ = static_cast<int>(trajectories.size());
+  CMOTION_CHECK_GE(m_, 2) << "a contour manifold needs at least two frames";
+  n_ = static_cast<int>(trajectories[0].cols());
+  CMOTION_CHECK_GE(n_, 3);
+  for (const Points2& p : trajectories) {
+    CMOTION_CHECK_EQ(p.cols(), n_) << "every frame needs the same number of points";
+    CMOTION_CHECK(p.allFinite());
+  }
+  const Eigen::MatrixXd features = NodeFeatures(trajectories, options_);
+  // Steps 2-3: the graph and its heat-kernel weights (eq. 5).
+  const Eigen::SparseMatrix<double> graph = ContourGraph(m_, n_);
+  kappa_ = options_.kappa > 0 ? options_.kappa : HeatKernelScale(features, graph);
+  Eigen::SparseMatrix<double> weights = graph;
+  for (int col = 0; col < weights.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(weights, col); it; ++it) {
+      it.valueRef() = std::exp(-(features.col(it.row()) - features.col(it.col())).squaredNorm() / kappa_);
+    }
+  }
+  // Steps 1, 4, 5: PCA, the OLPP basis, the embedding.
+  OlppOptions olpp_options;
+  olpp_options.dims = options_.dims;
+  // The literal map keeps the paper's rule (drop only zero eigenvalues), so
+  // that k = 3 is the identity it is in the text.
+  olpp_options.pca_tolerance =
+      options_.feature == FeatureMap::kLiteral ? 1e-10 : options_.pca_tolerance;
+  olpp_ = FitOlpp(features, weights, olpp_options);
+  embedding_ = olpp_.projection.transpose() * (features.colwise() - olpp_.mean);
+  back_projected_ = BackProject(features, trajectories);
+}
+
+Points2 ContourManifold::PostureAt(double t) const {
+  CMOTION_CHECK(std::isfinite(t));
+  const auto& b = back_projected_;
+  if (t <= 0) return b[0] + t * (b[1] - b[0]);
+  if (t >= m_ - 1) return b[m_ - 1] + (t - (m_ - 1)) * (b[m_ - 1] - b[m_ - 2]);
+  const int lo = static_cast<int>(std::floor(t));
+  const double f = t - lo;
+  return (1 - f) * b[lo] + f * b[std::min(lo + 1, m_ - 1)];
+}
+
+std::vector<Points2> ContourManifold::Resample(double t0, double t1, int count) const {
+  CMOTION_CHECK_GE(count, 1);
+  std::vector<Points2> out;
+  for (int k = 0; k < count; ++k) {
+    out.push_back(PostureAt(count == 1 ? t0 : t0 + (t1 - t0) * k / (count - 1)));
+  }
+  return out;
+}
+
+}  // namespace cmotion
