@@ -122,6 +122,23 @@ expect_bad_input "correspond empty mask" "$work/c1.png" -- "$bin" correspond "$w
 expect_bad_input "correspond missing file" "$work/c2.png" -- "$bin" correspond "$work/nope.png" "$work/a/mask_0004.png" --output "$work/c2.png"
 expect_bad_input "correspond onto input" "" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/a/mask_0003.png"
 
+# --- manifold ------------------------------------------------------------------
+"$bin" manifold --reference "$work/a" --output "$work/fig5.png" --points 80 --json -q >"$work/fig5.json" \
+  && pass || fail "manifold"
+python3 - "$work/fig5.json" <<'PY' && pass || fail "manifold JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["frames"] == 40 and j["points"] == 80, (j["frames"], j["points"])
+assert len(j["back_projected"]) == 40 and len(j["back_projected"][0]) == 80
+assert 1 <= len(j["embedding"]) <= 6 and len(j["embedding"][0]) == 40 * 80
+PY
+[ -s "$work/fig5.png" ] && pass || fail "manifold picture"
+expect_bad_input "manifold missing reference" "$work/m1.png" -- "$bin" manifold --reference "$work/nope" --output "$work/m1.png"
+expect_bad_input "manifold bad feature" "$work/m2.png" -- "$bin" manifold --reference "$work/a" --output "$work/m2.png" --feature xyz
+mkdir -p "$work/one" && cp "$work/a/mask_0000.png" "$work/one/"
+expect_bad_input "manifold one frame" "$work/m3.png" -- "$bin" manifold --reference "$work/one" --output "$work/m3.png"
+expect_bad_input "manifold mixed sizes" "$work/m4.png" -- "$bin" manifold --reference "$work/pp" --output "$work/m4.png"
+
 # --- bench and measure ------------------------------------------------------------
 "$bin" bench --filter 'BM_LapjvRandom/200' --repetitions 1 --json >"$work/bench.json" && pass || fail "bench"
 python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["benchmarks"]; assert b and b[0]["name"].startswith("BM_LapjvRandom/200")' "$work/bench.json" \
