@@ -27,6 +27,19 @@ cmotion_add_library(cmotion_manifold
   SOURCES manifold/pca.cc manifold/olpp.cc manifold/isomap_lle.cc manifold/contour_manifold.cc
   DEPS cmotion_core)
 
+# CGAL is confined to this one target and one translation unit.
+cmotion_add_library(cmotion_mesh_cgal
+  SOURCES render/triangulate_cgal.cc render/mesh.cc
+  DEPS cmotion_contour)
+target_link_libraries(cmotion_mesh_cgal PRIVATE CGAL::CGAL)
+# GCC reports -Wnull-dereference false positives inside CGAL's and Boost's
+# containers as they are instantiated here.
+set_source_files_properties(render/triangulate_cgal.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+
+cmotion_add_library(cmotion_render
+  SOURCES render/arap.cc render/texture.cc
+  DEPS cmotion_mesh_cgal opencv_core)
+
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
           eval/manifold_study.cc
@@ -37,16 +50,17 @@ add_executable(cmotion
   exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc
   exe/manifold_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold CLI11::CLI11
+target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
+  cmotion_render CLI11::CLI11
   nlohmann_json::nlohmann_json cmotion_build_flags)
 
 if(CMOTION_BUILD_BENCHMARKS)
   # The benchmarks are linked whole into the binary so `cmotion bench` finds
   # their static registrations.
   add_library(cmotion_bench OBJECT ${PROJECT_SOURCE_DIR}/bench/correspondence_bench.cc
-    ${PROJECT_SOURCE_DIR}/bench/manifold_bench.cc)
+    ${PROJECT_SOURCE_DIR}/bench/manifold_bench.cc ${PROJECT_SOURCE_DIR}/bench/render_bench.cc)
   target_link_libraries(cmotion_bench PRIVATE cmotion_match cmotion_puppet cmotion_manifold
-    cmotion_eval benchmark::benchmark
+    cmotion_eval cmotion_render benchmark::benchmark
     cmotion_build_flags)
   target_include_directories(cmotion_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_sources(cmotion PRIVATE $<TARGET_OBJECTS:cmotion_bench>)

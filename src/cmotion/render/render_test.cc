@@ -1,0 +1,165 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/core/error.h"
+#include "cmotion/eval/metrics.h"
+#include "cmotion/puppet/sequence.h"
+#include "cmotion/render/arap.h"
+#include "cmotion/render/mesh.h"
+#include "cmotion/render/texture.h"
+
+namespace cmotion {
+namespace {
+
+struct Figure {
+  cv::Mat image, mask;
+  Contour contour;
+};
+
+Figure MakeFigure(const char* motion = "wave", int frame = 3) {
+  puppet::SequenceOptions o;
+  o.motion = motion;
+  o.frames = frame + 1;
+  const puppet::Sequence seq = puppet::GenerateSequence(o);
+  Figure f;
+  puppet::RenderPose(seq.poses[frame], o.render, &f.image, &f.mask);
+  ContourOptions co;
+  co.points = 200;
+  f.contour = ExtractContour(f.mask, co);
+  return f;
+}
+
+Eigen::Matrix2d Rotation(double a) {
+  Eigen::Matrix2d r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r;
+}
+
+TEST(Triangulate, ContourPointsAreVerticesAndAnglesAreBounded) {
+  const Figure f = MakeFigure();
+  const TriangleMesh mesh = TriangulateContour(f.contour);
+  ASSERT_EQ(mesh.boundary_handles, 200);
+  EXPECT_LT((mesh.vertices.leftCols(200) - f.contour).norm(), 1e-12);
+  EXPECT_GT(mesh.vertices.cols(), 200);
+  EXPECT_GE(MinimumAngleDegrees(mesh), 20.0);
+  // The triangles tile the polygon: their areas sum to its area, all positive.
+  double total = 0;
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    const Eigen::Vector2d a = mesh.vertices.col(mesh.triangles(0, t)),
+                          b = mesh.vertices.col(mesh.triangles(1, t)),
+                          c = mesh.vertices.col(mesh.triangles(2, t));
+    const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    EXPECT_GT(area2, 0);
+    total += 0.5 * area2;
+  }
+  EXPECT_NEAR(total, 0.5 * SignedArea2(f.contour), 1e-6 * total);
+}
+
+TEST(Triangulate, DegenerateContourIsAnInputError) {
+  Contour line(2, 4);
+  line << 0, 1, 2, 3, 0, 0, 0, 0;
+  EXPECT_THROW(TriangulateContour(line), InputError);
+}
+
+// Both steps reproduce a rigid motion of the handles exactly.
+TEST(Arap, RigidMotionOfAllHandlesIsReproduced) {
+  const Figure f = MakeFigure();
+  const TriangleMesh mesh = TriangulateContour(f.contour);
+  std::vector<int> handles(mesh.boundary_handles);
+  for (int i = 0; i < mesh.boundary_handles; ++i) handles[i] = i;
+  const ArapDeformer arap(mesh, handles);
+  const Eigen::Matrix2d r = Rotation(0.4);
+  const Eigen::Vector2d t(13, -7);
+  const Points2 moved = (r * mesh.vertices).colwise() + t;
+  const Points2 targets = moved.leftCols(mesh.boundary_handles);
+  EXPECT_LT((arap.SolveSimilarity(targets) - moved).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((arap.Solve(targets) - moved).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// One triangle, two handles: its free vertex follows the rigid motion that
+// the handles' edge makes (a closed form: the triangle stays congruent).
+TEST(Arap, OneTriangleFollowsItsHandleEdge) {
+  TriangleMesh tri;
+  tri.vertices.resize(2, 3);
+  tri.vertices << 0, 10, 3, 0, 0, 6;
+  tri.triangles.resize(3, 1);
+  tri.triangles << 0, 1, 2;
+  const ArapDeformer arap(tri, {0, 1});
+  const Eigen::Matrix2d r = Rotation(-1.1);
+  Points2 targets(2, 2);
+  targets.col(0) = r * tri.vertices.col(0) + Eigen::Vector2d(5, 5);
+  targets.col(1) = r * tri.vertices.col(1) + Eigen::Vector2d(5, 5);
+  const Points2 out = arap.Solve(targets);
+  const Eigen::Vector2d expected = r * tri.vertices.col(2) + Eigen::Vector2d(5, 5);
+  EXPECT_LT((out.col(2) - expected).norm(), 1e-6);
+}
+
+// Two triangles (a square split by its diagonal), two opposite corners as
+// handles pulled apart along the diagonal: by symmetry the free corners stay
+// on the perpendicular bisector, and the edge step leaves the handles
+// between their rest and target distances.
+TEST(Arap, TwoTrianglesStretchSymmetrically) {
+  TriangleMesh sq;
+  sq.vertices.resize(2, 4);
+  sq.vertices << 0, 1, 1, 0, 0, 0, 1, 1;
+  sq.triangles.resize(3, 2);
+  sq.triangles << 0, 0, 1, 2, 2, 3;
+  ArapOptions o;
+  o.handle_weight = 1e6;
+  const ArapDeformer arap(sq, {0, 2}, o);
+  Points2 targets(2, 2);
+  targets << -0.5, 1.5, -0.5, 1.5;  // the diagonal stretched to 2x
+  const Points2 out = arap.Solve(targets);
+  EXPECT_LT((out.col(0) - targets.col(0)).norm(), 1e-4);
+  EXPECT_LT((out.col(2) - targets.col(1)).norm(), 1e-4);
+  // Free corners symmetric about the diagonal's midpoint and on the bisector.
+  const Eigen::Vector2d mid(0.5, 0.5);
+  EXPECT_LT((out.col(1) - mid + (out.col(3) - mid)).norm(), 1e-9);
+  EXPECT_NEAR((out.col(1) - mid).dot(Eigen::Vector2d(1, 1)), 0.0, 1e-9);
+  // Rotations are identity by symmetry, so the free corners minimize
+  // |v1 - v0 - (1,0)|² + |v2 - v1 - (0,1)|² + ... : they stay at the rest
+  // offsets from the midpoint (the closed form of step 2 here).
+  EXPECT_LT((out.col(1) - Eigen::Vector2d(1, 0)).norm(), 1e-4);
+}
+
+TEST(Texture, IdentityDeformationReproducesThePhoto) {
+  const Figure f = MakeFigure();
+  const TriangleMesh mesh = TriangulateContour(f.contour);
+  const cv::Mat out = RenderTexture(f.image, mesh, mesh.vertices, f.image.size());
+  ASSERT_EQ(out.type(), CV_8UC4);
+  cv::Mat alpha;
+  cv::extractChannel(out, alpha, 3);
+  cv::Mat covered = alpha > 127;
+  EXPECT_GT(CompareMasks(covered, f.mask).iou, 0.95);
+  // Inside the eroded mask the colours are the photo's.
+  cv::Mat inner;
+  cv::erode(f.mask, inner, cv::Mat(), {-1, -1}, 2);
+  cv::Mat bgr;
+  cv::cvtColor(out, bgr, cv::COLOR_BGRA2BGR);
+  const auto e = TextureError(bgr, f.image, inner, inner);
+  ASSERT_TRUE(e.has_value());
+  // The 2 x 2 supersampling averages four bilinear samples a quarter pixel
+  // off the centre: a slight blur of the 3-pixel stripes, nothing more.
+  EXPECT_LT(*e, 4.0);
+}
+
+TEST(Texture, TranslationMovesTheTexture) {
+  const Figure f = MakeFigure();
+  const TriangleMesh mesh = TriangulateContour(f.contour);
+  const Points2 moved = mesh.vertices.colwise() + Eigen::Vector2d(20, 0);
+  const cv::Mat out = RenderTexture(f.image, mesh, moved, f.image.size());
+  cv::Mat shifted_mask = cv::Mat::zeros(f.mask.size(), CV_8UC1);
+  f.mask(cv::Rect(0, 0, f.mask.cols - 20, f.mask.rows))
+      .copyTo(shifted_mask(cv::Rect(20, 0, f.mask.cols - 20, f.mask.rows)));
+  cv::Mat alpha;
+  cv::extractChannel(out, alpha, 3);
+  cv::Mat covered = alpha > 127;
+  EXPECT_GT(CompareMasks(covered, shifted_mask).iou, 0.95);
+}
+
+}  // namespace
+}  // namespace cmotion

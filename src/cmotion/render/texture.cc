@@ -1,0 +1,115 @@
+#include "cmotion/render/texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cmotion/core/check.h"
+
+namespace cmotion {
+namespace {
+
+cv::Vec4f Bilinear(const cv::Mat& photo, double x, double y) {
+  // Pixel centres at (i + 0.5, j + 0.5).
+  const double fx = std::clamp(x - 0.5, 0.0, photo.cols - 1.0);
+  const double fy = std::clamp(y - 0.5, 0.0, photo.rows - 1.0);
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  const int x1 = std::min(x0 + 1, photo.cols - 1), y1 = std::min(y0 + 1, photo.rows - 1);
+  const double ax = fx - x0, ay = fy - y0;
+  cv::Vec4f out(0, 0, 0, 0);
+  const int ch = photo.channels();
+  auto px = [&](int xx, int yy) {
+    const uchar* p = photo.ptr<uchar>(yy) + xx * ch;
+    return cv::Vec4f(p[0], p[1], p[2], ch == 4 ? p[3] : 255.0f);
+  };
+  out += static_cast<float>((1 - ax) * (1 - ay)) * px(x0, y0);
+  out += static_cast<float>(ax * (1 - ay)) * px(x1, y0);
+  out += static_cast<float>((1 - ax) * ay) * px(x0, y1);
+  out += static_cast<float>(ax * ay) * px(x1, y1);
+  return out;
+}
+
+}  // namespace
+
+void TextureOptions::Check() const {
+  CMOTION_CHECK(supersample >= 1 && supersample <= 8) << "TextureOptions.supersample";
+}
+
+cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Points2& deformed,
+                      const cv::Size& canvas, const TextureOptions& options) {
+  options.Check();
+  CMOTION_CHECK(photo.type() == CV_8UC3 || photo.type() == CV_8UC4);
+  CMOTION_CHECK_EQ(deformed.cols(), rest.vertices.cols());
+  const int ss = options.supersample;
+  cv::Mat out(canvas, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  // Work only inside the deformed mesh's bounding box (in canvas pixels).
+  const Eigen::Vector2d lo = deformed.rowwise().minCoeff(), hi = deformed.rowwise().maxCoeff();
+  const int bx0 = std::max(0, static_cast<int>(std::floor(lo.x())));
+  const int by0 = std::max(0, static_cast<int>(std::floor(lo.y())));
+  const int bx1 = std::min(canvas.width, static_cast<int>(std::ceil(hi.x())) + 1);
+  const int by1 = std::min(canvas.height, static_cast<int>(std::ceil(hi.y())) + 1);
+  if (bx1 <= bx0 || by1 <= by0) return out;
+  const cv::Size box(bx1 - bx0, by1 - by0);
+  const Eigen::Vector2d offset(bx0, by0);
+  const int w = box.width * ss, h = box.height * ss;
+  // Depth: rest distance from the rest centroid.
+  const Eigen::Vector2d centroid = rest.vertices.rowwise().mean();
+  const Eigen::VectorXd depth = (rest.vertices.colwise() - centroid).colwise().norm().transpose();
+  cv::Mat zbuf(h, w, CV_32F, cv::Scalar(-1.0f));
+  cv::Mat colour(h, w, CV_32FC4, cv::Scalar(0, 0, 0, 0));
+  for (Eigen::Index f = 0; f < rest.triangles.cols(); ++f) {
+    const int ia = rest.triangles(0, f), ib = rest.triangles(1, f), ic = rest.triangles(2, f);
+    // Deformed corners in supersample pixel units.
+    const Eigen::Vector2d a = (deformed.col(ia) - offset) * ss, b = (deformed.col(ib) - offset) * ss,
+                          c = (deformed.col(ic) - offset) * ss;
+    const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (std::abs(area2) < 1e-12) continue;  // collapsed
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
+    const int x1 = std::min(w - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
+    const int y1 = std::min(h - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
+    for (int y = y0; y <= y1; ++y) {
+      float* z = zbuf.ptr<float>(y);
+      cv::Vec4f* col = colour.ptr<cv::Vec4f>(y);
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d p(x + 0.5, y + 0.5);
+        // Eq. 15: barycentric coordinates in the deformed triangle.
+        const double l1 = ((b - p).x() * (c - p).y() - (b - p).y() * (c - p).x()) / area2;
+        const double l2 = ((c - p).x() * (a - p).y() - (c - p).y() * (a - p).x()) / area2;
+        const double l3 = 1 - l1 - l2;
+        constexpr double kEdge = -1e-9;  // shared edges belong to both sides
+        if (l1 < kEdge || l2 < kEdge || l3 < kEdge) continue;
+        const float d = static_cast<float>(l1 * depth(ia) + l2 * depth(ib) + l3 * depth(ic));
+        if (d <= z[x]) continue;
+        z[x] = d;
+        // Eq. 14: the same barycentric point in the rest triangle.
+        const Eigen::Vector2d src =
+            l1 * rest.vertices.col(ia) + l2 * rest.vertices.col(ib) + l3 * rest.vertices.col(ic);
+        col[x] = Bilinear(photo, src.x(), src.y());
+      }
+    }
+  }
+  // Box-filter the supersamples: alpha = coverage × sampled alpha, colour =
+  // alpha-weighted mean.
+  for (int y = 0; y < box.height; ++y) {
+    cv::Vec4b* o = out.ptr<cv::Vec4b>(y + by0) + bx0;
+    for (int x = 0; x < box.width; ++x) {
+      double sum[3] = {0, 0, 0}, alpha = 0;
+      for (int sy = 0; sy < ss; ++sy) {
+        const cv::Vec4f* col = colour.ptr<cv::Vec4f>(y * ss + sy);
+        for (int sx = 0; sx < ss; ++sx) {
+          const cv::Vec4f& c = col[x * ss + sx];
+          const double a = static_cast<double>(c[3]) / 255.0;
+          for (int k = 0; k < 3; ++k) sum[k] += a * static_cast<double>(c[k]);
+          alpha += a;
+        }
+      }
+      if (alpha <= 0) continue;
+      for (int k = 0; k < 3; ++k) o[x][k] = cv::saturate_cast<uchar>(sum[k] / alpha);
+      o[x][3] = cv::saturate_cast<uchar>(255.0 * alpha / (ss * ss));
+    }
+  }
+  return out;
+}
+
+}  // namespace cmotion
