@@ -139,6 +139,22 @@ mkdir -p "$work/one" && cp "$work/a/mask_0000.png" "$work/one/"
 expect_bad_input "manifold one frame" "$work/m3.png" -- "$bin" manifold --reference "$work/one" --output "$work/m3.png"
 expect_bad_input "manifold mixed sizes" "$work/m4.png" -- "$bin" manifold --reference "$work/pp" --output "$work/m4.png"
 
+# --- animate -------------------------------------------------------------------
+"$bin" synth --motion wave --body child --frames 1 --output "$work/photo" -q
+"$bin" synth --motion wave --body adult --frames 8 --output "$work/refw" -q --background plain
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refw" --output "$work/anim" -q && pass || fail "animate"
+n=$(ls "$work/anim" | grep -c '^frame_'); [ "$n" -eq 8 ] && pass || fail "animate wrote $n frames"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0' \
+  "$work/anim/run.json" && pass || fail "animate run.json"
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refw" --output "$work/anim.gif" -q && [ -s "$work/anim.gif" ] && pass || fail "animate gif"
+expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"
+expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"
+expect_bad_input "animate empty mask" "$work/an3" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/blank.png" --reference "$work/refw" --output "$work/an3"
+expect_bad_input "animate bad background" "$work/an4" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an4" --background purple
+expect_bad_input "animate onto reference" "" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/refw"
+
 # --- bench and measure ------------------------------------------------------------
 "$bin" bench --filter 'BM_LapjvRandom/200' --repetitions 1 --json >"$work/bench.json" && pass || fail "bench"
 python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["benchmarks"]; assert b and b[0]["name"].startswith("BM_LapjvRandom/200")' "$work/bench.json" \

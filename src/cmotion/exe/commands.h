@@ -11,5 +11,6 @@ int RunMeasure(int argc, char** argv);
 int RunCorrespond(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunManifold(int argc, char** argv);
+int RunAnimate(int argc, char** argv);
 
 }  // namespace cmotion

@@ -1,0 +1,143 @@
+// cmotion animate: a photo of a person + a reference motion (a folder of
+// masks) -> the person performing the motion.
+#include <chrono>
+#include <iostream>
+#include <regex>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/core/error.h"
+#include "cmotion/core/progress.h"
+#include "cmotion/exe/cli_util.h"
+#include "cmotion/exe/commands.h"
+#include "cmotion/io/atomic_output.h"
+#include "cmotion/io/frame_folder.h"
+#include "cmotion/io/image_io.h"
+#include "cmotion/io/video_io.h"
+#include "cmotion/pipeline/animate.h"
+
+namespace cmotion {
+namespace {
+
+// The photo's person: --mask, else --bbox by GrabCut, else the image's alpha.
+cv::Mat PhotoMask(const cv::Mat& image, const std::string& image_path, const std::string& mask_path,
+                  const std::string& bbox) {
+  if (!mask_path.empty()) {
+    cv::Mat mask = ReadMask(mask_path);
+    CheckSameSize(mask, image.size(), mask_path);
+    return mask;
+  }
+  if (!bbox.empty()) {
+    static const std::regex kBox(R"((\d+),(\d+),(\d+),(\d+))");
+    std::smatch m;
+    if (!std::regex_match(bbox, m, kBox)) throw InputError("--bbox", "expected X,Y,W,H");
+    const cv::Rect r(std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]));
+    if (r.width < 8 || r.height < 8 || (r & cv::Rect(0, 0, image.cols, image.rows)) != r) {
+      throw InputError("--bbox", "must lie inside the image and be at least 8x8");
+    }
+    cv::Mat bgr;
+    if (image.channels() == 4) cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+    else bgr = image;
+    cv::Mat labels, bg, fg;
+    cv::grabCut(bgr, labels, r, bg, fg, 5, cv::GC_INIT_WITH_RECT);
+    return (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
+  }
+  if (image.channels() == 4) return MaskFromImage(image);
+  throw InputError(image_path, "has no alpha channel; give --mask or --bbox");
+}
+
+}  // namespace
+
+int RunAnimate(int argc, char** argv) {
+  CLI::App app("Animate the person in a photo with someone else's motion. Frame 0 is the "
+               "person as in the photo; frame t follows the reference from its frame 0 to t.",
+               "cmotion animate");
+  std::string image_path, mask_path, bbox, reference, output, background = "inpaint";
+  AnimateOptions options;
+  double fps = 10;
+  bool quiet = false, no_manifold = false;
+  app.add_option("--image", image_path, "the photo")->required();
+  app.add_option("--mask", mask_path, "the person's mask in the photo");
+  app.add_option("--bbox", bbox, "X,Y,W,H around the person (GrabCut finds the mask)");
+  app.add_option("--reference", reference, "folder of the reference motion's masks")->required();
+  app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
+  app.add_option("--background", background, "inpaint, transparent, original, or #RRGGBB")
+      ->capture_default_str();
+  app.add_option("--points", options.points, "contour points")->capture_default_str();
+  app.add_option("--fps", fps, "frame rate of a video output")->capture_default_str();
+  app.add_flag("--no-manifold", no_manifold, "use the raw reference trajectories");
+  app.add_flag("--quiet,-q", quiet, "no progress bar");
+  int exit_code = 0;
+  if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  options.use_manifold = !no_manifold;
+  if (options.points < 8 || options.points > 5000) throw InputError("--points", "must be 8..5000");
+  if (!(fps > 0 && fps <= 240)) throw InputError("--fps", "must be in (0, 240]");
+  static const std::regex kColour(R"(#([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
+  std::smatch cm;
+  if (background == "inpaint") options.background = BackgroundMode::kInpaint;
+  else if (background == "transparent") options.background = BackgroundMode::kTransparent;
+  else if (background == "original") options.background = BackgroundMode::kOriginal;
+  else if (std::regex_match(background, cm, kColour)) {
+    options.background = BackgroundMode::kColour;
+    options.colour = cv::Scalar(std::stoi(cm[3], nullptr, 16), std::stoi(cm[2], nullptr, 16),
+                                std::stoi(cm[1], nullptr, 16));
+  } else {
+    throw InputError("--background", "expected inpaint, transparent, original or #RRGGBB");
+  }
+  if (IsVideoPath(reference)) {
+    throw InputError(reference, "video references need silhouette extraction, which this "
+                                "version does not have yet; pass a folder of masks");
+  }
+  const bool video_out = IsVideoPath(output);
+  const std::vector<std::filesystem::path> inputs = {image_path, mask_path, reference};
+  CheckOutputTarget(output, inputs);
+
+  const cv::Mat image = ReadImage(image_path);
+  const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox);
+  const MaskSequence ref = ReadMaskFolder(reference);
+
+  Progress bar("animate", static_cast<int>(ref.masks.size()), quiet);
+  const auto start = std::chrono::steady_clock::now();
+  const AnimateResult result =
+      Animate(image, mask, ref.masks, options, [&bar](int done, int) { bar.Update(done); });
+  bar.Finish();
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (video_out) {
+    VideoWriter writer(output, fps, inputs);
+    for (const cv::Mat& f : result.frames) writer.Write(f);
+    writer.Finish();
+  } else {
+    OutputFolder out(output, inputs);
+    for (std::size_t t = 0; t < result.frames.size(); ++t) {
+      WritePng(out / FrameName(static_cast<int>(t)), result.frames[t]);
+      WritePng(out / MaskName(static_cast<int>(t)), result.masks[t]);
+    }
+    const AnimateTimings& tm = result.timings;
+    const nlohmann::json run = {
+        {"command", "animate"},
+        {"image", image_path},
+        {"mask", mask_path},
+        {"bbox", bbox},
+        {"reference", reference},
+        {"frames", result.frames.size()},
+        {"parameters",
+         {{"points", options.points}, {"background", background}, {"manifold", options.use_manifold},
+          {"supersample", options.supersample}, {"synthesis", "displacement"}}},
+        {"seconds",
+         {{"contours", tm.contours}, {"correspondence", tm.correspondence}, {"manifold", tm.manifold},
+          {"mesh", tm.mesh}, {"frames", tm.frames}, {"total", total}}}};
+    const std::string text = run.dump(1) + "\n";
+    WriteFileAtomically(out / "run.json", text.data(), text.size());
+    out.Commit();
+  }
+  if (!quiet) {
+    std::cerr << "cmotion animate: " << result.frames.size() << " frames in " << total << " s -> "
+              << output << "\n";
+  }
+  return 0;
+}
+
+}  // namespace cmotion

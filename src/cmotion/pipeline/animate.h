@@ -1,0 +1,54 @@
+// animate (the paper's motion extrapolation, §II.B): a still photo of a
+// person plus someone else's reference motion (masks) gives the person in
+// the photo performing that motion, with their own texture.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "cmotion/core/types.h"
+
+namespace cmotion {
+
+enum class BackgroundMode { kInpaint, kTransparent, kOriginal, kColour };
+
+struct AnimateOptions {
+  int points = 200;
+  BackgroundMode background = BackgroundMode::kInpaint;
+  cv::Scalar colour = cv::Scalar(255, 255, 255);  // kColour
+  /// Denoise the reference trajectories on the contour manifold.
+  bool use_manifold = true;
+  int supersample = 2;
+  void Check() const;
+};
+
+/// Seconds spent in each stage.
+struct AnimateTimings {
+  double contours = 0, correspondence = 0, manifold = 0, mesh = 0, frames = 0;
+};
+
+struct AnimateResult {
+  std::vector<cv::Mat> frames;  // CV_8UC4, the photo's size
+  std::vector<cv::Mat> masks;   // CV_8UC1 0/255: the person's coverage
+  AnimateTimings timings;
+};
+
+/// Animates the person of `photo` (CV_8UC3/4) with foreground `photo_mask`
+/// (CV_8UC1) by the motion of `reference` (masks of one size, frame 0 first).
+/// Frame 0 is the person as in the photo; frame t moves every contour point
+/// of the photo by its reference partner's displacement from frame 0 to t
+/// (scaled by the ratio of the two heights), the mesh follows by ARAP and
+/// the texture by barycentric transfer from the photo. `progress` (may be
+/// empty) is called after each frame with (done, total).
+AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
+                      const std::vector<cv::Mat>& reference, const AnimateOptions& options,
+                      const std::function<void(int, int)>& progress = {});
+
+/// The photo with the person removed: OpenCV inpainting over the mask
+/// dilated by a few pixels.
+cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask);
+
+}  // namespace cmotion
