@@ -28,10 +28,13 @@ void BM_ContourManifold(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
   const std::vector<Points2> traj = WalkTrajectories(m, n);
   for (auto _ : state) benchmark::DoNotOptimize(ContourManifold(traj, {}).embedding().data());
-  state.counters["time_per_frame"] =
-      benchmark::Counter(m, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["time_per_frame"] = benchmark::Counter(
+      m, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_ContourManifold)->Args({100, 200})->ArgNames({"m", "n"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContourManifold)
+    ->Args({100, 200})
+    ->ArgNames({"m", "n"})
+    ->Unit(benchmark::kMillisecond);
 
 // The paper's CMC: contours given, correspondence chained through the frames
 // and the manifold built on the trajectories.
@@ -53,8 +56,8 @@ void BM_CmcCorrespondenceAndManifold(benchmark::State& state) {
     const auto traj = ChainTrajectories(contours, {}, ChainMode::kOwnSamples);
     benchmark::DoNotOptimize(ContourManifold(traj, {}).embedding().data());
   }
-  state.counters["time_per_frame"] =
-      benchmark::Counter(m, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["time_per_frame"] = benchmark::Counter(
+      m, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CmcCorrespondenceAndManifold)
     ->Args({100, 200})

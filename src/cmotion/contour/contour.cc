@@ -140,8 +140,9 @@ Contour ExtractBoundary(const cv::Mat& mask, const ContourOptions& options,
   std::vector<std::vector<cv::Point>> outlines;
   cv::findContours(padded, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   CMOTION_CHECK(!outlines.empty());
-  const auto& outline = *std::max_element(outlines.begin(), outlines.end(),
-                                          [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  const auto& outline =
+      *std::max_element(outlines.begin(), outlines.end(),
+                        [](const auto& a, const auto& b) { return a.size() < b.size(); });
   if (outline.size() < 4) {
     throw InputError(source, "foreground region is too thin to have an outline");
   }
@@ -161,8 +162,9 @@ Contour ExtractBoundary(const cv::Mat& mask, const ContourOptions& options,
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d tangent = smooth.col((i + 1) % n) - smooth.col((i + n - 1) % n);
     const double len = tangent.norm();
-    const Eigen::Vector2d normal =
-        len > 1e-9 ? Eigen::Vector2d(tangent.y() / len, -tangent.x() / len) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d normal = len > 1e-9
+                                       ? Eigen::Vector2d(tangent.y() / len, -tangent.x() / len)
+                                       : Eigen::Vector2d::Zero();
     edge.col(i) = smooth.col(i) + 0.5 * normal;
   }
   // Start at the topmost point (leftmost of ties).

@@ -59,8 +59,7 @@ Eigen::Vector2d PointAtArc(const Contour& polygon, const Eigen::VectorXd& arc, d
 /// that start at vertices first..first+count-1 (cyclic; count = n: all).
 /// Returns its arc length; `*distance` gets the distance when not null.
 double ProjectToPolygon(const Contour& polygon, const Eigen::VectorXd& arc,
-                        const Eigen::Vector2d& q, int first, int count,
-                        double* distance = nullptr);
+                        const Eigen::Vector2d& q, int first, int count, double* distance = nullptr);
 
 /// Fills the closed polygon into a CV_8UC1 0/255 mask of `size` (pixel
 /// centres inside the polygon).

@@ -53,8 +53,8 @@ TEST(Contour, ResamplingIsUniformInArcLength) {
 
 TEST(Contour, LargestComponentWinsAndHolesAreIgnored) {
   cv::Mat m = RectMask(10, 10, 50, 50);
-  m(cv::Rect(25, 25, 10, 10)).setTo(0);   // a hole
-  m(cv::Rect(80, 80, 5, 5)).setTo(255);   // a speck
+  m(cv::Rect(25, 25, 10, 10)).setTo(0);  // a hole
+  m(cv::Rect(80, 80, 5, 5)).setTo(255);  // a speck
   const Contour c = ExtractBoundary(m, {});
   EXPECT_NEAR(0.5 * SignedArea2(c), 2500, 20);
   EXPECT_LT(c.row(0).maxCoeff(), 61);

@@ -18,14 +18,12 @@ class CheckError : public std::logic_error {
 
 namespace internal {
 
-[[noreturn]] void ThrowCheckError(const char* file, int line,
-                                  const std::string& what);
+[[noreturn]] void ThrowCheckError(const char* file, int line, const std::string& what);
 
 /// Collects the optional message streamed after a failed CHECK.
 class CheckMessage {
  public:
-  CheckMessage(const char* file, int line, const char* condition)
-      : file_(file), line_(line) {
+  CheckMessage(const char* file, int line, const char* condition) : file_(file), line_(line) {
     stream_ << "Check failed: " << condition;
   }
   template <typename T>
@@ -37,9 +35,7 @@ class CheckMessage {
     stream_ << value;
     return *this;
   }
-  [[noreturn]] ~CheckMessage() noexcept(false) {
-    ThrowCheckError(file_, line_, stream_.str());
-  }
+  [[noreturn]] ~CheckMessage() noexcept(false) { ThrowCheckError(file_, line_, stream_.str()); }
 
  private:
   const char* file_;
@@ -57,9 +53,9 @@ class CheckMessage {
   } else                         \
     ::cmotion::internal::CheckMessage(__FILE__, __LINE__, #condition)
 
-#define CMOTION_CHECK_OP(a, op, b)                                       \
-  if ((a)op(b)) {                                                        \
-  } else                                                                 \
+#define CMOTION_CHECK_OP(a, op, b)                                           \
+  if ((a)op(b)) {                                                            \
+  } else                                                                     \
     ::cmotion::internal::CheckMessage(__FILE__, __LINE__, #a " " #op " " #b) \
         << "(" << (a) << " vs " << (b) << ") "
 

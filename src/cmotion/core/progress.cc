@@ -27,9 +27,8 @@ void Progress::Update(int done) {
   const int filled = width * std::min(done, total_) / total_;
   const double seconds = std::chrono::duration<double>(now - start_).count();
   const double eta = done > 0 ? seconds * (total_ - done) / done : 0;
-  std::fprintf(stderr, "\r%s [%.*s%*s] %d/%d  %.1fs elapsed, %.1fs left ", label_.c_str(),
-               filled, "##############################", width - filled, "", done, total_,
-               seconds, eta);
+  std::fprintf(stderr, "\r%s [%.*s%*s] %d/%d  %.1fs elapsed, %.1fs left ", label_.c_str(), filled,
+               "##############################", width - filled, "", done, total_, seconds, eta);
   std::fflush(stderr);
 }
 

@@ -27,11 +27,13 @@ Frame MakeFrame(const puppet::Sequence& seq, const puppet::SequenceOptions& o, i
   return {seq.poses[t], ExtractContour(mask, study.contour)};
 }
 
-void Score(const Frame& a, const Frame& b, const CorrespondenceOptions& options, StageAccuracy* acc) {
+void Score(const Frame& a, const Frame& b, const CorrespondenceOptions& options,
+           StageAccuracy* acc) {
   const CorrespondenceTruth truth = TrueCorrespondence(a.pose, a.contour, b.pose, b.contour);
   const Correspondence c = Correspond(a.contour, b.contour, options);
   const int scored = static_cast<int>(std::count(truth.valid.begin(), truth.valid.end(), true));
-  acc->assignment += scored * MatchAccuracy(ArcOfIndices(c.assignment, b.contour), truth, b.contour);
+  acc->assignment +=
+      scored * MatchAccuracy(ArcOfIndices(c.assignment, b.contour), truth, b.contour);
   acc->corrected += scored * MatchAccuracy(ArcOfIndices(c.corrected, b.contour), truth, b.contour);
   acc->final += scored * MatchAccuracy(c.target_arc, truth, b.contour);
   acc->points += scored;
@@ -61,7 +63,8 @@ const char* PairKindName(PairKind kind) {
   return "?";
 }
 
-std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(const CorrespondenceStudyOptions& study) {
+std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
+    const CorrespondenceStudyOptions& study) {
   std::vector<CorrespondenceStudyRow> rows;
   int max_start = 0;
   for (int t : study.start_frames) max_start = std::max(max_start, t);

@@ -19,9 +19,9 @@ struct StageAccuracy {
   double corrected = 0;   // (b) with eq. 3–4
   double final = 0;       // (c) the full method
   int pairs = 0;
-  int points = 0;      // scored points
-  int junctions = 0;   // left out: ambiguous material
-  int hidden = 0;      // left out: material not on the other contour
+  int points = 0;     // scored points
+  int junctions = 0;  // left out: ambiguous material
+  int hidden = 0;     // left out: material not on the other contour
 };
 
 struct CorrespondenceStudyRow {
@@ -46,7 +46,8 @@ struct CorrespondenceStudyOptions {
 
 /// Runs the study; rows per motion and pair kind, accuracy averaged over
 /// pairs (each pair weighted by its scored points).
-std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(const CorrespondenceStudyOptions& options);
+std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
+    const CorrespondenceStudyOptions& options);
 
 /// Accuracy of chained trajectories (match/trajectories.h) against the
 /// material of frame 0's points, per motion, for one chaining mode.

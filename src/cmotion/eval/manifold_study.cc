@@ -27,7 +27,8 @@ Points2 ProjectOnto(const Points2& points, const Contour& contour) {
   const Eigen::VectorXd arc = ArcLengths(contour);
   Points2 out(2, points.cols());
   for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const double s = ProjectToPolygon(contour, arc, points.col(i), 0, static_cast<int>(contour.cols()));
+    const double s =
+        ProjectToPolygon(contour, arc, points.col(i), 0, static_cast<int>(contour.cols()));
     out.col(i) = PointAtArc(contour, arc, s);
   }
   return out;
@@ -46,7 +47,8 @@ void StudyTrajectories(const std::string& motion, const ManifoldStudyOptions& o,
   co.points = o.points;
   std::mt19937 rng(o.seed);
   std::vector<int> hurt;
-  for (int k = 0; k < o.damaged_frames; ++k) hurt.push_back(1 + static_cast<int>(rng() % (o.frames - 1)));
+  for (int k = 0; k < o.damaged_frames; ++k)
+    hurt.push_back(1 + static_cast<int>(rng() % (o.frames - 1)));
   std::vector<puppet::Material> materials;
   clean->clear();
   damaged->clear();
@@ -63,7 +65,8 @@ void StudyTrajectories(const std::string& motion, const ManifoldStudyOptions& o,
     for (int i = 0; i < o.points; ++i) truth.col(i) = seq.poses[t].PointOf(materials[i]);
     clean->push_back(truth);
     const Points2 on_clean = ProjectOnto(truth, contour);
-    cv::Mat hurt_mask = JitterMaskBoundary(mask, o.jitter, o.seed * 101u + static_cast<unsigned>(t));
+    cv::Mat hurt_mask =
+        JitterMaskBoundary(mask, o.jitter, o.seed * 101u + static_cast<unsigned>(t));
     if (std::find(hurt.begin(), hurt.end(), t) != hurt.end()) {
       // A badly segmented arm: the near forearm thickened into a blob.
       const puppet::Capsule& arm = seq.poses[t].parts[static_cast<int>(puppet::Part::kLowerArm0)];

@@ -24,9 +24,9 @@ struct ManifoldStudyRow {
   std::string motion;
   FeatureMap feature;
   int dims = 0;
-  double clean_rms = 0;       // back-projection of clean trajectories vs truth, px
-  double noisy_rms = 0;       // damaged trajectories vs clean truth, px (before)
-  double denoised_rms = 0;    // back-projection of damaged ones vs clean truth (after)
+  double clean_rms = 0;     // back-projection of clean trajectories vs truth, px
+  double noisy_rms = 0;     // damaged trajectories vs clean truth, px (before)
+  double denoised_rms = 0;  // back-projection of damaged ones vs clean truth (after)
 };
 
 /// For each motion (adult body) and each feature map and k.

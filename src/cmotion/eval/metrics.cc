@@ -28,8 +28,7 @@ cv::Mat BoundaryPixels(const cv::Mat& binary) {
   cv::Mat padded;
   cv::copyMakeBorder(binary, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::Mat eroded;
-  cv::erode(padded, eroded,
-            cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
+  cv::erode(padded, eroded, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
   cv::Mat boundary = padded - eroded;
   return boundary(cv::Rect(1, 1, binary.cols, binary.rows)).clone();
 }
@@ -114,9 +113,12 @@ cv::Mat OverlayPicture(const cv::Mat& pred_in, const cv::Mat& truth_in) {
     for (int x = 0; x < out.cols; ++x) {
       const bool p = pred.at<uchar>(y, x) != 0, t = truth.at<uchar>(y, x) != 0;
       cv::Vec3b& o = out.at<cv::Vec3b>(y, x);
-      if (p && t) o = {200, 60, 30};        // blue: both
-      else if (t) o = {0, 0, 0};            // black: truth only
-      else if (p) o = {30, 30, 220};        // red: prediction only
+      if (p && t)
+        o = {200, 60, 30};  // blue: both
+      else if (t)
+        o = {0, 0, 0};  // black: truth only
+      else if (p)
+        o = {30, 30, 220};  // red: prediction only
     }
   }
   return out;
@@ -132,11 +134,10 @@ FolderEvaluation EvaluateFolders(const fs::path& pred_dir, const fs::path& truth
   const std::vector<FrameEntry> truth_frames = ListFrameFolder(truth_dir);
   const std::vector<FrameEntry> pred_frames = ListFrameFolder(pred_dir);
   std::optional<OutputFolder> overlay;
-  if (options.overlay_dir) overlay.emplace(*options.overlay_dir, std::vector<fs::path>{pred_dir, truth_dir});
+  if (options.overlay_dir)
+    overlay.emplace(*options.overlay_dir, std::vector<fs::path>{pred_dir, truth_dir});
 
-  auto load_mask = [](const FrameEntry& e) {
-    return ReadMask(!e.mask.empty() ? e.mask : e.image);
-  };
+  auto load_mask = [](const FrameEntry& e) { return ReadMask(!e.mask.empty() ? e.mask : e.image); };
   FolderEvaluation result;
   double texture_sum = 0;
   int texture_count = 0;
@@ -144,8 +145,8 @@ FolderEvaluation EvaluateFolders(const fs::path& pred_dir, const fs::path& truth
     auto it = std::find_if(pred_frames.begin(), pred_frames.end(),
                            [&](const FrameEntry& p) { return p.index == t.index; });
     if (it == pred_frames.end()) {
-      throw InputError(pred_dir.string(), "has no frame " + std::to_string(t.index) +
-                                              ", which the truth has");
+      throw InputError(pred_dir.string(),
+                       "has no frame " + std::to_string(t.index) + ", which the truth has");
     }
     const cv::Mat truth_mask = load_mask(t);
     const cv::Mat pred_mask = load_mask(*it);

@@ -61,9 +61,9 @@ TEST(Metrics, TextureErrorInsideTheOverlapOnly) {
 
 TEST(Metrics, OverlayColoursFollowFig14) {
   const cv::Mat o = OverlayPicture(Rect(10, 0, 20, 10), Rect(0, 0, 20, 10));
-  EXPECT_EQ(o.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 0));        // truth only: black
-  EXPECT_EQ(o.at<cv::Vec3b>(5, 25), cv::Vec3b(30, 30, 220));   // prediction only: red
-  EXPECT_EQ(o.at<cv::Vec3b>(5, 15), cv::Vec3b(200, 60, 30));   // both: blue
+  EXPECT_EQ(o.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 0));       // truth only: black
+  EXPECT_EQ(o.at<cv::Vec3b>(5, 25), cv::Vec3b(30, 30, 220));  // prediction only: red
+  EXPECT_EQ(o.at<cv::Vec3b>(5, 15), cv::Vec3b(200, 60, 30));  // both: blue
   EXPECT_EQ(o.at<cv::Vec3b>(50, 50), cv::Vec3b(255, 255, 255));
 }
 

@@ -26,8 +26,8 @@ cv::Mat JitterMaskBoundary(const cv::Mat& mask, double jitter, unsigned seed) {
   cv::Mat out(mask.size(), CV_8UC1);
   for (int y = 0; y < mask.rows; ++y) {
     for (int x = 0; x < mask.cols; ++x) {
-      const float signed_dist = mask.at<uchar>(y, x) ? inside.at<float>(y, x) - 0.5f
-                                                     : -(outside.at<float>(y, x) - 0.5f);
+      const float signed_dist =
+          mask.at<uchar>(y, x) ? inside.at<float>(y, x) - 0.5f : -(outside.at<float>(y, x) - 0.5f);
       out.at<uchar>(y, x) = signed_dist + noise.at<float>(y, x) > 0 ? 255 : 0;
     }
   }

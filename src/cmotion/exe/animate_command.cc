@@ -38,8 +38,10 @@ cv::Mat PhotoMask(const cv::Mat& image, const std::string& image_path, const std
       throw InputError("--bbox", "must lie inside the image and be at least 8x8");
     }
     cv::Mat bgr;
-    if (image.channels() == 4) cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
-    else bgr = image;
+    if (image.channels() == 4)
+      cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+    else
+      bgr = image;
     cv::Mat labels, bg, fg;
     cv::grabCut(bgr, labels, r, bg, fg, 5, cv::GC_INIT_WITH_RECT);
     return (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
@@ -51,9 +53,10 @@ cv::Mat PhotoMask(const cv::Mat& image, const std::string& image_path, const std
 }  // namespace
 
 int RunAnimate(int argc, char** argv) {
-  CLI::App app("Animate the person in a photo with someone else's motion. Frame 0 is the "
-               "person as in the photo; frame t follows the reference from its frame 0 to t.",
-               "cmotion animate");
+  CLI::App app(
+      "Animate the person in a photo with someone else's motion. Frame 0 is the "
+      "person as in the photo; frame t follows the reference from its frame 0 to t.",
+      "cmotion animate");
   std::string image_path, mask_path, bbox, reference, output, background = "inpaint";
   AnimateOptions options;
   double fps = 10;
@@ -76,9 +79,12 @@ int RunAnimate(int argc, char** argv) {
   if (!(fps > 0 && fps <= 240)) throw InputError("--fps", "must be in (0, 240]");
   static const std::regex kColour(R"(#([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
   std::smatch cm;
-  if (background == "inpaint") options.background = BackgroundMode::kInpaint;
-  else if (background == "transparent") options.background = BackgroundMode::kTransparent;
-  else if (background == "original") options.background = BackgroundMode::kOriginal;
+  if (background == "inpaint")
+    options.background = BackgroundMode::kInpaint;
+  else if (background == "transparent")
+    options.background = BackgroundMode::kTransparent;
+  else if (background == "original")
+    options.background = BackgroundMode::kOriginal;
   else if (std::regex_match(background, cm, kColour)) {
     options.background = BackgroundMode::kColour;
     options.colour = cv::Scalar(std::stoi(cm[3], nullptr, 16), std::stoi(cm[2], nullptr, 16),
@@ -87,8 +93,9 @@ int RunAnimate(int argc, char** argv) {
     throw InputError("--background", "expected inpaint, transparent, original or #RRGGBB");
   }
   if (IsVideoPath(reference)) {
-    throw InputError(reference, "video references need silhouette extraction, which this "
-                                "version does not have yet; pass a folder of masks");
+    throw InputError(reference,
+                     "video references need silhouette extraction, which this "
+                     "version does not have yet; pass a folder of masks");
   }
   const bool video_out = IsVideoPath(output);
   const std::vector<std::filesystem::path> inputs = {image_path, mask_path, reference};
@@ -103,7 +110,8 @@ int RunAnimate(int argc, char** argv) {
   const AnimateResult result =
       Animate(image, mask, ref.masks, options, [&bar](int done, int) { bar.Update(done); });
   bar.Finish();
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (video_out) {
     VideoWriter writer(output, fps, inputs);
@@ -116,19 +124,25 @@ int RunAnimate(int argc, char** argv) {
       WritePng(out / MaskName(static_cast<int>(t)), result.masks[t]);
     }
     const AnimateTimings& tm = result.timings;
-    const nlohmann::json run = {
-        {"command", "animate"},
-        {"image", image_path},
-        {"mask", mask_path},
-        {"bbox", bbox},
-        {"reference", reference},
-        {"frames", result.frames.size()},
-        {"parameters",
-         {{"points", options.points}, {"background", background}, {"manifold", options.use_manifold},
-          {"supersample", options.supersample}, {"synthesis", "displacement"}}},
-        {"seconds",
-         {{"contours", tm.contours}, {"correspondence", tm.correspondence}, {"manifold", tm.manifold},
-          {"mesh", tm.mesh}, {"frames", tm.frames}, {"total", total}}}};
+    const nlohmann::json run = {{"command", "animate"},
+                                {"image", image_path},
+                                {"mask", mask_path},
+                                {"bbox", bbox},
+                                {"reference", reference},
+                                {"frames", result.frames.size()},
+                                {"parameters",
+                                 {{"points", options.points},
+                                  {"background", background},
+                                  {"manifold", options.use_manifold},
+                                  {"supersample", options.supersample},
+                                  {"synthesis", "displacement"}}},
+                                {"seconds",
+                                 {{"contours", tm.contours},
+                                  {"correspondence", tm.correspondence},
+                                  {"manifold", tm.manifold},
+                                  {"mesh", tm.mesh},
+                                  {"frames", tm.frames},
+                                  {"total", total}}}};
     const std::string text = run.dump(1) + "\n";
     WriteFileAtomically(out / "run.json", text.data(), text.size());
     out.Commit();

@@ -17,15 +17,18 @@
 namespace cmotion {
 
 int RunBench(int argc, char** argv) {
-  CLI::App app("Run the speed benchmarks on one core (Google Benchmark). Report medians: "
-               "the default runs 5 repetitions and prints mean, median and spread.",
-               "cmotion bench");
+  CLI::App app(
+      "Run the speed benchmarks on one core (Google Benchmark). Report medians: "
+      "the default runs 5 repetitions and prints mean, median and spread.",
+      "cmotion bench");
   bool json = false;
   std::string filter = ".", out;
   int repetitions = 5;
   app.add_flag("--json", json, "Google Benchmark's JSON on stdout");
-  app.add_option("--filter", filter, "regular expression selecting benchmarks")->capture_default_str();
-  app.add_option("--repetitions", repetitions, "repetitions of each benchmark")->capture_default_str();
+  app.add_option("--filter", filter, "regular expression selecting benchmarks")
+      ->capture_default_str();
+  app.add_option("--repetitions", repetitions, "repetitions of each benchmark")
+      ->capture_default_str();
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   if (repetitions < 1 || repetitions > 1000) throw InputError("--repetitions", "must be 1..1000");
@@ -48,7 +51,8 @@ int RunBench(int argc, char** argv) {
   return 0;
 #else
   (void)json;
-  throw InputError("bench", "this build has no benchmarks (configure with CMOTION_BUILD_BENCHMARKS=ON)");
+  throw InputError("bench",
+                   "this build has no benchmarks (configure with CMOTION_BUILD_BENCHMARKS=ON)");
 #endif
 }
 

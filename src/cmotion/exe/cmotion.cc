@@ -29,7 +29,8 @@ const std::vector<Command>& Commands() {
       {"synth", cmotion::RunSynth, "render the ground-truth figure performing a motion"},
       {"eval", cmotion::RunEval, "score predicted masks and frames against the truth"},
       {"correspond", cmotion::RunCorrespond, "match two silhouettes' contours (paper Fig. 4)"},
-      {"manifold", cmotion::RunManifold, "build and plot a reference motion's contour manifold (Fig. 5)"},
+      {"manifold", cmotion::RunManifold,
+       "build and plot a reference motion's contour manifold (Fig. 5)"},
       {"bench", cmotion::RunBench, "run the speed benchmarks (Google Benchmark)"},
       {"measure", cmotion::RunMeasure, "measure accuracy on the figure generator's truth"},
   };
@@ -84,7 +85,6 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::fprintf(stderr, "cmotion: error: unknown command '%s' (see cmotion --help)\n",
-               name.c_str());
+  std::fprintf(stderr, "cmotion: error: unknown command '%s' (see cmotion --help)\n", name.c_str());
   return cmotion::kExitBadInput;
 }

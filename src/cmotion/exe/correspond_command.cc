@@ -19,7 +19,8 @@ namespace cmotion {
 namespace {
 
 cv::Point ToCanvas(const Eigen::Vector2d& p, double scale) {
-  return {static_cast<int>(std::lround(p.x() * scale)), static_cast<int>(std::lround(p.y() * scale))};
+  return {static_cast<int>(std::lround(p.x() * scale)),
+          static_cast<int>(std::lround(p.y() * scale))};
 }
 
 void DrawContour(cv::Mat& canvas, const Contour& c, double scale, const cv::Scalar& colour) {
@@ -32,10 +33,11 @@ void DrawContour(cv::Mat& canvas, const Contour& c, double scale, const cv::Scal
 }  // namespace
 
 int RunCorrespond(int argc, char** argv) {
-  CLI::App app("Correspondence between two silhouettes (paper Fig. 4): contour A in blue, "
-               "B in green, a grey line per final match, red lines for the error-matches "
-               "of the assignment (eq. 3) and orange for their re-estimates (eq. 4).",
-               "cmotion correspond");
+  CLI::App app(
+      "Correspondence between two silhouettes (paper Fig. 4): contour A in blue, "
+      "B in green, a grey line per final match, red lines for the error-matches "
+      "of the assignment (eq. 3) and orange for their re-estimates (eq. 4).",
+      "cmotion correspond");
   std::string path_a, path_b, output;
   int points = 200;
   bool json = false;
@@ -59,8 +61,9 @@ int RunCorrespond(int argc, char** argv) {
 
   const double scale = 2.0;
   const cv::Size size(std::max(mask_a.cols, mask_b.cols), std::max(mask_a.rows, mask_b.rows));
-  cv::Mat canvas(cv::Size(static_cast<int>(size.width * scale), static_cast<int>(size.height * scale)),
-                 CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat canvas(
+      cv::Size(static_cast<int>(size.width * scale), static_cast<int>(size.height * scale)),
+      CV_8UC3, cv::Scalar(255, 255, 255));
   for (int i = 0; i < a.cols(); ++i) {
     cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(c.target_points.col(i), scale),
              cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
@@ -90,8 +93,9 @@ int RunCorrespond(int argc, char** argv) {
                                 {"error_matches", errors},
                                 {"assignment", c.assignment},
                                 {"corrected", c.corrected},
-                                {"target_arc", std::vector<double>(c.target_arc.data(),
-                                                                   c.target_arc.data() + c.target_arc.size())}}
+                                {"target_arc",
+                                 std::vector<double>(c.target_arc.data(),
+                                                     c.target_arc.data() + c.target_arc.size())}}
                      .dump()
               << "\n";
   }

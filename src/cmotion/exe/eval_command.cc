@@ -26,9 +26,10 @@ nlohmann::json ScoresJson(const MaskScores& s) {
 }  // namespace
 
 int RunEval(int argc, char** argv) {
-  CLI::App app("Score predicted masks (and frames) against ground truth: IoU, Dice, the "
-               "paper's accuracy, boundary F-score and texture error.",
-               "cmotion eval");
+  CLI::App app(
+      "Score predicted masks (and frames) against ground truth: IoU, Dice, the "
+      "paper's accuracy, boundary F-score and texture error.",
+      "cmotion eval");
   std::string pred, truth, overlay;
   bool json = false;
   double tolerance = 2;
@@ -62,7 +63,8 @@ int RunEval(int argc, char** argv) {
         result.mean_texture_error ? nlohmann::json(*result.mean_texture_error) : nlohmann::json();
     std::cout << nlohmann::json{{"frames", frames},
                                 {"mean", mean},
-                                {"worst", {{"index", result.worst_index}, {"iou", result.worst_iou}}}}
+                                {"worst",
+                                 {{"index", result.worst_index}, {"iou", result.worst_iou}}}}
                      .dump(1)
               << "\n";
     return 0;
@@ -72,13 +74,17 @@ int RunEval(int argc, char** argv) {
   for (const FrameEvaluation& f : result.frames) {
     std::printf("%6d %7.4f %7.4f %9.4f %10.4f ", f.index, f.scores.iou, f.scores.dice,
                 f.scores.accuracy, f.scores.boundary_f);
-    if (f.texture_error) std::printf("%8.2f\n", *f.texture_error);
-    else std::printf("%8s\n", "-");
+    if (f.texture_error)
+      std::printf("%8.2f\n", *f.texture_error);
+    else
+      std::printf("%8s\n", "-");
   }
   std::printf("%6s %7.4f %7.4f %9.4f %10.4f ", "mean", result.mean.iou, result.mean.dice,
               result.mean.accuracy, result.mean.boundary_f);
-  if (result.mean_texture_error) std::printf("%8.2f\n", *result.mean_texture_error);
-  else std::printf("%8s\n", "-");
+  if (result.mean_texture_error)
+    std::printf("%8.2f\n", *result.mean_texture_error);
+  else
+    std::printf("%8s\n", "-");
   std::printf("worst iou %.4f at frame %d\n", result.worst_iou, result.worst_index);
   return 0;
 }

@@ -26,7 +26,8 @@ constexpr int kPanel = 420;
 
 // Oblique view of (x, y, t): t recedes up and to the right.
 cv::Point2d Oblique(const Eigen::Vector2d& p, int t, double scale, const Eigen::Vector2d& origin) {
-  return {(p.x() - origin.x()) * scale + 6.0 * t + 20, (p.y() - origin.y()) * scale - 3.0 * t + 120};
+  return {(p.x() - origin.x()) * scale + 6.0 * t + 20,
+          (p.y() - origin.y()) * scale - 3.0 * t + 120};
 }
 
 void DrawTrajectories(cv::Mat& panel, const std::vector<Points2>& traj, const char* title) {
@@ -40,17 +41,20 @@ void DrawTrajectories(cv::Mat& panel, const std::vector<Points2>& traj, const ch
   for (int i = 0; i < n; i += std::max(1, n / 60)) {
     for (int t = 0; t + 1 < m; ++t) {
       const double hue = 255.0 * i / n;
-      cv::line(panel, Oblique(traj[t].col(i), t, scale, lo), Oblique(traj[t + 1].col(i), t + 1, scale, lo),
-               cv::Scalar(hue, 120, 255 - hue), 1, cv::LINE_AA);
+      cv::line(panel, Oblique(traj[t].col(i), t, scale, lo),
+               Oblique(traj[t + 1].col(i), t + 1, scale, lo), cv::Scalar(hue, 120, 255 - hue), 1,
+               cv::LINE_AA);
     }
   }
   for (int t : {0, m - 1}) {
     for (int i = 0; i < n; ++i) {
-      cv::line(panel, Oblique(traj[t].col(i), t, scale, lo), Oblique(traj[t].col((i + 1) % n), t, scale, lo),
-               cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+      cv::line(panel, Oblique(traj[t].col(i), t, scale, lo),
+               Oblique(traj[t].col((i + 1) % n), t, scale, lo), cv::Scalar(40, 40, 40), 1,
+               cv::LINE_AA);
     }
   }
-  cv::putText(panel, title, {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(panel, title, {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
 }
 
 void DrawEmbedding(cv::Mat& panel, const ContourManifold& m) {
@@ -68,7 +72,8 @@ void DrawEmbedding(cv::Mat& panel, const ContourManifold& m) {
   for (int i = 0; i < n; i += std::max(1, n / 40)) {
     for (int t = 0; t + 1 < frames; ++t) {
       const double hue = 255.0 * i / n;
-      cv::line(panel, at(t * n + i), at((t + 1) * n + i), cv::Scalar(hue, 120, 255 - hue), 1, cv::LINE_AA);
+      cv::line(panel, at(t * n + i), at((t + 1) * n + i), cv::Scalar(hue, 120, 255 - hue), 1,
+               cv::LINE_AA);
     }
   }
   cv::putText(panel, "(b) OLPP embedding, y1 vs y2", {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
@@ -78,10 +83,11 @@ void DrawEmbedding(cv::Mat& panel, const ContourManifold& m) {
 }  // namespace
 
 int RunManifold(int argc, char** argv) {
-  CLI::App app("The contour manifold of a reference motion (paper Fig. 5): (a) contour-point "
-               "trajectories in (x, y, t), (b) their OLPP embedding, (c) the back-projected "
-               "trajectories.",
-               "cmotion manifold");
+  CLI::App app(
+      "The contour manifold of a reference motion (paper Fig. 5): (a) contour-point "
+      "trajectories in (x, y, t), (b) their OLPP embedding, (c) the back-projected "
+      "trajectories.",
+      "cmotion manifold");
   std::string reference, output, feature = "window";
   int points = 200, dims = 6;
   bool quiet = false;
@@ -103,8 +109,9 @@ int RunManifold(int argc, char** argv) {
     throw InputError("--feature", "expected window or literal, got '" + feature + "'");
   }
   if (IsVideoPath(reference)) {
-    throw InputError(reference, "video references need silhouette extraction, which this "
-                                "version does not have yet; pass a folder of masks");
+    throw InputError(reference,
+                     "video references need silhouette extraction, which this "
+                     "version does not have yet; pass a folder of masks");
   }
   CheckOutputTarget(output, {reference});
   const MaskSequence masks = ReadMaskFolder(reference);
@@ -113,7 +120,8 @@ int RunManifold(int argc, char** argv) {
   co.points = points;
   std::vector<Contour> contours;
   for (std::size_t k = 0; k < masks.masks.size(); ++k) {
-    contours.push_back(ExtractContour(masks.masks[k], co, reference + "/" + MaskName(masks.indices[k])));
+    contours.push_back(
+        ExtractContour(masks.masks[k], co, reference + "/" + MaskName(masks.indices[k])));
   }
   Progress progress("correspondence", static_cast<int>(contours.size()), quiet);
   const std::vector<Points2> traj = ChainTrajectories(contours, {}, ChainMode::kOwnSamples);
@@ -124,7 +132,8 @@ int RunManifold(int argc, char** argv) {
   const ContourManifold manifold(traj, mo);
 
   cv::Mat canvas(kPanel, 3 * kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::Mat a = canvas(cv::Rect(0, 0, kPanel, kPanel)), b = canvas(cv::Rect(kPanel, 0, kPanel, kPanel)),
+  cv::Mat a = canvas(cv::Rect(0, 0, kPanel, kPanel)),
+          b = canvas(cv::Rect(kPanel, 0, kPanel, kPanel)),
           c = canvas(cv::Rect(2 * kPanel, 0, kPanel, kPanel));
   DrawTrajectories(a, traj, "(a) trajectories in (x, y, t)");
   DrawEmbedding(b, manifold);
@@ -140,15 +149,17 @@ int RunManifold(int argc, char** argv) {
     nlohmann::json embedding = nlohmann::json::array();
     for (Eigen::Index r = 0; r < manifold.embedding().rows(); ++r) {
       nlohmann::json row = nlohmann::json::array();
-      for (Eigen::Index q = 0; q < manifold.embedding().cols(); ++q) row.push_back(manifold.embedding()(r, q));
+      for (Eigen::Index q = 0; q < manifold.embedding().cols(); ++q)
+        row.push_back(manifold.embedding()(r, q));
       embedding.push_back(row);
     }
     std::cout << nlohmann::json{{"frames", manifold.frames()},
                                 {"points", manifold.points()},
                                 {"kappa", manifold.kappa()},
-                                {"objective", std::vector<double>(manifold.olpp().objective.data(),
-                                                                  manifold.olpp().objective.data() +
-                                                                      manifold.olpp().objective.size())},
+                                {"objective",
+                                 std::vector<double>(manifold.olpp().objective.data(),
+                                                     manifold.olpp().objective.data() +
+                                                         manifold.olpp().objective.size())},
                                 {"embedding", embedding},
                                 {"back_projected", back}}
                      .dump()

@@ -23,8 +23,10 @@ int RunMeasure(int argc, char** argv) {
   int frames = 24;
   double pca_tolerance = 1e-2;
   int window = 3;  // the library default
-  app.add_option("--window", window, "manifold: temporal radius w of the window feature")->capture_default_str();
-  app.add_option("--pca-tolerance", pca_tolerance, "manifold: PCA variance cut-off")->capture_default_str();
+  app.add_option("--window", window, "manifold: temporal radius w of the window feature")
+      ->capture_default_str();
+  app.add_option("--pca-tolerance", pca_tolerance, "manifold: PCA variance cut-off")
+      ->capture_default_str();
   app.add_option("what", what, "what to measure: correspondence, trajectories")->required();
   app.add_option("--frames", frames, "frames per sequence (trajectories)")->capture_default_str();
   app.add_option("--points", study.contour.points, "contour points")->capture_default_str();
@@ -32,7 +34,8 @@ int RunMeasure(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stretch-penalty", study.correspondence.stretch_penalty)->capture_default_str();
   app.add_option("--refine", study.correspondence.refine_iterations)->capture_default_str();
-  app.add_option("--geometric-weight", study.correspondence.geometric_weight)->capture_default_str();
+  app.add_option("--geometric-weight", study.correspondence.geometric_weight)
+      ->capture_default_str();
   app.add_option("--refine-lambda", study.correspondence.refine_lambda)->capture_default_str();
   app.add_option("--density", study.correspondence.density)->capture_default_str();
   app.add_option("--smoothing", study.correspondence.smoothing)->capture_default_str();
@@ -60,10 +63,11 @@ int RunMeasure(int argc, char** argv) {
     const auto rows = RunManifoldStudy(mo);
     nlohmann::json out = nlohmann::json::array();
     if (!json) {
-      std::printf("contour manifold: back-projection RMS error (px) against the true trajectories, "
-                  "n = %d, %d frames;\nbefore/after: trajectories from masks with ±%.1f px jitter "
-                  "and %d damaged arms, against the clean truth\n",
-                  mo.points, mo.frames, mo.jitter, mo.damaged_frames);
+      std::printf(
+          "contour manifold: back-projection RMS error (px) against the true trajectories, "
+          "n = %d, %d frames;\nbefore/after: trajectories from masks with ±%.1f px jitter "
+          "and %d damaged arms, against the clean truth\n",
+          mo.points, mo.frames, mo.jitter, mo.damaged_frames);
       std::printf("%-12s %-8s %3s %9s %9s %9s %9s\n", "motion", "feature", "k", "clean", "before",
                   "after", "reduction");
     }
@@ -71,9 +75,13 @@ int RunMeasure(int argc, char** argv) {
       const char* feature = r.feature == FeatureMap::kLiteral ? "literal" : "window";
       const double reduction = 1.0 - r.denoised_rms / r.noisy_rms;
       if (json) {
-        out.push_back({{"motion", r.motion}, {"feature", feature}, {"k", r.dims},
-                       {"clean_rms", r.clean_rms}, {"before_rms", r.noisy_rms},
-                       {"after_rms", r.denoised_rms}, {"reduction", reduction}});
+        out.push_back({{"motion", r.motion},
+                       {"feature", feature},
+                       {"k", r.dims},
+                       {"clean_rms", r.clean_rms},
+                       {"before_rms", r.noisy_rms},
+                       {"after_rms", r.denoised_rms},
+                       {"reduction", reduction}});
       } else {
         std::printf("%-12s %-8s %3d %9.3f %9.3f %9.3f %8.1f%%\n", r.motion.c_str(), feature, r.dims,
                     r.clean_rms, r.noisy_rms, r.denoised_rms, 100 * reduction);
@@ -85,11 +93,12 @@ int RunMeasure(int argc, char** argv) {
   if (what == "trajectories") {
     nlohmann::json out = nlohmann::json::object();
     if (!json) {
-      std::printf("trajectory accuracy (chained from frame 0; within one sample spacing of the "
-                  "material's true position), n = %d, %d frames\n",
-                  study.contour.points, frames);
-      std::printf("%-12s %-12s %7s %7s %7s %7s %7s\n", "motion", "chaining", "t=1", "t=5",
-                  "t=10", "t=last", "mean");
+      std::printf(
+          "trajectory accuracy (chained from frame 0; within one sample spacing of the "
+          "material's true position), n = %d, %d frames\n",
+          study.contour.points, frames);
+      std::printf("%-12s %-12s %7s %7s %7s %7s %7s\n", "motion", "chaining", "t=1", "t=5", "t=10",
+                  "t=last", "mean");
     }
     for (bool tracked : {false, true}) {
       const char* mode = tracked ? "tracked" : "own-samples";
@@ -105,8 +114,10 @@ int RunMeasure(int argc, char** argv) {
         }
         total += r.mean / rows.size();
       }
-      if (json) out[mode]["ALL"] = total;
-      else std::printf("%-12s %-12s %47.3f\n", "ALL", mode, total);
+      if (json)
+        out[mode]["ALL"] = total;
+      else
+        std::printf("%-12s %-12s %47.3f\n", "ALL", mode, total);
     }
     if (json) std::cout << out.dump(1) << "\n";
     return 0;

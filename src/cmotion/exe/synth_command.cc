@@ -13,9 +13,10 @@
 namespace cmotion {
 
 int RunSynth(int argc, char** argv) {
-  CLI::App app("Render the procedural figure performing a motion, with ground truth "
-               "(frame_NNNN.png, mask_NNNN.png, meta.json), or as a video.",
-               "cmotion synth");
+  CLI::App app(
+      "Render the procedural figure performing a motion, with ground truth "
+      "(frame_NNNN.png, mask_NNNN.png, meta.json), or as a video.",
+      "cmotion synth");
   std::string motion = "walk", body = "adult", root_from, size_text = "360x300";
   std::string background = "textured", output;
   int frames = 40;
@@ -61,8 +62,8 @@ int RunSynth(int argc, char** argv) {
   } else if (background == "transparent") {
     options.render.background = puppet::Background::kTransparent;
   } else {
-    throw InputError("--background", "expected textured, plain or transparent, got '" +
-                                         background + "'");
+    throw InputError("--background",
+                     "expected textured, plain or transparent, got '" + background + "'");
   }
   options.render.pattern = !no_pattern;
   if (!(period > 0)) throw InputError("--period", "must be > 0");

@@ -47,12 +47,12 @@ void CheckParent(const fs::path& target) {
   std::error_code ec;
   const fs::path parent = ParentOf(target);
   if (!fs::is_directory(parent, ec)) {
-    throw InputError(target.string(), "cannot be written: folder " +
-                                          parent.string() + " does not exist");
+    throw InputError(target.string(),
+                     "cannot be written: folder " + parent.string() + " does not exist");
   }
   if (access(parent.c_str(), W_OK) != 0) {
-    throw InputError(target.string(), "cannot be written: folder " +
-                                          parent.string() + " is not writable");
+    throw InputError(target.string(),
+                     "cannot be written: folder " + parent.string() + " is not writable");
   }
 }
 
@@ -65,23 +65,19 @@ fs::path TemporarySibling(const fs::path& target, const std::string& suffix) {
       stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0) {
     stem.resize(stem.size() - suffix.size());
   }
-  return abs.parent_path() /
-         ("." + stem + ".tmp-" + std::to_string(getpid()) + "-" +
-          std::to_string(temp_counter++) + suffix);
+  return abs.parent_path() / ("." + stem + ".tmp-" + std::to_string(getpid()) + "-" +
+                              std::to_string(temp_counter++) + suffix);
 }
 
-void WriteFileAtomically(const fs::path& path, const void* data,
-                         std::size_t size) {
+void WriteFileAtomically(const fs::path& path, const void* data, std::size_t size) {
   CheckParent(path);
   const fs::path temp = TemporarySibling(path, path.extension().string());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw InputError(path.string(), std::string("cannot be written: ") +
-                                          std::strerror(errno));
+      throw InputError(path.string(), std::string("cannot be written: ") + std::strerror(errno));
     }
-    out.write(static_cast<const char*>(data),
-              static_cast<std::streamsize>(size));
+    out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
     out.flush();
     if (!out) {
       out.close();
@@ -98,8 +94,7 @@ void WriteFileAtomically(const fs::path& path, const void* data,
   }
 }
 
-void CheckOutputTarget(const fs::path& output,
-                       const std::vector<fs::path>& inputs) {
+void CheckOutputTarget(const fs::path& output, const std::vector<fs::path>& inputs) {
   if (output.empty()) throw InputError("--output", "is empty");
   CheckParent(output);
   const fs::path out_abs = Absolute(output);
@@ -108,8 +103,7 @@ void CheckOutputTarget(const fs::path& output,
     const fs::path in_abs = Absolute(input);
     if (IsWithin(in_abs, out_abs) || IsWithin(out_abs, in_abs)) {
       throw InputError(output.string(),
-                       "would overwrite or sit inside the input " +
-                           input.string());
+                       "would overwrite or sit inside the input " + input.string());
     }
   }
 }
@@ -127,10 +121,9 @@ OutputFolder::OutputFolder(fs::path target, const std::vector<fs::path>& inputs)
     for (const auto& entry : fs::directory_iterator(target_, ec)) {
       const std::string name = entry.path().filename().string();
       if (!entry.is_regular_file() || !IsCmotionOutputName(name)) {
-        throw InputError(target_.string(),
-                         "exists and holds '" + name +
-                             "', which cmotion did not write; remove it or "
-                             "choose another output");
+        throw InputError(target_.string(), "exists and holds '" + name +
+                                               "', which cmotion did not write; remove it or "
+                                               "choose another output");
       }
     }
   }
@@ -154,8 +147,7 @@ void OutputFolder::Commit() {
     old = TemporarySibling(target_, ".old");
     fs::rename(target_, old, ec);
     if (ec) {
-      throw InputError(target_.string(),
-                       "cannot replace the old output: " + ec.message());
+      throw InputError(target_.string(), "cannot replace the old output: " + ec.message());
     }
   }
   fs::rename(staging_, target_, ec);

@@ -12,8 +12,7 @@ namespace cmotion {
 
 /// Writes `size` bytes to `path` via a temporary file in the same folder and
 /// a rename. Throws InputError naming `path` when it cannot be written.
-void WriteFileAtomically(const std::filesystem::path& path, const void* data,
-                         std::size_t size);
+void WriteFileAtomically(const std::filesystem::path& path, const void* data, std::size_t size);
 
 /// Throws InputError unless `output` may be written: its parent folder exists
 /// and `output` is none of `inputs`, does not contain them and is not inside
@@ -27,8 +26,7 @@ void CheckOutputTarget(const std::filesystem::path& output,
 /// anything else is refused before any work is done.
 class OutputFolder {
  public:
-  OutputFolder(std::filesystem::path target,
-               const std::vector<std::filesystem::path>& inputs = {});
+  OutputFolder(std::filesystem::path target, const std::vector<std::filesystem::path>& inputs = {});
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
@@ -36,9 +34,7 @@ class OutputFolder {
   /// The temporary folder to write into.
   const std::filesystem::path& staging() const { return staging_; }
   /// staging() / name.
-  std::filesystem::path operator/(const std::string& name) const {
-    return staging_ / name;
-  }
+  std::filesystem::path operator/(const std::string& name) const { return staging_ / name; }
   const std::filesystem::path& target() const { return target_; }
 
   /// Moves the staging folder to the target (replacing an old output).
@@ -54,8 +50,7 @@ class OutputFolder {
 /// the same extension, renamed into place on Commit().
 class OutputFile {
  public:
-  OutputFile(std::filesystem::path target,
-             const std::vector<std::filesystem::path>& inputs = {});
+  OutputFile(std::filesystem::path target, const std::vector<std::filesystem::path>& inputs = {});
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;

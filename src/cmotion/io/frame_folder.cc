@@ -56,9 +56,8 @@ bool HasImageExtension(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" ||
-         ext == ".tif" || ext == ".tiff" || ext == ".pgm" || ext == ".ppm" ||
-         ext == ".webp";
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" ||
+         ext == ".tiff" || ext == ".pgm" || ext == ".ppm" || ext == ".webp";
 }
 
 std::vector<FrameEntry> ListFrameFolder(const fs::path& folder) {
@@ -114,10 +113,8 @@ MaskSequence ReadMaskFolder(const fs::path& folder) {
       size = mask.size();
     } else if (mask.size() != size) {
       throw InputError(source.string(),
-                       "is " + std::to_string(mask.cols) + "x" +
-                           std::to_string(mask.rows) +
-                           " but the folder's first mask is " +
-                           std::to_string(size.width) + "x" +
+                       "is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) +
+                           " but the folder's first mask is " + std::to_string(size.width) + "x" +
                            std::to_string(size.height));
     }
     seq.indices.push_back(e.index);

@@ -23,8 +23,7 @@ cv::Mat DecodeFile(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot be opened for reading");
-  std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)),
-                           std::istreambuf_iterator<char>());
+  std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throw InputError(path.string(), "is empty");
   cv::Mat decoded;
   try {
@@ -33,8 +32,7 @@ cv::Mat DecodeFile(const std::filesystem::path& path) {
     decoded.release();
   }
   if (decoded.empty()) {
-    throw InputError(path.string(),
-                     "is not a readable image (corrupt or unknown format)");
+    throw InputError(path.string(), "is not a readable image (corrupt or unknown format)");
   }
   return decoded;
 }
@@ -72,9 +70,8 @@ cv::Mat ReadImage(const std::filesystem::path& path) {
     case 4:
       return image;
     default:
-      throw InputError(path.string(), "has " +
-                                          std::to_string(image.channels()) +
-                                          " channels, expected 1, 3 or 4");
+      throw InputError(path.string(),
+                       "has " + std::to_string(image.channels()) + " channels, expected 1, 3 or 4");
   }
 }
 
@@ -107,14 +104,12 @@ cv::Mat ReadMask(const std::filesystem::path& path) {
   return MaskFromImage(image);
 }
 
-void CheckSameSize(const cv::Mat& mask, const cv::Size& size,
-                   const std::filesystem::path& path) {
+void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path) {
   if (mask.size() != size) {
-    throw InputError(path.string(),
-                     "is " + std::to_string(mask.cols) + "x" +
-                         std::to_string(mask.rows) + " but its image is " +
-                         std::to_string(size.width) + "x" +
-                         std::to_string(size.height));
+    throw InputError(path.string(), "is " + std::to_string(mask.cols) + "x" +
+                                        std::to_string(mask.rows) + " but its image is " +
+                                        std::to_string(size.width) + "x" +
+                                        std::to_string(size.height));
   }
 }
 

@@ -22,8 +22,7 @@ cv::Mat ReadMask(const std::filesystem::path& path);
 cv::Mat MaskFromImage(const cv::Mat& image);
 
 /// Throws InputError naming `path` unless `mask` has the size `size`.
-void CheckSameSize(const cv::Mat& mask, const cv::Size& size,
-                   const std::filesystem::path& path);
+void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path);
 
 /// Encodes `image` to PNG and writes it to `path` through a temporary file
 /// renamed into place, so a failure never leaves a partial file.

@@ -15,9 +15,10 @@ namespace fs = std::filesystem;
 class ImageIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("cmotion_image_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("cmotion_image_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -68,7 +69,7 @@ TEST_F(ImageIoTest, MaskIsThresholdOrAlpha) {
   EXPECT_EQ(cv::countNonZero(m.row(1)), 0);
 
   cv::Mat rgba(2, 2, CV_8UC4, cv::Scalar(255, 255, 255, 0));  // white but transparent
-  rgba.at<cv::Vec4b>(1, 1) = {0, 0, 0, 200};                   // black but opaque
+  rgba.at<cv::Vec4b>(1, 1) = {0, 0, 0, 200};                  // black but opaque
   cv::imwrite((dir_ / "a.png").string(), rgba);
   const cv::Mat ma = ReadMask(dir_ / "a.png");
   EXPECT_EQ(ma.at<uchar>(0, 0), 0);
@@ -131,7 +132,10 @@ TEST_F(ImageIoTest, OutputFolderAppearsOnlyOnCommit) {
   EXPECT_TRUE(fs::exists(target / "frame_0000.png"));
   EXPECT_EQ(CountEntries(dir_), 1);
   // A cmotion output may be replaced; a folder with foreign files may not.
-  { OutputFolder again(target); again.Commit(); }
+  {
+    OutputFolder again(target);
+    again.Commit();
+  }
   EXPECT_FALSE(fs::exists(target / "frame_0000.png"));
   std::ofstream(target / "thesis.docx").close();
   EXPECT_THROW(OutputFolder refused(target), InputError);

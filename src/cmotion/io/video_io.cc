@@ -52,8 +52,8 @@ cv::Mat ToBgr(const cv::Mat& frame, const cv::Scalar& matte) {
     for (int x = 0; x < frame.cols; ++x) {
       const int a = in[x][3];
       for (int c = 0; c < 3; ++c) {
-        out[x][c] = static_cast<uchar>(
-            (in[x][c] * a + static_cast<int>(matte[c]) * (255 - a) + 127) / 255);
+        out[x][c] =
+            static_cast<uchar>((in[x][c] * a + static_cast<int>(matte[c]) * (255 - a) + 127) / 255);
       }
     }
   }
@@ -64,13 +64,11 @@ cv::Mat ToBgr(const cv::Mat& frame, const cv::Scalar& matte) {
 // frame; palette index 255 is the transparent colour.
 class GifStream {
  public:
-  GifStream(const fs::path& path, const fs::path& target, double fps)
-      : target_(target) {
+  GifStream(const fs::path& path, const fs::path& target, double fps) : target_(target) {
     int error = 0;
     gif_ = EGifOpenFileName(path.c_str(), false, &error);
     if (gif_ == nullptr) {
-      throw InputError(target.string(),
-                       std::string("cannot be written: ") + GifErrorString(error));
+      throw InputError(target.string(), std::string("cannot be written: ") + GifErrorString(error));
     }
     EGifSetGifVersion(gif_, true);
     delay_cs_ = std::max(2, static_cast<int>(std::lround(100.0 / std::max(fps, 1.0))));
@@ -117,8 +115,8 @@ class GifStream {
     }
     int colors = 255;
     std::vector<GifColorType> palette(256, GifColorType{0, 0, 0});
-    if (GifQuantizeBuffer(size_.width, size_.height, &colors, r.data(), g.data(),
-                          b.data(), index.data(), palette.data()) == GIF_ERROR) {
+    if (GifQuantizeBuffer(size_.width, size_.height, &colors, r.data(), g.data(), b.data(),
+                          index.data(), palette.data()) == GIF_ERROR) {
       throw InputError(target_.string(), "GIF colour quantization failed");
     }
     bool any_transparent = false;
@@ -159,8 +157,8 @@ class GifStream {
  private:
   void Check(int rc) {
     if (rc == GIF_ERROR) {
-      throw InputError(target_.string(), std::string("GIF write failed: ") +
-                                             GifErrorString(gif_->Error));
+      throw InputError(target_.string(),
+                       std::string("GIF write failed: ") + GifErrorString(gif_->Error));
     }
   }
 
@@ -175,17 +173,15 @@ class GifStream {
 
 bool IsVideoPath(const fs::path& path) {
   const std::string ext = LowerExtension(path);
-  return ext == ".mp4" || ext == ".avi" || ext == ".mov" || ext == ".mkv" ||
-         ext == ".webm" || ext == ".m4v" || ext == ".mpg" || ext == ".mpeg" ||
-         ext == ".gif" || ext == ".wmv";
+  return ext == ".mp4" || ext == ".avi" || ext == ".mov" || ext == ".mkv" || ext == ".webm" ||
+         ext == ".m4v" || ext == ".mpg" || ext == ".mpeg" || ext == ".gif" || ext == ".wmv";
 }
 
 struct VideoReader::Impl {
   cv::VideoCapture capture;
 };
 
-VideoReader::VideoReader(const fs::path& path)
-    : impl_(std::make_unique<Impl>()), path_(path) {
+VideoReader::VideoReader(const fs::path& path) : impl_(std::make_unique<Impl>()), path_(path) {
   QuietFfmpegOnce();
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path.string(), "no such file");
@@ -197,8 +193,7 @@ VideoReader::VideoReader(const fs::path& path)
   }
   fps_ = impl_->capture.get(cv::CAP_PROP_FPS);
   if (!(fps_ > 0 && fps_ < 1000)) fps_ = 25;
-  frame_count_hint_ =
-      std::max(0, static_cast<int>(impl_->capture.get(cv::CAP_PROP_FRAME_COUNT)));
+  frame_count_hint_ = std::max(0, static_cast<int>(impl_->capture.get(cv::CAP_PROP_FRAME_COUNT)));
   size_ = cv::Size(static_cast<int>(impl_->capture.get(cv::CAP_PROP_FRAME_WIDTH)),
                    static_cast<int>(impl_->capture.get(cv::CAP_PROP_FRAME_HEIGHT)));
 }
@@ -224,8 +219,7 @@ std::vector<cv::Mat> ReadVideo(const fs::path& path, int max_frames, double* fps
   VideoReader reader(path);
   std::vector<cv::Mat> frames;
   cv::Mat frame;
-  while ((max_frames < 0 || static_cast<int>(frames.size()) < max_frames) &&
-         reader.Read(&frame)) {
+  while ((max_frames < 0 || static_cast<int>(frames.size()) < max_frames) && reader.Read(&frame)) {
     frames.push_back(frame.clone());
   }
   if (frames.empty()) throw InputError(path.string(), "has no decodable frame");
@@ -234,8 +228,7 @@ std::vector<cv::Mat> ReadVideo(const fs::path& path, int max_frames, double* fps
 }
 
 struct VideoWriter::Impl {
-  Impl(const fs::path& target, const std::vector<fs::path>& inputs)
-      : file(target, inputs) {}
+  Impl(const fs::path& target, const std::vector<fs::path>& inputs) : file(target, inputs) {}
   OutputFile file;
   double fps = 10;
   cv::Scalar matte;
@@ -245,23 +238,21 @@ struct VideoWriter::Impl {
   cv::Size size;
 };
 
-VideoWriter::VideoWriter(const fs::path& target, double fps,
-                         const std::vector<fs::path>& inputs, cv::Scalar matte)
+VideoWriter::VideoWriter(const fs::path& target, double fps, const std::vector<fs::path>& inputs,
+                         cv::Scalar matte)
     : impl_(std::make_unique<Impl>(target, inputs)) {
   QuietFfmpegOnce();
   const std::string ext = LowerExtension(target);
   if (ext != ".mp4" && ext != ".avi" && ext != ".gif") {
     throw InputError(target.string(),
-                     "unsupported video extension '" + ext +
-                         "' (use .mp4, .avi or .gif)");
+                     "unsupported video extension '" + ext + "' (use .mp4, .avi or .gif)");
   }
   if (!(fps > 0)) throw InputError(target.string(), "frame rate must be > 0");
   impl_->fps = fps;
   impl_->matte = matte;
   impl_->gif = ext == ".gif";
   if (impl_->gif) {
-    impl_->gif_stream =
-        std::make_unique<GifStream>(impl_->file.staging(), target, fps);
+    impl_->gif_stream = std::make_unique<GifStream>(impl_->file.staging(), target, fps);
   }
 }
 
@@ -284,8 +275,8 @@ void VideoWriter::Write(const cv::Mat& frame) {
                                cv::VideoWriter::fourcc('m', 'p', '4', 'v')}
             : std::vector<int>{cv::VideoWriter::fourcc('M', 'J', 'P', 'G')};
     for (int codec : codecs) {
-      if (impl_->cv_writer.open(staging.string(), cv::CAP_FFMPEG, codec,
-                                impl_->fps, impl_->size, true)) {
+      if (impl_->cv_writer.open(staging.string(), cv::CAP_FFMPEG, codec, impl_->fps, impl_->size,
+                                true)) {
         break;
       }
     }

@@ -42,8 +42,8 @@ class VideoReader {
 };
 
 /// Reads up to `max_frames` frames (all when < 0) of a video file.
-std::vector<cv::Mat> ReadVideo(const std::filesystem::path& path,
-                               int max_frames = -1, double* fps = nullptr);
+std::vector<cv::Mat> ReadVideo(const std::filesystem::path& path, int max_frames = -1,
+                               double* fps = nullptr);
 
 /// Writes frames to an .mp4, .avi or .gif file. Frames may be BGR or BGRA;
 /// for MP4/AVI alpha is composited over `matte`, for GIF alpha < 128 becomes

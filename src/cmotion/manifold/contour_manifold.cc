@@ -38,7 +38,8 @@ Eigen::SparseMatrix<double> ContourGraph(int frames, int points) {
   return g;
 }
 
-Eigen::MatrixXd NodeFeatures(const std::vector<Points2>& traj, const ContourManifoldOptions& options) {
+Eigen::MatrixXd NodeFeatures(const std::vector<Points2>& traj,
+                             const ContourManifoldOptions& options) {
   const int frames = static_cast<int>(traj.size());
   CMOTION_CHECK_GE(frames, 1);
   const int points = static_cast<int>(traj[0].cols());
@@ -79,8 +80,8 @@ Eigen::MatrixXd NodeFeatures(const std::vector<Points2>& traj, const ContourMani
 std::vector<Points2> ContourManifold::BackProject(const Eigen::MatrixXd& features,
                                                   const std::vector<Points2>& traj) const {
   const Eigen::MatrixXd& a = olpp_.projection;
-  const Eigen::MatrixXd recon = (a * (a.transpose() * (features.colwise() - olpp_.mean))).colwise() +
-                                olpp_.mean;
+  const Eigen::MatrixXd recon =
+      (a * (a.transpose() * (features.colwise() - olpp_.mean))).colwise() + olpp_.mean;
   std::vector<Points2> out(m_, Points2::Zero(2, n_));
   if (options_.feature == FeatureMap::kLiteral) {
     for (int t = 0; t < m_; ++t) {
@@ -138,7 +139,8 @@ ContourManifold::ContourManifold(const std::vector<Points2>& trajectories,
   Eigen::SparseMatrix<double> weights = graph;
   for (int col = 0; col < weights.outerSize(); ++col) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(weights, col); it; ++it) {
-      it.valueRef() = std::exp(-(features.col(it.row()) - features.col(it.col())).squaredNorm() / kappa_);
+      it.valueRef() =
+          std::exp(-(features.col(it.row()) - features.col(it.col())).squaredNorm() / kappa_);
     }
   }
   // Steps 1, 4, 5: PCA, the OLPP basis, the embedding.

@@ -46,7 +46,8 @@ class ContourManifold {
  public:
   /// `trajectories[t]` is 2 by n: point i of frame t (m >= 2 frames, the
   /// same n >= 3 in each).
-  ContourManifold(const std::vector<Points2>& trajectories, const ContourManifoldOptions& options = {});
+  ContourManifold(const std::vector<Points2>& trajectories,
+                  const ContourManifoldOptions& options = {});
 
   int frames() const { return m_; }
   int points() const { return n_; }

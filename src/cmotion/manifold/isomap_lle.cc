@@ -41,7 +41,8 @@ Neighbourhoods Symmetrize(const Neighbourhoods& neighbours) {
   return out;
 }
 
-Eigen::MatrixXd IsomapEmbedding(const Eigen::MatrixXd& x, const Neighbourhoods& neighbours, int dims) {
+Eigen::MatrixXd IsomapEmbedding(const Eigen::MatrixXd& x, const Neighbourhoods& neighbours,
+                                int dims) {
   const int n = static_cast<int>(x.cols());
   CMOTION_CHECK_EQ(static_cast<int>(neighbours.size()), n);
   CMOTION_CHECK(dims >= 1 && dims < n);
@@ -116,7 +117,8 @@ Eigen::MatrixXd LleEmbedding(const Eigen::MatrixXd& x, const Neighbourhoods& nei
   CMOTION_CHECK(eig.info() == Eigen::Success);
   // Skip the bottom (constant) eigenvector.
   Eigen::MatrixXd y(dims, n);
-  for (int k = 0; k < dims; ++k) y.row(k) = eig.eigenvectors().col(k + 1).transpose() * std::sqrt(n);
+  for (int k = 0; k < dims; ++k)
+    y.row(k) = eig.eigenvectors().col(k + 1).transpose() * std::sqrt(n);
   return y;
 }
 

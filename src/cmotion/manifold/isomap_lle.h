@@ -21,7 +21,8 @@ Neighbourhoods Symmetrize(const Neighbourhoods& neighbours);
 /// Isomap: graph geodesics over `neighbours` with Euclidean edge lengths
 /// (Dijkstra from every node), then classical MDS. Returns dims by N.
 /// Throws CheckError when the graph is disconnected.
-Eigen::MatrixXd IsomapEmbedding(const Eigen::MatrixXd& x, const Neighbourhoods& neighbours, int dims);
+Eigen::MatrixXd IsomapEmbedding(const Eigen::MatrixXd& x, const Neighbourhoods& neighbours,
+                                int dims);
 
 /// LLE: each point's reconstruction weights from its neighbours (local Gram
 /// matrix regularized by `regularization` times its trace), then the bottom

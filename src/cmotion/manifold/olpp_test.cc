@@ -2,9 +2,9 @@
 
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
-#include <gtest/gtest.h>
 
 #include "cmotion/manifold/pca.h"
 
@@ -35,7 +35,8 @@ TEST(Pca, DropsZeroVarianceDirections) {
   }
   const Pca pca = FitPca(x);
   EXPECT_EQ(pca.components.cols(), 2);
-  EXPECT_LT((pca.components.transpose() * pca.components - Eigen::Matrix2d::Identity()).norm(), 1e-12);
+  EXPECT_LT((pca.components.transpose() * pca.components - Eigen::Matrix2d::Identity()).norm(),
+            1e-12);
   EXPECT_NEAR(pca.mean(3), 7.0, 1e-12);
 }
 
@@ -58,7 +59,8 @@ TEST(Olpp, MatchesAnIndependentDenseSolution) {
     options.dims = 4;
     const Olpp olpp = FitOlpp(x, w, options);
     ASSERT_EQ(olpp.projection.cols(), 4);
-    EXPECT_LT((olpp.projection.transpose() * olpp.projection - Eigen::Matrix4d::Identity()).norm(), 1e-9);
+    EXPECT_LT((olpp.projection.transpose() * olpp.projection - Eigen::Matrix4d::Identity()).norm(),
+              1e-9);
     EXPECT_LT(olpp.orthogonality_defect, 1e-8);
 
     const Eigen::MatrixXd y = olpp.pca_components.transpose() * (x.colwise() - olpp.mean);
@@ -75,8 +77,8 @@ TEST(Olpp, MatchesAnIndependentDenseSolution) {
         const Eigen::HouseholderQR<Eigen::MatrixXd> qr(found);
         q = (qr.householderQ() * Eigen::MatrixXd::Identity(r, r)).rightCols(r - k);
       }
-      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(
-          q.transpose() * s_l * q, q.transpose() * s_d * q);
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(q.transpose() * s_l * q,
+                                                                          q.transpose() * s_d * q);
       Eigen::VectorXd a = q * ges.eigenvectors().col(0);
       a.normalize();
       const double reference = a.dot(s_l * a) / a.dot(s_d * a);
@@ -98,7 +100,8 @@ TEST(Olpp, FullRankBackProjectionIsExact) {
   options.dims = 3;
   const Olpp olpp = FitOlpp(x, ChainWeights(x, HeatKernelScale(x, ChainWeights(x, 1.0))), options);
   const Eigen::MatrixXd back =
-      (olpp.projection * (olpp.projection.transpose() * (x.colwise() - olpp.mean))).colwise() + olpp.mean;
+      (olpp.projection * (olpp.projection.transpose() * (x.colwise() - olpp.mean))).colwise() +
+      olpp.mean;
   EXPECT_LT((back - x).cwiseAbs().maxCoeff(), 1e-9);
 }
 

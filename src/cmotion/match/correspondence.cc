@@ -31,8 +31,8 @@ std::vector<int> LongestIncreasing(const std::vector<int>& values) {
   for (int k = 0; k < static_cast<int>(values.size()); ++k) {
     const int v = values[k];
     if (v < 0) continue;
-    const int slot =
-        static_cast<int>(std::lower_bound(tail_value.begin(), tail_value.end(), v) - tail_value.begin());
+    const int slot = static_cast<int>(std::lower_bound(tail_value.begin(), tail_value.end(), v) -
+                                      tail_value.begin());
     if (slot > 0) parent[k] = tail_pos[slot - 1];
     if (slot == static_cast<int>(tail_value.size())) {
       tail_value.push_back(v);
@@ -52,8 +52,8 @@ std::vector<int> LongestIncreasing(const std::vector<int>& values) {
 // candidates among `candidates` (in cyclic order) minimizing the summed cost
 // cost(o, c); when there are fewer candidates than outliers, candidates may
 // repeat (non-decreasing). Dynamic programming, O(k m).
-std::vector<int> MonotoneChoice(const std::vector<int>& outliers, const std::vector<int>& candidates,
-                                const Eigen::MatrixXd& cost) {
+std::vector<int> MonotoneChoice(const std::vector<int>& outliers,
+                                const std::vector<int>& candidates, const Eigen::MatrixXd& cost) {
   const int k = static_cast<int>(outliers.size()), m = static_cast<int>(candidates.size());
   std::vector<int> choice(k, -1);
   if (k == 0 || m == 0) return choice;
@@ -173,7 +173,8 @@ std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int 
   return member;
 }
 
-Correspondence Correspond(const Contour& a, const Contour& b, const CorrespondenceOptions& options) {
+Correspondence Correspond(const Contour& a, const Contour& b,
+                          const CorrespondenceOptions& options) {
   options.Check();
   const int na = static_cast<int>(a.cols()), nb = static_cast<int>(b.cols());
   CMOTION_CHECK(na >= 8 && nb >= 8) << "contours need at least 8 points";
@@ -243,8 +244,8 @@ Correspondence Correspond(const Contour& a, const Contour& b, const Corresponden
     for (int i = 0; i < na; ++i) {
       const int j = result.corrected[i];
       result.target_arc(i) = j >= 0 ? arc_b(j) : std::numeric_limits<double>::quiet_NaN();
-      result.target_points.col(i) = j >= 0 ? Eigen::Vector2d(b.col(j))
-                                           : Eigen::Vector2d::Constant(std::nan(""));
+      result.target_points.col(i) =
+          j >= 0 ? Eigen::Vector2d(b.col(j)) : Eigen::Vector2d::Constant(std::nan(""));
     }
     return result;
   }
@@ -253,7 +254,8 @@ Correspondence Correspond(const Contour& a, const Contour& b, const Corresponden
   Contour dense(2, m);
   Points2 dense_tangent(2, m);
   for (int k = 0; k < m; ++k) dense.col(k) = PointAtArc(b, arc_b, perimeter * k / m);
-  for (int k = 0; k < m; ++k) dense_tangent.col(k) = dense.col((k + 1) % m) - dense.col((k + m - 1) % m);
+  for (int k = 0; k < m; ++k)
+    dense_tangent.col(k) = dense.col((k + 1) % m) - dense.col((k + m - 1) % m);
   const Eigen::MatrixXd dense_cost =
       ChiSquaredCosts(ha, ShapeContextsAt(dense, dense_tangent, b, options.shape_context));
   // Dense position of a's point i, from the corrected match of the nearest
@@ -263,8 +265,8 @@ Correspondence Correspond(const Contour& a, const Contour& b, const Corresponden
       for (int q : {i + r, i - r}) {
         const int s2 = Mod(q, na);
         if (!result.error_match[s2] && result.corrected[s2] >= 0) {
-          const double pos = arc_b(result.corrected[s2]) / perimeter * m -
-                             static_cast<double>(q - i) * m / na;
+          const double pos =
+              arc_b(result.corrected[s2]) / perimeter * m - static_cast<double>(q - i) * m / na;
           return Mod(static_cast<int>(std::lround(pos)), m);
         }
       }
@@ -275,7 +277,8 @@ Correspondence Correspond(const Contour& a, const Contour& b, const Corresponden
   std::vector<double> pos(na);
   auto align = [&](const Eigen::MatrixXd& c, int anchor0, int anchor_half) {
     const std::vector<double> first = AlignCycles(c, 0, anchor0, u, options.stretch_penalty);
-    const std::vector<double> second = AlignCycles(c, half, anchor_half, u, options.stretch_penalty);
+    const std::vector<double> second =
+        AlignCycles(c, half, anchor_half, u, options.stretch_penalty);
     for (int i = 0; i < na; ++i) {
       const bool near_first_start = i < na / 4 || i >= na - na / 4;
       pos[i] = near_first_start ? second[i] : first[i];
@@ -297,8 +300,8 @@ Correspondence Correspond(const Contour& a, const Contour& b, const Corresponden
     Eigen::MatrixXd combined = dense_cost;
     for (int i = 0; i < na; ++i) {
       for (int k = 0; k < m; ++k) {
-        combined(i, k) += options.geometric_weight *
-                          (warped.col(i) - dense.col(k)).squaredNorm() / (spacing * spacing);
+        combined(i, k) += options.geometric_weight * (warped.col(i) - dense.col(k)).squaredNorm() /
+                          (spacing * spacing);
       }
     }
     align(combined, Mod(static_cast<int>(std::lround(pos[0])), m),

@@ -126,12 +126,11 @@ TEST_P(CorrespondenceAccuracy, FinalBeatsAssignmentAndMeetsTheFloor) {
   EXPECT_GE(final_acc, assigned);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Pairs, CorrespondenceAccuracy,
-    // Floors a little under what the method measured when they were set.
-    ::testing::Values(PairCase{"walk", "adult", "adult", 3, 4, 0.80},
-                      PairCase{"jumpingjack", "child", "child", 2, 7, 0.35},
-                      PairCase{"squat", "adult", "stocky", 5, 5, 0.75}));
+INSTANTIATE_TEST_SUITE_P(Pairs, CorrespondenceAccuracy,
+                         // Floors a little under what the method measured when they were set.
+                         ::testing::Values(PairCase{"walk", "adult", "adult", 3, 4, 0.80},
+                                           PairCase{"jumpingjack", "child", "child", 2, 7, 0.35},
+                                           PairCase{"squat", "adult", "stocky", 5, 5, 0.75}));
 
 }  // namespace
 }  // namespace cmotion
@@ -155,8 +154,7 @@ TEST(CorrespondenceNoise, NoisySilhouettesKeepAccuracy) {
       puppet::RenderPose(seq.poses[t + 1], o.render, nullptr, &mb);
       auto score = [&](const cv::Mat& a_mask, const cv::Mat& b_mask) {
         const Contour a = ExtractContour(a_mask), b = ExtractContour(b_mask);
-        const CorrespondenceTruth truth =
-            TrueCorrespondence(seq.poses[t], a, seq.poses[t + 1], b);
+        const CorrespondenceTruth truth = TrueCorrespondence(seq.poses[t], a, seq.poses[t + 1], b);
         return MatchAccuracy(Correspond(a, b).target_arc, truth, b);
       };
       cv::Mat na = JitterMaskBoundary(ma, 2.0, 11u + t), nb = JitterMaskBoundary(mb, 2.0, 12u + t);

@@ -18,8 +18,10 @@ double FastAtan2(double y, double x) {
   const double lo = std::min(ax, ay), hi = std::max(ax, ay);
   if (hi == 0) return 0.0;
   const double t = lo / hi, t2 = t * t;
-  const double r0 = t * (0.99997726 + t2 * (-0.33262347 + t2 * (0.19354346 + t2 * (-0.11643287 +
-                                                                    t2 * (0.05265332 - t2 * 0.01172120)))));
+  const double r0 =
+      t * (0.99997726 +
+           t2 * (-0.33262347 +
+                 t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 - t2 * 0.01172120)))));
   double r = r0;
   if (ay > ax) r = std::numbers::pi / 2 - r;
   if (x < 0) r = std::numbers::pi - r;
@@ -58,9 +60,8 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
   const double two_pi = 2 * std::numbers::pi;
   Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, nr * na);
   for (int i = 0; i < q_count; ++i) {
-    const double ref = options.tangent_relative
-                           ? std::atan2(query_tangents(1, i), query_tangents(0, i))
-                           : 0.0;
+    const double ref =
+        options.tangent_relative ? std::atan2(query_tangents(1, i), query_tangents(0, i)) : 0.0;
     int counted = 0;
     for (int j = 0; j < n; ++j) {
       const double dx = points(0, j) - queries(0, i), dy = points(1, j) - queries(1, i);
@@ -84,7 +85,8 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
 Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& options) {
   const int n = static_cast<int>(points.cols());
   Points2 tangents(2, n);
-  for (int i = 0; i < n; ++i) tangents.col(i) = points.col((i + 1) % n) - points.col((i + n - 1) % n);
+  for (int i = 0; i < n; ++i)
+    tangents.col(i) = points.col((i + 1) % n) - points.col((i + n - 1) % n);
   return ShapeContextsAt(points, tangents, points, options);
 }
 

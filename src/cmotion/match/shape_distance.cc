@@ -11,10 +11,10 @@ double ShapeDistanceFromHistograms(const Eigen::MatrixXd& ha, const Eigen::Matri
   constexpr double kDummy = 1.0;  // the largest value eq. 2 takes
   const AssignmentResult ab = SolveAssignment(cost, kDummy);
   const AssignmentResult ba = SolveAssignment(cost.transpose(), kDummy);
-  const double unmatched_a = static_cast<double>(
-      std::count(ab.row_to_col.begin(), ab.row_to_col.end(), -1));
-  const double unmatched_b = static_cast<double>(
-      std::count(ba.row_to_col.begin(), ba.row_to_col.end(), -1));
+  const double unmatched_a =
+      static_cast<double>(std::count(ab.row_to_col.begin(), ab.row_to_col.end(), -1));
+  const double unmatched_b =
+      static_cast<double>(std::count(ba.row_to_col.begin(), ba.row_to_col.end(), -1));
   return (ab.cost + kDummy * unmatched_a) / static_cast<double>(ha.rows()) +
          (ba.cost + kDummy * unmatched_b) / static_cast<double>(hb.rows());
 }

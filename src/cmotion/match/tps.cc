@@ -62,12 +62,11 @@ Eigen::Vector2d ThinPlateSpline::Apply(const Eigen::Vector2d& p) const {
 
 Points2 ThinPlateSpline::Apply(const Points2& points) const {
   Points2 out(2, points.cols());
-  for (Eigen::Index k = 0; k < points.cols(); ++k) out.col(k) = Apply(Eigen::Vector2d(points.col(k)));
+  for (Eigen::Index k = 0; k < points.cols(); ++k)
+    out.col(k) = Apply(Eigen::Vector2d(points.col(k)));
   return out;
 }
 
-double ThinPlateSpline::BendingEnergy() const {
-  return (w_.transpose() * kernel_ * w_).trace();
-}
+double ThinPlateSpline::BendingEnergy() const { return (w_.transpose() * kernel_ * w_).trace(); }
 
 }  // namespace cmotion

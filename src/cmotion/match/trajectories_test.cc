@@ -44,7 +44,8 @@ TEST(Trajectories, TrackedPointsLieOnEachFramesContour) {
     const Eigen::VectorXd arc = ArcLengths(contours[t]);
     for (Eigen::Index i = 0; i < traj[t].cols(); ++i) {
       double d = 0;
-      ProjectToPolygon(contours[t], arc, traj[t].col(i), 0, static_cast<int>(contours[t].cols()), &d);
+      ProjectToPolygon(contours[t], arc, traj[t].col(i), 0, static_cast<int>(contours[t].cols()),
+                       &d);
       EXPECT_LT(d, 1e-6);
     }
   }

@@ -20,7 +20,9 @@ namespace cmotion {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 double Height(const Contour& c) { return c.row(1).maxCoeff() - c.row(1).minCoeff(); }
 
@@ -92,8 +94,10 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
 
   t0 = Clock::now();
   cv::Mat photo_bgr;
-  if (photo.channels() == 4) cv::cvtColor(photo, photo_bgr, cv::COLOR_BGRA2BGR);
-  else photo_bgr = photo;
+  if (photo.channels() == 4)
+    cv::cvtColor(photo, photo_bgr, cv::COLOR_BGRA2BGR);
+  else
+    photo_bgr = photo;
   cv::Mat background;
   switch (options.background) {
     case BackgroundMode::kInpaint:
@@ -135,7 +139,8 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
         cv::Vec4b* o = frame.ptr<cv::Vec4b>(y);
         for (int x = 0; x < frame.cols; ++x) {
           const int a = p[x][3];
-          for (int k = 0; k < 3; ++k) o[x][k] = static_cast<uchar>((p[x][k] * a + b[x][k] * (255 - a) + 127) / 255);
+          for (int k = 0; k < 3; ++k)
+            o[x][k] = static_cast<uchar>((p[x][k] * a + b[x][k] * (255 - a) + 127) / 255);
           o[x][3] = 255;
         }
       }

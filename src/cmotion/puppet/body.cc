@@ -44,8 +44,8 @@ double Body::VerticalSum() const {
 }
 
 const std::vector<std::string>& BodyPresetNames() {
-  static const std::vector<std::string> kNames = {"adult", "tall-slim", "stocky",
-                                                  "child", "long-legged"};
+  static const std::vector<std::string> kNames = {"adult", "tall-slim", "stocky", "child",
+                                                  "long-legged"};
   return kNames;
 }
 
@@ -60,10 +60,9 @@ Body BodyPreset(const std::string& name) {
     b.upper_leg = 0.25, b.lower_leg = 0.25, b.torso = 0.29, b.head = 0.12;
     b.neck = 0.05, b.ankle_height = 0.04;
     const double k = 0.74;
-    for (double* r : {&b.chest_radius, &b.waist_radius, &b.pelvis_radius,
-                      &b.upper_arm_radius, &b.lower_arm_radius,
-                      &b.upper_leg_radius, &b.lower_leg_radius,
-                      &b.neck_radius}) {
+    for (double* r :
+         {&b.chest_radius, &b.waist_radius, &b.pelvis_radius, &b.upper_arm_radius,
+          &b.lower_arm_radius, &b.upper_leg_radius, &b.lower_leg_radius, &b.neck_radius}) {
       *r *= k;
     }
     b.shoulder_half_width *= 0.85, b.hip_half_width *= 0.8;
@@ -75,10 +74,9 @@ Body BodyPreset(const std::string& name) {
     b.upper_leg = 0.22, b.lower_leg = 0.22, b.torso = 0.34, b.head = 0.14;
     b.neck = 0.04, b.ankle_height = 0.04;
     const double k = 1.42;
-    for (double* r : {&b.chest_radius, &b.waist_radius, &b.pelvis_radius,
-                      &b.upper_arm_radius, &b.lower_arm_radius,
-                      &b.upper_leg_radius, &b.lower_leg_radius,
-                      &b.neck_radius, &b.hand_radius}) {
+    for (double* r : {&b.chest_radius, &b.waist_radius, &b.pelvis_radius, &b.upper_arm_radius,
+                      &b.lower_arm_radius, &b.upper_leg_radius, &b.lower_leg_radius, &b.neck_radius,
+                      &b.hand_radius}) {
       *r *= k;
     }
     b.waist_radius *= 1.1;

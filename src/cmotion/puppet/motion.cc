@@ -132,8 +132,8 @@ double MotionTiming::PhaseAt(double t) const {
 }
 
 const std::vector<std::string>& MotionNames() {
-  static const std::vector<std::string> kNames = {
-      "walk", "run", "wave", "jumpingjack", "squat", "kick", "bend"};
+  static const std::vector<std::string> kNames = {"walk",  "run",  "wave", "jumpingjack",
+                                                  "squat", "kick", "bend"};
   return kNames;
 }
 

@@ -47,8 +47,8 @@ Material MaterialFor(int part, const Capsule& c, const Vec2& p) {
 
 // Stable hash noise in [0, 1) for the textured background.
 double Hash(int x, int y) {
-  std::uint32_t h = static_cast<std::uint32_t>(x) * 374761393u +
-                    static_cast<std::uint32_t>(y) * 668265263u;
+  std::uint32_t h =
+      static_cast<std::uint32_t>(x) * 374761393u + static_cast<std::uint32_t>(y) * 668265263u;
   h = (h ^ (h >> 13)) * 1274126177u;
   h ^= h >> 16;
   return (h & 0xffffff) / static_cast<double>(0x1000000);
@@ -106,8 +106,8 @@ cv::Vec3b Shade(const Pose& pose, const Material& m, bool pattern) {
       const int ca = static_cast<int>(std::floor(along_px / cell));
       const int cp = static_cast<int>(std::floor(across_px / cell));
       k = ((ca + cp) & 1) ? 1.0 : 0.72;  // checks
-    } else if (part != Part::kHead && part != Part::kNeck &&
-               part != Part::kHand0 && part != Part::kHand1) {
+    } else if (part != Part::kHead && part != Part::kNeck && part != Part::kHand0 &&
+               part != Part::kHand1) {
       const int band = static_cast<int>(std::floor(along_px / (0.8 * cell)));
       k = (band & 1) ? 1.0 : 0.65;  // stripes across the limb
     }
@@ -137,9 +137,9 @@ cv::Vec3b Shade(const Pose& pose, const Material& m, bool pattern) {
 
 const char* PartName(int part) {
   static const char* kNames[kPartCount] = {
-      "pelvis",      "torso",       "neck",   "head",        "upper_arm_0", "lower_arm_0",
-      "hand_0",      "upper_arm_1", "lower_arm_1", "hand_1", "upper_leg_0", "lower_leg_0",
-      "foot_0",      "upper_leg_1", "lower_leg_1", "foot_1"};
+      "pelvis", "torso",       "neck",        "head",   "upper_arm_0", "lower_arm_0",
+      "hand_0", "upper_arm_1", "lower_arm_1", "hand_1", "upper_leg_0", "lower_leg_0",
+      "foot_0", "upper_leg_1", "lower_leg_1", "foot_1"};
   CMOTION_CHECK(part >= 0 && part < kPartCount) << "part " << part;
   return kNames[part];
 }
@@ -226,8 +226,7 @@ Pose BuildPose(const Body& body, View view, const JointAngles& q, const Vec2& ro
   const Vec2 neck_base = root + body.torso * S * up;
   // Seen from the side, the trunk shows its depth, thinner than its width.
   const double depth = front ? 1.0 : 0.72;
-  set(Part::kTorso, root, neck_base, depth * body.waist_radius * S,
-      depth * body.chest_radius * S);
+  set(Part::kTorso, root, neck_base, depth * body.waist_radius * S, depth * body.chest_radius * S);
   const Vec2 side_x(1, 0);
   const double pelvis_half = front ? body.hip_half_width * S : 0.015 * S;
   set(Part::kPelvis, root - pelvis_half * side_x, root + pelvis_half * side_x,
@@ -239,8 +238,8 @@ Pose BuildPose(const Body& body, View view, const JointAngles& q, const Vec2& ro
       body.neck_radius * S * 0.95);
   const double head_r = 0.5 * body.head * S;
   const Vec2 head_centre = neck_top + head_r * neck_dir;
-  set(Part::kHead, head_centre - 0.12 * head_r * neck_dir,
-      head_centre + 0.12 * head_r * neck_dir, 0.88 * head_r, 0.88 * head_r);
+  set(Part::kHead, head_centre - 0.12 * head_r * neck_dir, head_centre + 0.12 * head_r * neck_dir,
+      0.88 * head_r, 0.88 * head_r);
 
   pose.joints = {{"pelvis", root}, {"neck_base", neck_base}, {"head", head_centre}};
   const Vec2 torso_perp(-up.y(), up.x());  // points to image -x when upright
@@ -291,11 +290,11 @@ Pose BuildPose(const Body& body, View view, const JointAngles& q, const Vec2& ro
 
   using enum Part;
   const std::array<Part, kPartCount> side_order = {
-      kUpperArm1, kLowerArm1, kHand1, kUpperLeg1, kLowerLeg1, kFoot1, kPelvis, kTorso,
-      kNeck,      kHead,      kUpperLeg0, kLowerLeg0, kFoot0, kUpperArm0, kLowerArm0, kHand0};
+      kUpperArm1, kLowerArm1, kHand1,     kUpperLeg1, kLowerLeg1, kFoot1,     kPelvis,    kTorso,
+      kNeck,      kHead,      kUpperLeg0, kLowerLeg0, kFoot0,     kUpperArm0, kLowerArm0, kHand0};
   const std::array<Part, kPartCount> front_order = {
-      kUpperLeg1, kLowerLeg1, kFoot1, kUpperLeg0, kLowerLeg0, kFoot0, kUpperArm1, kLowerArm1,
-      kHand1,     kUpperArm0, kLowerArm0, kHand0, kPelvis, kTorso, kNeck, kHead};
+      kUpperLeg1, kLowerLeg1, kFoot1,     kUpperLeg0, kLowerLeg0, kFoot0, kUpperArm1, kLowerArm1,
+      kHand1,     kUpperArm0, kLowerArm0, kHand0,     kPelvis,    kTorso, kNeck,      kHead};
   const auto& order = front ? front_order : side_order;
   for (int k = 0; k < kPartCount; ++k) pose.back_to_front[k] = static_cast<int>(order[k]);
   return pose;
@@ -339,8 +338,7 @@ cv::Mat RenderBackground(const RenderOptions& options) {
   return bg;
 }
 
-void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image,
-                cv::Mat* mask) {
+void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image, cv::Mat* mask) {
   options.Check();
   const cv::Size size = options.size;
   cv::Mat owner(size, CV_8SC1, cv::Scalar(-1));
@@ -350,9 +348,11 @@ void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image,
     const Capsule& c = pose.parts[part];
     const double r = std::max(c.ra, c.rb);
     const int x0 = std::max(0, static_cast<int>(std::floor(std::min(c.a.x(), c.b.x()) - r)));
-    const int x1 = std::min(size.width - 1, static_cast<int>(std::ceil(std::max(c.a.x(), c.b.x()) + r)));
+    const int x1 =
+        std::min(size.width - 1, static_cast<int>(std::ceil(std::max(c.a.x(), c.b.x()) + r)));
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min(c.a.y(), c.b.y()) - r)));
-    const int y1 = std::min(size.height - 1, static_cast<int>(std::ceil(std::max(c.a.y(), c.b.y()) + r)));
+    const int y1 =
+        std::min(size.height - 1, static_cast<int>(std::ceil(std::max(c.a.y(), c.b.y()) + r)));
     for (int y = y0; y <= y1; ++y) {
       signed char* row = owner.ptr<signed char>(y);
       for (int x = x0; x <= x1; ++x) {

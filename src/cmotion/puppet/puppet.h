@@ -92,8 +92,8 @@ struct Pose {
 };
 
 /// Builds the pose of `body` at `angles`, hip centre at `root`.
-Pose BuildPose(const Body& body, View view, const JointAngles& angles,
-               const Eigen::Vector2d& root, double stature_px);
+Pose BuildPose(const Body& body, View view, const JointAngles& angles, const Eigen::Vector2d& root,
+               double stature_px);
 
 enum class Background { kPlain, kTextured, kTransparent };
 
@@ -107,8 +107,7 @@ struct RenderOptions {
 
 /// Draws `pose`: `image` is CV_8UC3 (or CV_8UC4 with alpha = mask for a
 /// transparent background), `mask` CV_8UC1 0/255 (pixel centres inside).
-void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image,
-                cv::Mat* mask);
+void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image, cv::Mat* mask);
 
 /// The background alone (what is behind the figure).
 cv::Mat RenderBackground(const RenderOptions& options);

@@ -125,8 +125,7 @@ TEST(Puppet, RootFromScalesTheDonorsRootMotion) {
   const double ratio = BodyPreset("child").stature / BodyPreset("adult").stature;
   EXPECT_LT((sb.poses[0].root - sown.poses[0].root).norm(), 1e-9);
   for (int t = 0; t < 20; ++t) {
-    const Vec2 expected =
-        sb.poses[0].root + ratio * (sa.poses[t].root - sa.poses[0].root);
+    const Vec2 expected = sb.poses[0].root + ratio * (sa.poses[t].root - sa.poses[0].root);
     EXPECT_LT((sb.poses[t].root - expected).norm(), 1e-9) << t;
   }
   EXPECT_GT(sa.poses[19].root.x() - sa.poses[0].root.x(), 50);  // the walk travels

@@ -18,14 +18,13 @@ using Vec2 = Eigen::Vector2d;
 
 // Root of `body` at frame t by ground contact: travel along x, soles on the
 // ground line, plus the motion's lift.
-Vec2 GroundedRoot(const Body& body, const MotionSpec& motion, const SequenceOptions& o,
-                  double t) {
+Vec2 GroundedRoot(const Body& body, const MotionSpec& motion, const SequenceOptions& o, double t) {
   const double S = o.StaturePx(body);
   const double phase = o.timing.PhaseAt(t);
   const JointAngles q = EvaluateMotion(motion, phase);
   const double leg = (body.upper_leg + body.lower_leg) * S;
   const double cycles = o.timing.speed * t / o.timing.period_frames;
-  const double start_x = o.start_x >= 0 ? o.start_x
+  const double start_x = o.start_x >= 0                ? o.start_x
                          : motion.travel_per_cycle > 0 ? 0.22 * o.render.size.width
                                                        : 0.5 * o.render.size.width;
   const double x = start_x + o.timing.travel * motion.travel_per_cycle * leg * cycles;
@@ -65,7 +64,7 @@ nlohmann::json BodyJson(const Body& b) {
 
 nlohmann::json AnglesJson(const JointAngles& q) {
   auto pair = [](const std::array<double, 2>& v) { return nlohmann::json::array({v[0], v[1]}); };
-  return {{"lean", q.lean},         {"neck", q.neck},   {"shoulder", pair(q.shoulder)},
+  return {{"lean", q.lean},         {"neck", q.neck},     {"shoulder", pair(q.shoulder)},
           {"elbow", pair(q.elbow)}, {"hip", pair(q.hip)}, {"knee", pair(q.knee)},
           {"ankle", pair(q.ankle)}};
 }
@@ -154,8 +153,8 @@ nlohmann::json SequenceMeta(const Sequence& sequence, const SequenceOptions& o) 
 
 void ValidateSequenceMeta(const nlohmann::json& meta, const std::string& source) {
   auto fail = [&source](const std::string& what) { throw InputError(source, what); };
-  auto require = [&](const nlohmann::json& obj, const char* key,
-                     nlohmann::json::value_t type, const std::string& where) {
+  auto require = [&](const nlohmann::json& obj, const char* key, nlohmann::json::value_t type,
+                     const std::string& where) {
     if (!obj.is_object() || !obj.contains(key)) fail(where + ": missing '" + key + "'");
     const auto& v = obj.at(key);
     bool ok = v.type() == type;
@@ -199,8 +198,8 @@ void ValidateSequenceMeta(const nlohmann::json& meta, const std::string& source)
     require_xy(require(f, "root", vt::array, where), where + ".root");
     const auto& joints = require(f, "joints", vt::object, where);
     for (const char* j : {"pelvis", "neck_base", "head", "shoulder_0", "elbow_0", "wrist_0",
-                          "hip_0", "knee_0", "ankle_0", "toe_0", "shoulder_1", "elbow_1",
-                          "wrist_1", "hip_1", "knee_1", "ankle_1", "toe_1"}) {
+                          "hip_0", "knee_0", "ankle_0", "toe_0", "shoulder_1", "elbow_1", "wrist_1",
+                          "hip_1", "knee_1", "ankle_1", "toe_1"}) {
       if (!joints.contains(j)) fail(where + ".joints: missing '" + j + "'");
       require_xy(joints[j], where + ".joints." + j);
     }

@@ -94,7 +94,8 @@ ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
     const int nn = static_cast<int>(e.neighbours.size());
     for (int a = 0; a < 2 * nn; ++a) {
       for (int b = 0; b < 2 * nn; ++b) {
-        t1.emplace_back(2 * e.neighbours[a / 2] + a % 2, 2 * e.neighbours[b / 2] + b % 2, hth(a, b));
+        t1.emplace_back(2 * e.neighbours[a / 2] + a % 2, 2 * e.neighbours[b / 2] + b % 2,
+                        hth(a, b));
       }
     }
     // Step 2: |v_j - v_i - R e|², one coordinate at a time.

@@ -60,7 +60,8 @@ cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Poin
   for (Eigen::Index f = 0; f < rest.triangles.cols(); ++f) {
     const int ia = rest.triangles(0, f), ib = rest.triangles(1, f), ic = rest.triangles(2, f);
     // Deformed corners in supersample pixel units.
-    const Eigen::Vector2d a = (deformed.col(ia) - offset) * ss, b = (deformed.col(ib) - offset) * ss,
+    const Eigen::Vector2d a = (deformed.col(ia) - offset) * ss,
+                          b = (deformed.col(ib) - offset) * ss,
                           c = (deformed.col(ic) - offset) * ss;
     const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (std::abs(area2) < 1e-12) continue;  // collapsed

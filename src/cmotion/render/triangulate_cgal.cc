@@ -55,7 +55,8 @@ TriangleMesh TriangulateContour(const Contour& contour, const TriangulateOptions
   }
   const double spacing = Perimeter(contour) / n;
   // Without seeds the domain is the bounded region the constraints enclose.
-  CGAL::refine_Delaunay_mesh_2(cdt, Criteria(options.shape_bound, options.max_edge_spacings * spacing));
+  CGAL::refine_Delaunay_mesh_2(cdt,
+                               Criteria(options.shape_bound, options.max_edge_spacings * spacing));
 
   TriangleMesh mesh;
   std::map<Cdt::Vertex_handle, int> index;
