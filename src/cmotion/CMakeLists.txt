@@ -42,7 +42,7 @@ cmotion_add_library(cmotion_render
 
 cmotion_add_library(cmotion_pipeline
   SOURCES pipeline/animate.cc
-  DEPS cmotion_render cmotion_match cmotion_manifold opencv_photo)
+  DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold opencv_photo)
 
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc

@@ -104,6 +104,25 @@ cv::Mat ReadMask(const std::filesystem::path& path) {
   return MaskFromImage(image);
 }
 
+cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background) {
+  CMOTION_CHECK_EQ(foreground.type(), CV_8UC4);
+  CMOTION_CHECK_EQ(background.type(), CV_8UC3);
+  CMOTION_CHECK(foreground.size() == background.size());
+  cv::Mat out(foreground.size(), CV_8UC3);
+  for (int y = 0; y < out.rows; ++y) {
+    const cv::Vec4b* f = foreground.ptr<cv::Vec4b>(y);
+    const cv::Vec3b* b = background.ptr<cv::Vec3b>(y);
+    cv::Vec3b* o = out.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < out.cols; ++x) {
+      const int a = f[x][3];
+      for (int c = 0; c < 3; ++c) {
+        o[x][c] = static_cast<uchar>((f[x][c] * a + b[x][c] * (255 - a) + 127) / 255);
+      }
+    }
+  }
+  return out;
+}
+
 void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path) {
   if (mask.size() != size) {
     throw InputError(path.string(), "is " + std::to_string(mask.cols) + "x" +

@@ -21,6 +21,10 @@ cv::Mat ReadMask(const std::filesystem::path& path);
 /// ReadMask. `image` is CV_8UC1, CV_8UC3 or CV_8UC4.
 cv::Mat MaskFromImage(const cv::Mat& image);
 
+/// `foreground` (CV_8UC4, straight alpha) over `background` (CV_8UC3, same
+/// size): CV_8UC3, rounded to nearest.
+cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background);
+
 /// Throws InputError naming `path` unless `mask` has the size `size`.
 void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path);
 

@@ -13,6 +13,7 @@
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
 #include "cmotion/io/atomic_output.h"
+#include "cmotion/io/image_io.h"
 
 namespace cmotion {
 namespace fs = std::filesystem;
@@ -45,19 +46,7 @@ cv::Mat ToBgr(const cv::Mat& frame, const cv::Scalar& matte) {
     return bgr;
   }
   CMOTION_CHECK_EQ(frame.channels(), 4);
-  bgr.create(frame.size(), CV_8UC3);
-  for (int y = 0; y < frame.rows; ++y) {
-    const cv::Vec4b* in = frame.ptr<cv::Vec4b>(y);
-    cv::Vec3b* out = bgr.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < frame.cols; ++x) {
-      const int a = in[x][3];
-      for (int c = 0; c < 3; ++c) {
-        out[x][c] =
-            static_cast<uchar>((in[x][c] * a + static_cast<int>(matte[c]) * (255 - a) + 127) / 255);
-      }
-    }
-  }
-  return bgr;
+  return CompositeOver(frame, cv::Mat(frame.size(), CV_8UC3, matte));
 }
 
 // An animated GIF streamed frame by frame with a local 255-colour palette per

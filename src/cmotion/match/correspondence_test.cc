@@ -17,7 +17,7 @@ namespace {
 
 // Brute force of eq. 3 on a cycle: the largest subset whose matches are in
 // cyclic order (at most one descent going once around, wrap included).
-int BruteForceCyclicOrder(const std::vector<int>& match, int m) {
+int BruteForceCyclicOrder(const std::vector<int>& match) {
   const int n = static_cast<int>(match.size());
   int best = 0;
   for (int mask = 1; mask < (1 << n); ++mask) {
@@ -31,7 +31,6 @@ int BruteForceCyclicOrder(const std::vector<int>& match, int m) {
     }
     if (v.size() == 1 || descents <= 1) best = std::max(best, static_cast<int>(v.size()));
   }
-  (void)m;
   return best;
 }
 
@@ -44,7 +43,7 @@ TEST(CyclicOrder, MatchesBruteForce) {
     std::shuffle(perm.begin(), perm.end(), rng);
     const std::vector<bool> member = LongestCyclicOrderedSubset(perm, n);
     const int size = static_cast<int>(std::count(member.begin(), member.end(), true));
-    EXPECT_EQ(size, BruteForceCyclicOrder(perm, n)) << "trial " << trial;
+    EXPECT_EQ(size, BruteForceCyclicOrder(perm)) << "trial " << trial;
     // The members themselves are in cyclic order.
     std::vector<int> v;
     for (int i = 0; i < n; ++i) {

@@ -9,6 +9,7 @@
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
+#include "cmotion/io/image_io.h"
 #include "cmotion/manifold/contour_manifold.h"
 #include "cmotion/match/correspondence.h"
 #include "cmotion/match/trajectories.h"
@@ -132,18 +133,8 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
     if (options.background == BackgroundMode::kTransparent) {
       result.frames.push_back(person);
     } else {
-      cv::Mat frame(photo.size(), CV_8UC4);
-      for (int y = 0; y < frame.rows; ++y) {
-        const cv::Vec4b* p = person.ptr<cv::Vec4b>(y);
-        const cv::Vec3b* b = background.ptr<cv::Vec3b>(y);
-        cv::Vec4b* o = frame.ptr<cv::Vec4b>(y);
-        for (int x = 0; x < frame.cols; ++x) {
-          const int a = p[x][3];
-          for (int k = 0; k < 3; ++k)
-            o[x][k] = static_cast<uchar>((p[x][k] * a + b[x][k] * (255 - a) + 127) / 255);
-          o[x][3] = 255;
-        }
-      }
+      cv::Mat frame;
+      cv::cvtColor(CompositeOver(person, background), frame, cv::COLOR_BGR2BGRA);
       result.frames.push_back(frame);
     }
     if (progress) progress(t + 1, frames);

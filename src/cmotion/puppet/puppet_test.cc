@@ -64,9 +64,7 @@ TEST(Puppet, EveryMotionAndBodyRenders) {
 }
 
 TEST(Puppet, StandingAdultIsItsStatureTall) {
-  SequenceOptions o = Options("walk", "adult", 1);
-  o.timing.travel = 0;
-  Body b = BodyPreset("adult");
+  const Body b = BodyPreset("adult");
   const Pose pose = BuildPose(b, View::kFront, JointAngles{}, Vec2(180, 200), 200);
   // Head top minus sole: head top is the head capsule's far cap.
   const Capsule& head = pose.parts[static_cast<int>(Part::kHead)];
