@@ -87,22 +87,33 @@ std::vector<ManifoldStudyRow> RunManifoldStudy(const ManifoldStudyOptions& o) {
     std::vector<Points2> clean, damaged;
     StudyTrajectories(motion, o, &clean, &damaged);
     const double before = Rms(damaged, clean);
+    auto add = [&](const std::string& model, const ContourManifoldOptions& mo) {
+      ManifoldStudyRow row;
+      row.motion = motion;
+      row.model = model;
+      row.dims = mo.dims;
+      row.clean_rms = Rms(ContourManifold(clean, mo).back_projected(), clean);
+      row.noisy_rms = before;
+      const ContourManifold denoised(damaged, mo);
+      row.denoised_rms = Rms(denoised.back_projected(), clean);
+      row.outliers = denoised.outlier_count();
+      rows.push_back(row);
+    };
     for (FeatureMap feature : {FeatureMap::kLiteral, FeatureMap::kWindow}) {
       for (int k : o.dims) {
         if (feature == FeatureMap::kLiteral && k > 3) continue;
         ContourManifoldOptions mo = o.manifold;
         mo.feature = feature;
+        mo.back_projection = BackProjection::kTruncated;
+        mo.pca_tolerance = o.truncated_pca_tolerance;
         mo.dims = k;
-        ManifoldStudyRow row;
-        row.motion = motion;
-        row.feature = feature;
-        row.dims = k;
-        row.clean_rms = Rms(ContourManifold(clean, mo).back_projected(), clean);
-        row.noisy_rms = before;
-        row.denoised_rms = Rms(ContourManifold(damaged, mo).back_projected(), clean);
-        rows.push_back(row);
+        add(feature == FeatureMap::kLiteral ? "literal" : "window", mo);
       }
     }
+    ContourManifoldOptions mo = o.manifold;
+    mo.feature = FeatureMap::kWindow;
+    mo.back_projection = BackProjection::kShrunk;
+    add("default", mo);
   }
   return rows;
 }

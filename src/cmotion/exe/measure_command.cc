@@ -21,11 +21,19 @@ int RunMeasure(int argc, char** argv) {
   CorrespondenceStudyOptions study;
   bool json = false;
   int frames = 24;
-  double pca_tolerance = 1e-2;
-  int window = 3;  // the library default
+  double pca_tolerance = 1e-2;  // the truncated window map's
+  int window = 3;               // the library default
+  int spatial = 0;
+  int robust = ContourManifoldOptions().robust_iterations;
   app.add_option("--window", window, "manifold: temporal radius w of the window feature")
       ->capture_default_str();
-  app.add_option("--pca-tolerance", pca_tolerance, "manifold: PCA variance cut-off")
+  app.add_option("--robust-iterations", robust,
+                 "manifold: robust re-projection rounds (default model)")
+      ->capture_default_str();
+  app.add_option("--spatial", spatial, "manifold: spatial radius s of the window feature")
+      ->capture_default_str();
+  app.add_option("--pca-tolerance", pca_tolerance,
+                 "manifold: PCA variance cut-off of the truncated window rows")
       ->capture_default_str();
   app.add_option("what", what, "what to measure: correspondence, trajectories")->required();
   app.add_option("--frames", frames, "frames per sequence (trajectories)")->capture_default_str();
@@ -47,6 +55,7 @@ int RunMeasure(int argc, char** argv) {
                                  "' (known: correspondence, trajectories, manifold)");
   }
   if (frames < 2 || frames > 1000) throw InputError("--frames", "must be 2..1000");
+  if (robust < 0 || robust > 1000) throw InputError("--robust-iterations", "must be 0..1000");
   if (study.contour.points < 8 || study.contour.points > 5000) {
     throw InputError("--points", "must be 8..5000");
   }
@@ -58,8 +67,10 @@ int RunMeasure(int argc, char** argv) {
     mo.points = study.contour.points;
     mo.frames = frames;
     mo.jitter = study.boundary_jitter > 0 ? study.boundary_jitter : 2.0;
-    mo.manifold.pca_tolerance = pca_tolerance;
+    mo.truncated_pca_tolerance = pca_tolerance;
     mo.manifold.temporal_radius = window;
+    mo.manifold.spatial_radius = spatial;
+    mo.manifold.robust_iterations = robust;
     const auto rows = RunManifoldStudy(mo);
     nlohmann::json out = nlohmann::json::array();
     if (!json) {
@@ -68,11 +79,11 @@ int RunMeasure(int argc, char** argv) {
           "n = %d, %d frames;\nbefore/after: trajectories from masks with ±%.1f px jitter "
           "and %d damaged arms, against the clean truth\n",
           mo.points, mo.frames, mo.jitter, mo.damaged_frames);
-      std::printf("%-12s %-8s %3s %9s %9s %9s %9s\n", "motion", "feature", "k", "clean", "before",
+      std::printf("%-12s %-8s %3s %9s %9s %9s %9s\n", "motion", "model", "k", "clean", "before",
                   "after", "reduction");
     }
     for (const auto& r : rows) {
-      const char* feature = r.feature == FeatureMap::kLiteral ? "literal" : "window";
+      const char* feature = r.model.c_str();
       const double reduction = 1.0 - r.denoised_rms / r.noisy_rms;
       if (json) {
         out.push_back({{"motion", r.motion},
@@ -81,10 +92,33 @@ int RunMeasure(int argc, char** argv) {
                        {"clean_rms", r.clean_rms},
                        {"before_rms", r.noisy_rms},
                        {"after_rms", r.denoised_rms},
-                       {"reduction", reduction}});
+                       {"reduction", reduction},
+                       {"outliers", r.outliers}});
       } else {
-        std::printf("%-12s %-8s %3d %9.3f %9.3f %9.3f %8.1f%%\n", r.motion.c_str(), feature, r.dims,
-                    r.clean_rms, r.noisy_rms, r.denoised_rms, 100 * reduction);
+        const std::string k = r.model == "default" ? "-" : std::to_string(r.dims);
+        std::printf("%-12s %-8s %3s %9.3f %9.3f %9.3f %8.1f%%\n", r.motion.c_str(), feature,
+                    k.c_str(), r.clean_rms, r.noisy_rms, r.denoised_rms, 100 * reduction);
+      }
+    }
+    if (!json) {
+      // The default model over all motions.
+      double clean_max = 0, clean_sq = 0, before_sq = 0, after_sq = 0, worst = 1;
+      int count = 0;
+      for (const auto& r : rows) {
+        if (r.model != "default") continue;
+        clean_max = std::max(clean_max, r.clean_rms);
+        clean_sq += r.clean_rms * r.clean_rms;
+        before_sq += r.noisy_rms * r.noisy_rms;
+        after_sq += r.denoised_rms * r.denoised_rms;
+        worst = std::min(worst, 1.0 - r.denoised_rms / r.noisy_rms);
+        ++count;
+      }
+      if (count > 0) {
+        std::printf(
+            "default over %d motions: clean RMS %.3f (worst motion %.3f), error reduction "
+            "%.1f%% (worst motion %.1f%%)\n",
+            count, std::sqrt(clean_sq / count), clean_max,
+            100 * (1 - std::sqrt(after_sq / before_sq)), 100 * worst);
       }
     }
     if (json) std::cout << out.dump(1) << "\n";

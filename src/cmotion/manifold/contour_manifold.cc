@@ -19,6 +19,9 @@ void ContourManifoldOptions::Check() const {
   CMOTION_CHECK(time_scale > 0) << "ContourManifoldOptions.time_scale";
   CMOTION_CHECK(kappa >= 0) << "ContourManifoldOptions.kappa";
   CMOTION_CHECK(pca_tolerance >= 0 && pca_tolerance < 1) << "ContourManifoldOptions.pca_tolerance";
+  CMOTION_CHECK_GE(robust_iterations, 0) << "ContourManifoldOptions.robust_iterations";
+  CMOTION_CHECK(outlier_threshold > 0) << "ContourManifoldOptions.outlier_threshold";
+  CMOTION_CHECK(outlier_floor >= 0) << "ContourManifoldOptions.outlier_floor";
 }
 
 Eigen::SparseMatrix<double> ContourGraph(int frames, int points) {
@@ -77,15 +80,21 @@ Eigen::MatrixXd NodeFeatures(const std::vector<Points2>& traj,
   return f;
 }
 
-std::vector<Points2> ContourManifold::BackProject(const Eigen::MatrixXd& features,
-                                                  const std::vector<Points2>& traj) const {
+std::vector<Points2> ContourManifold::BackProject(const std::vector<Points2>& traj) const {
+  // x ≈ mean + A diag(g) Aᵀ (x − mean), applied node by node (d by d).
   const Eigen::MatrixXd& a = olpp_.projection;
-  const Eigen::MatrixXd recon =
-      (a * (a.transpose() * (features.colwise() - olpp_.mean))).colwise() + olpp_.mean;
+  const Eigen::MatrixXd op = a * gains_.asDiagonal() * a.transpose();
+  const Eigen::VectorXd& mu = olpp_.mean;
+  const Eigen::Index d = op.rows();
+  Eigen::VectorXd feature(d), recon(d);
   std::vector<Points2> out(m_, Points2::Zero(2, n_));
   if (options_.feature == FeatureMap::kLiteral) {
     for (int t = 0; t < m_; ++t) {
-      for (int i = 0; i < n_; ++i) out[t].col(i) = recon.block<2, 1>(0, t * n_ + i);
+      for (int i = 0; i < n_; ++i) {
+        feature << traj[t](0, i), traj[t](1, i), options_.time_scale * t;
+        recon.noalias() = op * (feature - mu);
+        out[t].col(i) = recon.head<2>() + mu.head<2>();
+      }
     }
     return out;
   }
@@ -97,18 +106,24 @@ std::vector<Points2> ContourManifold::BackProject(const Eigen::MatrixXd& feature
     for (int i = 0; i < n_; ++i) {
       // The window's mean comes back from the input positions.
       Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      int c = 0;
       for (int dt = -w; dt <= w; ++dt) {
         const int tt = std::clamp(t + dt, 0, m_ - 1);
-        for (int ds = -s; ds <= s; ++ds) mean += traj[tt].col(Wrap(i + ds, n_));
+        for (int ds = -s; ds <= s; ++ds, ++c) {
+          feature.segment<2>(2 * c) = traj[tt].col(Wrap(i + ds, n_));
+          mean += feature.segment<2>(2 * c);
+        }
       }
       mean /= cells;
-      int c = 0;
+      for (int q = 0; q < cells; ++q) feature.segment<2>(2 * q) -= mean + mu.segment<2>(2 * q);
+      recon.noalias() = op * feature;
+      c = 0;
       for (int dt = -w; dt <= w; ++dt) {
         const int tt = t + dt;
         for (int ds = -s; ds <= s; ++ds, ++c) {
           if (tt < 0 || tt >= m_) continue;  // clamped copies are not estimates
           const int ii = Wrap(i + ds, n_);
-          out[tt].col(ii) += recon.block<2, 1>(2 * c, t * n_ + i) + mean;
+          out[tt].col(ii) += recon.segment<2>(2 * c) + mu.segment<2>(2 * c) + mean;
           weight[tt](ii) += 1;
         }
       }
@@ -144,15 +159,66 @@ ContourManifold::ContourManifold(const std::vector<Points2>& trajectories,
     }
   }
   // Steps 1, 4, 5: PCA, the OLPP basis, the embedding.
+  const bool shrunk = options_.feature == FeatureMap::kWindow &&
+                      options_.back_projection == BackProjection::kShrunk;
   OlppOptions olpp_options;
-  olpp_options.dims = options_.dims;
+  // Shrinkage weighs every coordinate of the PCA rank.
+  olpp_options.dims = shrunk ? static_cast<int>(features.rows()) : options_.dims;
   // The literal map keeps the paper's rule (drop only zero eigenvalues), so
   // that k = 3 is the identity it is in the text.
   olpp_options.pca_tolerance =
       options_.feature == FeatureMap::kLiteral ? 1e-10 : options_.pca_tolerance;
   olpp_ = FitOlpp(features, weights, olpp_options);
-  embedding_ = olpp_.projection.transpose() * (features.colwise() - olpp_.mean);
-  back_projected_ = BackProject(features, trajectories);
+  const Eigen::MatrixXd coords = olpp_.projection.transpose() * (features.colwise() - olpp_.mean);
+  const int k = std::min<int>(options_.dims, static_cast<int>(coords.rows()));
+  embedding_ = coords.topRows(k);
+  gains_ = Eigen::VectorXd::Ones(coords.rows());
+  outliers_.assign(m_, std::vector<bool>(n_, false));
+  if (!shrunk) {
+    back_projected_ = BackProject(trajectories);
+    return;
+  }
+  // The noise floor: the median of the smaller half of the PCA variances
+  // (a white-noise component adds the same variance to every direction).
+  std::vector<double> variances(olpp_.pca_variances.data(),
+                                olpp_.pca_variances.data() + olpp_.pca_variances.size());
+  std::sort(variances.begin(), variances.end());
+  const std::size_t half = std::max<std::size_t>(1, variances.size() / 2);
+  noise_floor_ = variances.size() >= 2 ? variances[half / 2] : 0.0;
+  for (Eigen::Index c = 0; c < coords.rows(); ++c) {
+    const double var = coords.row(c).squaredNorm() / static_cast<double>(coords.cols());
+    gains_(c) = var > 0 ? std::max(0.0, 1.0 - noise_floor_ / var) : 0.0;
+  }
+  // Robust re-projection: the basis stays; gross outliers (a limb bridged
+  // to the body for a frame, a blob) are replaced by their back-projection.
+  std::vector<Points2> observed = trajectories;
+  back_projected_ = BackProject(observed);
+  std::vector<double> distance(static_cast<std::size_t>(m_) * n_), sorted;
+  for (int round = 0; round < options_.robust_iterations; ++round) {
+    for (int t = 0; t < m_; ++t) {
+      for (int i = 0; i < n_; ++i) {
+        distance[t * n_ + i] = (trajectories[t].col(i) - back_projected_[t].col(i)).norm();
+      }
+    }
+    sorted = distance;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double limit = std::max(options_.outlier_floor,
+                                  options_.outlier_threshold * 1.4826 * sorted[sorted.size() / 2]);
+    outlier_count_ = 0;
+    bool any = false;  // outliers now or in the previous round: imputations to redo
+    for (int t = 0; t < m_; ++t) {
+      for (int i = 0; i < n_; ++i) {
+        const bool out = distance[t * n_ + i] > limit;
+        any = any || out || outliers_[t][i];
+        outliers_[t][i] = out;
+        outlier_count_ += out;
+        observed[t].col(i) = out ? Eigen::Vector2d(back_projected_[t].col(i))
+                                 : Eigen::Vector2d(trajectories[t].col(i));
+      }
+    }
+    if (!any) break;
+    back_projected_ = BackProject(observed);
+  }
 }
 
 Points2 ContourManifold::PostureAt(double t) const {

@@ -28,17 +28,40 @@ enum class FeatureMap {
   kWindow,
 };
 
+/// How the embedding maps back to trajectories.
+enum class BackProjection {
+  /// The paper's: x ≈ mean + A Aᵀ (x − mean) with the first k OLPP vectors.
+  kTruncated,
+  /// Every OLPP coordinate of the PCA rank, each scaled by its gain
+  /// g = max(0, 1 − σ²/var) (var: the coordinate's variance over the nodes;
+  /// σ²: the noise floor, the median of the smaller half of the PCA
+  /// eigenvalues), so that coordinates at the noise floor are dropped and
+  /// the rank follows the data; then robust re-projection: observations
+  /// farther than `outlier_threshold` robust deviations from their
+  /// back-projection are replaced by it and the back-projection repeated
+  /// (see docs/paper-map.md). The literal map always truncates.
+  kShrunk,
+};
+
 struct ContourManifoldOptions {
   FeatureMap feature = FeatureMap::kWindow;
-  int dims = 6;             // k, the embedding dimension
+  BackProjection back_projection = BackProjection::kShrunk;
+  int dims = 6;             // k, the embedding dimension (and the truncation)
   int temporal_radius = 3;  // w (window)
   int spatial_radius = 0;   // s (window)
   double time_scale = 1.0;  // literal: pixels per frame along t
   double kappa = 0;         // eq. 5; 0: mean squared edge length
   /// PCA step of the window map: components with variance at most this
-  /// fraction of the largest are dropped before OLPP (see docs/paper-map.md);
-  /// the literal map drops only zero eigenvalues, as the paper says.
-  double pca_tolerance = 1e-2;
+  /// fraction of the largest are dropped before OLPP. The default drops only
+  /// zero eigenvalues, as the paper says (the literal map always does); the
+  /// truncated window map measured best with 1e-2 (docs/paper-map.md).
+  double pca_tolerance = 1e-10;
+  /// kShrunk: re-projection rounds, and the outlier test: a point whose
+  /// observation is farther from its back-projection than
+  /// max(outlier_floor, outlier_threshold × 1.4826 × median distance) pixels.
+  int robust_iterations = 10;
+  double outlier_threshold = 8.0;
+  double outlier_floor = 1.0;
   void Check() const;
 };
 
@@ -57,6 +80,13 @@ class ContourManifold {
   double kappa() const { return kappa_; }
   /// The m back-projected postures (2 by n each).
   const std::vector<Points2>& back_projected() const { return back_projected_; }
+  /// kShrunk: the gain of each OLPP coordinate and the noise floor σ²
+  /// (squared feature units); kTruncated: ones and 0.
+  const Eigen::VectorXd& gains() const { return gains_; }
+  double noise_floor() const { return noise_floor_; }
+  /// Observations the robust re-projection replaced ([t][i]), and how many.
+  const std::vector<std::vector<bool>>& outliers() const { return outliers_; }
+  int outlier_count() const { return outlier_count_; }
 
   /// The posture at fractional time `t`: linear between back-projected
   /// frames inside [0, m-1]; outside, extended along the motion of the last
@@ -66,15 +96,18 @@ class ContourManifold {
   std::vector<Points2> Resample(double t0, double t1, int count) const;
 
  private:
-  std::vector<Points2> BackProject(const Eigen::MatrixXd& features,
-                                   const std::vector<Points2>& traj) const;
+  std::vector<Points2> BackProject(const std::vector<Points2>& traj) const;
 
   ContourManifoldOptions options_;
   int m_ = 0, n_ = 0;
   double kappa_ = 1;
   Olpp olpp_;
+  Eigen::VectorXd gains_;
+  double noise_floor_ = 0;
   Eigen::MatrixXd embedding_;
   std::vector<Points2> back_projected_;
+  std::vector<std::vector<bool>> outliers_;
+  int outlier_count_ = 0;
 };
 
 /// The feature vector of every node (column t·n + i) under options.feature.

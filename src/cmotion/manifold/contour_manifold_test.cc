@@ -1,5 +1,6 @@
 #include "cmotion/manifold/contour_manifold.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -58,15 +59,62 @@ TEST(ContourManifold, LiteralMapIsTheIdentityAtKThreeAndLosesShapeBelow) {
 TEST(ContourManifold, WindowMapReproducesSmoothMotionAndRemovesNoise) {
   const auto clean = Ellipse(30, 60);
   const ContourManifold m(clean, {});
-  EXPECT_LT(Rms(m.back_projected(), clean), 0.5);
+  EXPECT_LT(Rms(m.back_projected(), clean), 0.05);
+  EXPECT_EQ(m.outlier_count(), 0);
   EXPECT_LE(m.embedding().rows(), 6);  // k, or the PCA rank when smaller
   EXPECT_EQ(m.embedding().cols(), 30 * 60);
   const auto noisy = Ellipse(30, 60, 1.0, 7);
   const double before = Rms(noisy, clean);
-  const double after = Rms(ContourManifold(noisy, {}).back_projected(), clean);
-  // Per-point noise is removed along each trajectory only (the window is
-  // temporal): about a quarter of it here.
-  EXPECT_LT(after, 0.78 * before) << "before " << before << " after " << after;
+  const ContourManifold denoised(noisy, {});
+  const double after = Rms(denoised.back_projected(), clean);
+  // White noise of σ = 1 px per coordinate: a window of 7 frames minus its
+  // mean has variance σ² (1 − 1/7) in every direction, the floor the
+  // smaller PCA eigenvalues estimate.
+  EXPECT_NEAR(denoised.noise_floor(), 6.0 / 7.0, 0.15);
+  for (Eigen::Index c = 0; c < denoised.gains().size(); ++c) {
+    EXPECT_GE(denoised.gains()(c), 0.0);
+    EXPECT_LE(denoised.gains()(c), 1.0);
+  }
+  // The window is temporal, so noise is removed along each trajectory.
+  EXPECT_LT(after, 0.7 * before) << "before " << before << " after " << after;
+}
+
+TEST(ContourManifold, TruncatedWindowMapIsARankKModel) {
+  const auto clean = Ellipse(30, 60);
+  ContourManifoldOptions o;
+  o.back_projection = BackProjection::kTruncated;
+  o.dims = 14;  // the full rank of a 7-frame window: the identity
+  EXPECT_LT(Rms(ContourManifold(clean, o).back_projected(), clean), 1e-9);
+  o.dims = 1;
+  EXPECT_GT(Rms(ContourManifold(clean, o).back_projected(), clean), 0.1);
+}
+
+TEST(ContourManifold, RobustReprojectionReplacesGrossOutliers) {
+  const auto clean = Ellipse(30, 60);
+  // σ = 0.5 px of noise and 30 gross errors, each one point of one frame
+  // thrown 12 px (a segmentation that bridged a gap for a frame). A blob over
+  // many points of several frames is not caught: its windows carry enough
+  // variance to become coordinates of the model (docs/paper-map.md).
+  auto observed = Ellipse(30, 60, std::sqrt(0.5), 3);
+  std::mt19937 rng(11);
+  std::vector<std::pair<int, int>> hurt;
+  while (hurt.size() < 30) {
+    const int t = static_cast<int>(rng() % 30), i = static_cast<int>(rng() % 60);
+    if (std::find(hurt.begin(), hurt.end(), std::make_pair(t, i)) != hurt.end()) continue;
+    const double angle = 2 * M_PI * (rng() % 360) / 360.0;
+    observed[t].col(i) += 12 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    hurt.emplace_back(t, i);
+  }
+  ContourManifoldOptions o;
+  o.robust_iterations = 0;
+  const double plain = Rms(ContourManifold(observed, o).back_projected(), clean);
+  const ContourManifold robust(observed, {});
+  int flagged = 0;
+  for (auto [t, i] : hurt) flagged += robust.outliers()[t][i];
+  EXPECT_GE(flagged, 27);  // of 30
+  EXPECT_LT(robust.outlier_count(), 2 * static_cast<int>(hurt.size()));
+  const double after = Rms(robust.back_projected(), clean);
+  EXPECT_LT(after, 0.6 * plain) << "plain " << plain << " robust " << after;
 }
 
 TEST(ContourManifold, FractionalTimesResamplingAndExtrapolation) {

@@ -72,6 +72,7 @@ Olpp FitOlpp(const Eigen::MatrixXd& x, const Eigen::SparseMatrix<double>& w,
   CMOTION_CHECK_GE(pca.components.cols(), 1) << "data has no variance";
   out.mean = pca.mean;
   out.pca_components = pca.components;
+  out.pca_variances = pca.variances;
   const Eigen::MatrixXd y = pca.components.transpose() * (x.colwise() - pca.mean);  // r by N
   const Eigen::Index r = y.rows();
   // Steps 3-4: D and L = D - W, then Y D Yᵀ and Y L Yᵀ.

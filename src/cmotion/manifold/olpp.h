@@ -27,6 +27,7 @@ struct Olpp {
   /// r by k basis in PCA coordinates (A_OLPP).
   Eigen::MatrixXd basis_pca;
   Eigen::MatrixXd pca_components;  // d by r (A_PCA)
+  Eigen::VectorXd pca_variances;   // r PCA eigenvalues, decreasing
   /// Largest |a_jᵀ a_q| (j ≠ q) of the eigenvectors as M(k) gave them,
   /// before the rounding is removed: ~1e-12 when eq. 6–8 hold.
   double orthogonality_defect = 0;
