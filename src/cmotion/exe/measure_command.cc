@@ -46,6 +46,11 @@ int RunMeasure(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--refine-lambda", study.correspondence.refine_lambda)->capture_default_str();
   app.add_option("--density", study.correspondence.density)->capture_default_str();
+  app.add_flag("--interpolate-costs", study.correspondence.interpolate_costs,
+               "final stage: dense costs interpolated between samples");
+  app.add_option("--band", study.correspondence.band, "alignment band, samples (0: whole contour)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   app.add_option("--smoothing", study.correspondence.smoothing)->capture_default_str();
   app.add_flag("--json", json, "print JSON on stdout");
   int exit_code = 0;

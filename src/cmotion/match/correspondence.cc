@@ -89,15 +89,19 @@ std::vector<int> MonotoneChoice(const std::vector<int>& outliers,
   return choice;
 }
 
-// Order-preserving alignment of cycle a (rows of `cost`, na points) with a
-// u-times denser sampling of cycle b (columns, m = u nb points): each point
-// r of a, counted from `start`, gets a dense position k_r, unrolled from
-// `d_start`, with 0 <= k_{r+1} - k_r <= 2u. Minimizes the summed cost plus
-// `mu` ((k_{r+1} - k_r - u) / u)² per step, by dynamic programming; the
-// cycle closes at k_na = m. Returns each point's unrolled dense position.
-std::vector<double> AlignCycles(const Eigen::MatrixXd& cost, int start, int d_start, int u,
-                                double mu) {
-  const int na = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
+// Order-preserving alignment of cycle a (na points) with a u-times denser
+// sampling of cycle b (m = u nb points): each point r of a, counted from
+// `start`, gets a dense position k_r, unrolled from `d_start`, with
+// 0 <= k_{r+1} - k_r <= 2u. Minimizes the summed cost(i, k) (a's index, dense
+// index mod m) plus `mu` ((k_{r+1} - k_r - u) / u)² per step, by dynamic
+// programming; the cycle closes at k_na = m. Row r is searched only within
+// `half_width` dense samples of centre[(start + r) % na] (a dense index),
+// all of [0, m] when half_width >= m. Returns each point's unrolled dense
+// position, or an empty vector when the band holds no path.
+template <class CostFn>
+std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, int d_start, int u,
+                                double mu, const std::vector<int>& centre, int half_width) {
+  CMOTION_CHECK(na > 0 && m > 0);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const int max_step = 2 * u;
   std::vector<double> step_cost(max_step + 1);
@@ -105,36 +109,54 @@ std::vector<double> AlignCycles(const Eigen::MatrixXd& cost, int start, int d_st
     const double x = static_cast<double>(st - u) / u;
     step_cost[st] = mu * x * x;
   }
-  Eigen::MatrixXd d = Eigen::MatrixXd::Constant(na, m + 1, kInf);
-  Eigen::Matrix<signed char, Eigen::Dynamic, Eigen::Dynamic> back(na, m + 1);
-  CMOTION_CHECK(na > 0 && m > 0);
-  auto c = [&](int r, int k) { return cost((start + r) % na, (d_start + k) % m); };
-  d(0, 0) = c(0, 0);
+  // Each row's band [lo, hi] of unrolled positions.
+  std::vector<int> lo(na), hi(na);
+  for (int r = 0; r < na; ++r) {
+    if (half_width >= m) {
+      lo[r] = 0, hi[r] = std::min(m, r * max_step);
+      continue;
+    }
+    int c = Mod(centre[(start + r) % na] - d_start, m);
+    if (r > na / 2 && c < m / 4) c += m;
+    if (r < na / 2 && c > 3 * m / 4) c -= m;
+    lo[r] = std::max(0, c - half_width);
+    hi[r] = std::min({m, r * max_step, c + half_width});
+  }
+  lo[0] = hi[0] = 0;
+  int width = 1;
+  for (int r = 0; r < na; ++r) width = std::max(width, hi[r] - lo[r] + 1);
+  std::vector<double> d(static_cast<std::size_t>(na) * width, kInf);
+  std::vector<signed char> back(static_cast<std::size_t>(na) * width, 0);
+  auto at = [&](int r, int k) { return static_cast<std::size_t>(r) * width + (k - lo[r]); };
+  d[at(0, 0)] = cost(start, d_start);
   for (int r = 1; r < na; ++r) {
-    const int k_max = std::min(m, r * max_step);
-    for (int k = 0; k <= k_max; ++k) {
+    const int i = (start + r) % na;
+    for (int k = lo[r]; k <= hi[r]; ++k) {
       double best = kInf;
       int arg = -1;
-      for (int st = 0; st <= max_step && st <= k; ++st) {
-        const double v = d(r - 1, k - st) + step_cost[st];
+      const int st_lo = std::max(0, k - hi[r - 1]), st_hi = std::min(max_step, k - lo[r - 1]);
+      for (int st = st_lo; st <= st_hi; ++st) {
+        const double v = d[at(r - 1, k - st)] + step_cost[st];
         if (v < best) best = v, arg = st;
       }
-      if (arg < 0) continue;
-      d(r, k) = best + c(r, k);
-      back(r, k) = static_cast<signed char>(arg);
+      if (arg < 0 || best == kInf) continue;
+      d[at(r, k)] = best + cost(i, (d_start + k) % m);
+      back[at(r, k)] = static_cast<signed char>(arg);
     }
   }
   double best = kInf;
   int k = -1;
   for (int st = 0; st <= max_step && st <= m; ++st) {
-    const double v = d(na - 1, m - st) + step_cost[st];
-    if (v < best) best = v, k = m - st;
+    const int kk = m - st;
+    if (kk < lo[na - 1] || kk > hi[na - 1]) continue;
+    const double v = d[at(na - 1, kk)] + step_cost[st];
+    if (v < best) best = v, k = kk;
   }
-  CMOTION_CHECK(k >= 0) << "alignment found no path";
+  if (k < 0) return {};
   std::vector<double> out(na);
   for (int r = na - 1; r >= 0; --r) {
     out[(start + r) % na] = d_start + k;
-    if (r > 0) k -= back(r, k);
+    if (r > 0) k -= back[at(r, k)];
   }
   return out;
 }
@@ -146,6 +168,7 @@ void CorrespondenceOptions::Check() const {
   CMOTION_CHECK(tps_lambda >= 0) << "CorrespondenceOptions.tps_lambda";
   CMOTION_CHECK(stretch_penalty >= 0) << "CorrespondenceOptions.stretch_penalty";
   CMOTION_CHECK(density >= 1 && density <= 16) << "CorrespondenceOptions.density";
+  CMOTION_CHECK(band >= 0) << "CorrespondenceOptions.band";
   CMOTION_CHECK(smoothing >= 0) << "CorrespondenceOptions.smoothing";
 }
 
@@ -155,9 +178,13 @@ std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int 
   std::vector<int> best;
   int best_start = 0;
   std::vector<int> values(n);
-  for (int q = 0; q < n; ++q) {
-    if (match[q] < 0) continue;
-    // Rotate a to start at q and b to start at match[q].
+  // The subset found from start q is the longest one that begins at q (q's
+  // rotated value is 0, the least), so the longest over all starts is exact.
+  // Starts are tried every 4th first: once the best has more than n − s
+  // members (s starts tried), the optimal subset, having at least as many,
+  // must contain a tried start, and the rest cannot improve on it.
+  auto try_start = [&](int q) {
+    if (match[q] < 0) return;
     for (int k = 0; k < n; ++k) {
       const int m = match[(q + k) % n];
       values[k] = m < 0 ? -1 : Mod(m - match[q], target_size);
@@ -167,7 +194,15 @@ std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int 
       best = std::move(lis);
       best_start = q;
     }
-    if (static_cast<int>(best.size()) == n) break;
+  };
+  constexpr int kStride = 4;
+  int tried = 0;
+  for (int q = 0; q < n; q += kStride, ++tried) try_start(q);
+  if (static_cast<int>(best.size()) <= n - tried) {
+    for (int q = 0; q < n; ++q) {
+      if (q % kStride != 0) try_start(q);
+      if (static_cast<int>(best.size()) == n) break;
+    }
   }
   for (int k : best) member[(best_start + k) % n] = true;
   return member;
@@ -251,13 +286,31 @@ Correspondence Correspond(const Contour& a, const Contour& b,
   }
   const int u = options.density;
   const int m = u * nb;
+  // Shape-context cost of a's point i against dense position k. Dense
+  // positions k = u j are b's samples (cost(i, j)); the others get their own
+  // histograms, or, with interpolate_costs, costs linear between samples.
   Contour dense(2, m);
-  Points2 dense_tangent(2, m);
   for (int k = 0; k < m; ++k) dense.col(k) = PointAtArc(b, arc_b, perimeter * k / m);
-  for (int k = 0; k < m; ++k)
-    dense_tangent.col(k) = dense.col((k + 1) % m) - dense.col((k + m - 1) % m);
-  const Eigen::MatrixXd dense_cost =
-      ChiSquaredCosts(ha, ShapeContextsAt(dense, dense_tangent, b, options.shape_context));
+  Eigen::MatrixXd between_cost;  // na by (u - 1) nb: dense k = u j + f, column j (u - 1) + f - 1
+  if (!options.interpolate_costs && u > 1) {
+    Points2 between(2, (u - 1) * nb), between_tangent(2, (u - 1) * nb);
+    for (int j = 0; j < nb; ++j) {
+      for (int f = 1; f < u; ++f) {
+        const int k = u * j + f, c = j * (u - 1) + f - 1;
+        between.col(c) = dense.col(k);
+        between_tangent.col(c) = dense.col((k + 1) % m) - dense.col((k + m - 1) % m);
+      }
+    }
+    between_cost =
+        ChiSquaredCosts(ha, ShapeContextsAt(between, between_tangent, b, options.shape_context));
+  }
+  auto sc_cost = [&](int i, int k) {
+    const int j = k / u, f = k - j * u;
+    if (f == 0) return cost(i, j);
+    if (!options.interpolate_costs) return between_cost(i, j * (u - 1) + f - 1);
+    const double w = static_cast<double>(f) / u;
+    return (1 - w) * cost(i, j) + w * cost(i, (j + 1) % nb);
+  };
   // Dense position of a's point i, from the corrected match of the nearest
   // consistent point.
   auto anchor = [&](int i) {
@@ -273,18 +326,35 @@ Correspondence Correspond(const Contour& a, const Contour& b,
     }
     return Mod(static_cast<int>(std::lround(static_cast<double>(i) * m / na)), m);
   };
+  // The band's centre: π' (order-preserving), in dense positions.
+  std::vector<int> centre(na);
+  for (int i = 0; i < na; ++i) {
+    centre[i] =
+        result.corrected[i] >= 0
+            ? Mod(static_cast<int>(std::lround(arc_b(result.corrected[i]) / perimeter * m)), m)
+            : anchor(i);
+  }
+  const int half_width = options.band > 0 ? options.band * u : m;
   const int half = na / 2;
   std::vector<double> pos(na);
-  auto align = [&](const Eigen::MatrixXd& c, int anchor0, int anchor_half) {
-    const std::vector<double> first = AlignCycles(c, 0, anchor0, u, options.stretch_penalty);
-    const std::vector<double> second =
-        AlignCycles(c, half, anchor_half, u, options.stretch_penalty);
+  auto align = [&](const auto& c, int anchor0, int anchor_half) {
+    std::vector<double> first =
+        AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty, centre, half_width);
+    if (first.empty()) {
+      first = AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty, centre, m);
+    }
+    std::vector<double> second =
+        AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, half_width);
+    if (second.empty()) {
+      second = AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, m);
+    }
+    CMOTION_CHECK(!first.empty() && !second.empty()) << "alignment found no path";
     for (int i = 0; i < na; ++i) {
       const bool near_first_start = i < na / 4 || i >= na - na / 4;
       pos[i] = near_first_start ? second[i] : first[i];
     }
   };
-  align(dense_cost, anchor(0), anchor(half));
+  align(sc_cost, anchor(0), anchor(half));
   const double spacing = perimeter / nb;
   for (int round = 0; round < options.refine_iterations; ++round) {
     std::vector<int> all(na);
@@ -297,13 +367,11 @@ Correspondence Correspond(const Contour& a, const Contour& b,
     }
     const ThinPlateSpline warp(src, matched, options.refine_lambda);
     const Points2 warped = warp.Apply(a);
-    Eigen::MatrixXd combined = dense_cost;
-    for (int i = 0; i < na; ++i) {
-      for (int k = 0; k < m; ++k) {
-        combined(i, k) += options.geometric_weight * (warped.col(i) - dense.col(k)).squaredNorm() /
-                          (spacing * spacing);
-      }
-    }
+    const double g = options.geometric_weight / (spacing * spacing);
+    auto combined = [&](int i, int k) {
+      return sc_cost(i, k) + g * (warped.col(i) - dense.col(k)).squaredNorm();
+    };
+    for (int i = 0; i < na; ++i) centre[i] = Mod(static_cast<int>(std::lround(pos[i])), m);
     align(combined, Mod(static_cast<int>(std::lround(pos[0])), m),
           Mod(static_cast<int>(std::lround(pos[half])), m));
   }

@@ -28,6 +28,14 @@ struct CorrespondenceOptions {
   /// The alignment runs against b resampled `density` times more densely
   /// (the resolution of the final matches, in fractions of a sample).
   int density = 2;
+  /// Costs against the dense points: interpolated between b's samples
+  /// instead of from the dense points' own histograms (faster; see
+  /// docs/paper-map.md for the measured difference).
+  bool interpolate_costs = false;
+  /// The alignment searches each point's match within `band` samples of
+  /// its eq. 4 match (of the previous round's, when refining); 0: the whole
+  /// contour.
+  int band = 10;
   /// Weight of the squared relative stretch of each alignment step.
   double stretch_penalty = 0.05;
   /// Gaussian smoothing of the final match positions along the source, in

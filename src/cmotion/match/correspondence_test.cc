@@ -68,6 +68,43 @@ TEST(CyclicOrder, RotationIsFullyOrderedAndASwapIsFound) {
   EXPECT_EQ(std::count(member.begin(), member.end(), true), n - 2);
 }
 
+// Every start tried with an O(n²) longest increasing subsequence: the
+// reference for the pruned search (which tries every 4th start first) on
+// contour-sized problems, mostly ordered with local and long-range errors.
+int AllStartsCyclicOrder(const std::vector<int>& match, int target) {
+  const int n = static_cast<int>(match.size());
+  int best = 0;
+  for (int q = 0; q < n; ++q) {
+    std::vector<int> v(n), len(n, 0);
+    for (int k = 0; k < n; ++k) v[k] = ((match[(q + k) % n] - match[q]) % target + target) % target;
+    for (int k = 0; k < n; ++k) {
+      len[k] = 1;
+      for (int p = 0; p < k; ++p) {
+        if (v[p] < v[k]) len[k] = std::max(len[k], len[p] + 1);
+      }
+      best = std::max(best, len[k]);
+    }
+  }
+  return best;
+}
+
+TEST(CyclicOrder, PrunedStartsAreExactOnContourSizedProblems) {
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 60 + trial % 3 * 40;
+    std::vector<int> match(n);
+    const int shift = static_cast<int>(rng() % n);
+    for (int i = 0; i < n; ++i) match[i] = (i + shift) % n;
+    // Up to half the points thrown anywhere: the pruning must fall back.
+    const int errors = static_cast<int>(rng() % (n / 2));
+    for (int e = 0; e < errors; ++e) match[rng() % n] = static_cast<int>(rng() % n);
+    const std::vector<bool> member = LongestCyclicOrderedSubset(match, n);
+    EXPECT_EQ(static_cast<int>(std::count(member.begin(), member.end(), true)),
+              AllStartsCyclicOrder(match, n))
+        << "trial " << trial << ", " << errors << " errors";
+  }
+}
+
 // The same contour with its start moved: every final match is exact.
 TEST(Correspondence, RecoversACyclicShift) {
   puppet::SequenceOptions o;
@@ -123,6 +160,11 @@ TEST_P(CorrespondenceAccuracy, FinalBeatsAssignmentAndMeetsTheFloor) {
   const double final_acc = MatchAccuracy(c.target_arc, truth, b);
   EXPECT_GE(final_acc, p.min_accuracy);
   EXPECT_GE(final_acc, assigned);
+  // The banded alignment agrees with the search over the whole contour.
+  CorrespondenceOptions whole;
+  whole.band = 0;
+  const Correspondence w = Correspond(a, b, whole);
+  EXPECT_NEAR(MatchAccuracy(w.target_arc, truth, b), final_acc, 0.03);
 }
 
 INSTANTIATE_TEST_SUITE_P(Pairs, CorrespondenceAccuracy,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <vector>
 
@@ -58,10 +59,20 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
     edge2[k] = e * e;
   }
   const double two_pi = 2 * std::numbers::pi;
+  // Angular bins by comparisons when they split the quadrants evenly: the
+  // offset (rotated into the query's reference frame) picks a quadrant by
+  // signs and a bin inside it by |y| against tan(boundary) |x|.
+  const bool by_quadrant = na % 4 == 0;
+  const int per_quadrant = na / 4;
+  std::vector<double> tan_edge;
+  for (int q = 1; q < per_quadrant; ++q) tan_edge.push_back(std::tan(two_pi * q / na));
   Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, nr * na);
+  std::vector<int> counts(static_cast<std::size_t>(nr) * na);
   for (int i = 0; i < q_count; ++i) {
     const double ref =
         options.tangent_relative ? std::atan2(query_tangents(1, i), query_tangents(0, i)) : 0.0;
+    const double cr = std::cos(ref), sr = std::sin(ref);
+    std::fill(counts.begin(), counts.end(), 0);
     int counted = 0;
     for (int j = 0; j < n; ++j) {
       const double dx = points(0, j) - queries(0, i), dy = points(1, j) - queries(1, i);
@@ -70,14 +81,40 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
       // Radial bin: first k with r2 < edge2[k + 1] (bin 0 also takes r < edge_0).
       int rb = 0;
       while (rb < nr - 1 && r2 >= edge2[rb + 1]) ++rb;
-      double theta = FastAtan2(dy, dx) - ref;
-      theta -= two_pi * std::floor(theta / two_pi);
-      int ab = static_cast<int>(theta / two_pi * na);
-      if (ab >= na) ab = na - 1;
-      hist(i, rb * na + ab) += 1;
+      int ab;
+      if (by_quadrant) {
+        // (u, v): the offset at angle θ - ref, θ ∈ [0, 2π) counter-clockwise
+        // from +x in the (x, y) coordinates of the points.
+        const double u = cr * dx + sr * dy, v = cr * dy - sr * dx;
+        // Quadrant q covers [q π/2, (q + 1) π/2), its lower edge included
+        // (θ = π is quadrant 2); (x, y): the offset rotated back by q π/2,
+        // x > 0, y >= 0.
+        int quadrant;
+        double x, y;
+        if (u > 0 && v >= 0) {
+          quadrant = 0, x = u, y = v;
+        } else if (u <= 0 && v > 0) {
+          quadrant = 1, x = v, y = -u;
+        } else if (u < 0 && v <= 0) {
+          quadrant = 2, x = -u, y = -v;
+        } else {
+          quadrant = 3, x = -v, y = u;
+        }
+        int inner = 0;
+        while (inner < per_quadrant - 1 && y >= tan_edge[inner] * x) ++inner;
+        ab = quadrant * per_quadrant + inner;
+      } else {
+        double theta = FastAtan2(dy, dx) - ref;
+        theta -= two_pi * std::floor(theta / two_pi);
+        ab = static_cast<int>(theta / two_pi * na);
+        if (ab >= na) ab = na - 1;
+      }
+      ++counts[rb * na + ab];
       ++counted;
     }
-    if (counted > 0) hist.row(i) /= counted;
+    if (counted > 0) {
+      for (int k = 0; k < nr * na; ++k) hist(i, k) = static_cast<double>(counts[k]) / counted;
+    }
   }
   return hist;
 }
@@ -90,26 +127,57 @@ Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& 
   return ShapeContextsAt(points, tangents, points, options);
 }
 
+namespace {
+
+constexpr int kLanes = 16;
+
+// For each of the `rows` histograms x_i (rows of `x`, `stride` floats
+// apart): out[i] = Σ_k x_ik y_k / (x_ik + y_k), in kLanes partial sums that
+// the compiler keeps in vector registers. Cloned for AVX-512 and AVX2 and
+// picked at run time, so the binary stays portable.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void CrossSums(const float* x,
+                                                                            const float* y,
+                                                                            int rows, int stride,
+                                                                            float* out) {
+  // The tiny guard turns 0/0 (a bin empty in both) into 0.
+  constexpr float kTiny = 1e-30f;
+  for (int i = 0; i < rows; ++i) {
+    const float* xi = x + static_cast<std::ptrdiff_t>(i) * stride;
+    float acc[kLanes] = {};
+    for (int k0 = 0; k0 < stride; k0 += kLanes) {
+      for (int l = 0; l < kLanes; ++l) {
+        const float xv = xi[k0 + l], yv = y[k0 + l];
+        acc[l] += xv * yv / (xv + yv + kTiny);
+      }
+    }
+    float total = 0;
+    for (int l = 0; l < kLanes; ++l) total += acc[l];
+    out[i] = total;
+  }
+}
+
+}  // namespace
+
 Eigen::MatrixXd ChiSquaredCosts(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   CMOTION_CHECK_EQ(a.cols(), b.cols());
   const Eigen::Index na = a.rows(), nb = b.rows(), k = a.cols();
-  // Row-major single-precision copies: each histogram contiguous, four bins
-  // per SIMD lane group. Bin values are counts / total in [0, 1], where
-  // float's 24-bit mantissa keeps the cost to ~1e-7.
+  // Row-major single-precision copies, each histogram padded with empty
+  // bins to a multiple of kLanes. Bin values are counts / total in [0, 1],
+  // where float's 24-bit mantissa keeps the cost to ~1e-7.
+  const int stride = static_cast<int>((k + kLanes - 1) / kLanes) * kLanes;
   using RowMajorF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const RowMajorF af = a.cast<float>(), bf = b.cast<float>();
+  RowMajorF af = RowMajorF::Zero(na, stride), bf = RowMajorF::Zero(nb, stride);
+  af.leftCols(k) = a.cast<float>();
+  bf.leftCols(k) = b.cast<float>();
   const Eigen::VectorXd sa = a.rowwise().sum(), sb = b.rowwise().sum();
   Eigen::MatrixXd cost(na, nb);
   // (x - y)² / (x + y) = (x + y) - 4xy / (x + y), so
-  // cost = 1/2 (Σx + Σy) - 2 Σ xy / (x + y); bins where x + y = 0 add 0
-  // (the tiny guard turns 0/0 into 0).
-  constexpr float kTiny = 1e-30f;
-  for (Eigen::Index i = 0; i < na; ++i) {
-    const auto x = Eigen::Map<const Eigen::ArrayXf>(af.data() + i * k, k);
-    for (Eigen::Index j = 0; j < nb; ++j) {
-      const auto y = Eigen::Map<const Eigen::ArrayXf>(bf.data() + j * k, k);
-      const float cross = (x * y / (x + y + kTiny)).sum();
-      cost(i, j) = 0.5 * (sa(i) + sb(j)) - 2.0 * static_cast<double>(cross);
+  // cost = 1/2 (Σx + Σy) - 2 Σ xy / (x + y); bins where x + y = 0 add 0.
+  std::vector<float> cross(na);
+  for (Eigen::Index j = 0; j < nb; ++j) {
+    CrossSums(af.data(), bf.data() + j * stride, static_cast<int>(na), stride, cross.data());
+    for (Eigen::Index i = 0; i < na; ++i) {
+      cost(i, j) = 0.5 * (sa(i) + sb(j)) - 2.0 * static_cast<double>(cross[i]);
     }
   }
   return cost;

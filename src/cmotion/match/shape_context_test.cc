@@ -1,5 +1,7 @@
 #include "cmotion/match/shape_context.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -52,6 +54,62 @@ TEST(ShapeContext, ChiSquaredMatchesEquationTwo) {
     }
   }
   EXPECT_LT(ChiSquaredCosts(a, a).diagonal().cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// Belongie's histogram written out directly (std::atan2, std::log), against
+// the fast binning: by quadrant comparisons (12 bins, absolute and
+// tangent-relative) and by the polynomial atan2 (10 bins).
+Eigen::MatrixXd DirectHistograms(const Contour& p, const ShapeContextOptions& o) {
+  const int n = static_cast<int>(p.cols());
+  double mean = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) mean += (p.col(i) - p.col(j)).norm();
+  mean /= 0.5 * n * (n - 1);
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, o.radial_bins * o.angular_bins);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d t = p.col((i + 1) % n) - p.col((i + n - 1) % n);
+    const double ref = o.tangent_relative ? std::atan2(t.y(), t.x()) : 0.0;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const Eigen::Vector2d d = p.col(j) - p.col(i);
+      const double r = std::log(d.norm() / mean);
+      const double lo = std::log(o.r_inner), hi = std::log(o.r_outer);
+      if (r >= hi) continue;
+      const int rb = std::clamp(static_cast<int>(std::floor((r - lo) / (hi - lo) * o.radial_bins)),
+                                0, o.radial_bins - 1);
+      double theta = std::atan2(d.y(), d.x()) - ref;
+      theta -= 2 * M_PI * std::floor(theta / (2 * M_PI));
+      const int ab =
+          std::min(o.angular_bins - 1, static_cast<int>(theta / (2 * M_PI) * o.angular_bins));
+      h(i, rb * o.angular_bins + ab) += 1;
+    }
+    h.row(i) /= h.row(i).sum();
+  }
+  return h;
+}
+
+TEST(ShapeContext, BinningMatchesTheDirectDefinition) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0, 3);
+  Contour a = Ellipse(90, 40, 70, 100, 120);
+  for (int i = 0; i < a.cols(); ++i) a.col(i) += Eigen::Vector2d(g(rng), g(rng));
+  for (int bins : {12, 10}) {
+    for (bool relative : {false, true}) {
+      ShapeContextOptions o;
+      o.angular_bins = bins;
+      o.tangent_relative = relative;
+      const Eigen::MatrixXd fast = ShapeContexts(a, o), direct = DirectHistograms(a, o);
+      // Random points fall on a boundary only by rounding: no count moves.
+      EXPECT_LT((fast - direct).cwiseAbs().maxCoeff(), 1e-12)
+          << bins << " bins, relative " << relative;
+    }
+  }
+  // Points on a pixel lattice: offsets exactly along the axes and the
+  // diagonals, where the bin edges 0, π/2, π, 3π/2 decide.
+  Contour grid(2, 36);
+  for (int i = 0; i < 36; ++i) grid.col(i) << 10.5 + (i % 6) * 4, 20.5 + (i / 6) * 4;
+  ShapeContextOptions o;
+  EXPECT_LT((ShapeContexts(grid, o) - DirectHistograms(grid, o)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(ShapeContext, DistinctPointsOfAShapeHaveDistinctDescriptors) {
