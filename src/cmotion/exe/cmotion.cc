@@ -1,6 +1,8 @@
 // cmotion: animate a person in a still photo with someone else's motion, and
 // repair missing frames of a person in a video. One binary, a table of
 // subcommands; each is a thin RunX() over the library.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -49,6 +51,13 @@ void PrintUsage(std::FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep large temporaries (cost matrices, DP tables, images: 0.1–50 MB,
+  // allocated and freed per frame) in the heap instead of fresh mappings:
+  // on a virtual machine every first touch of a new page is a costly fault,
+  // and glibc's defaults mapped and unmapped them each time (a frame pair's
+  // correspondence took 4.8 ms instead of 2.7; docs/paper-map.md).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   // Errors reach the user as cmotion's own one-line messages.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   if (argc < 2) {

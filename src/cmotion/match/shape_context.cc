@@ -37,84 +37,116 @@ void ShapeContextOptions::Check() const {
   CMOTION_CHECK(r_inner > 0 && r_outer > r_inner) << "ShapeContextOptions.r_inner/r_outer";
 }
 
+namespace {
+
+// The bins of an offset (dx, dy) from a query, for one contour's scale.
+class Binning {
+ public:
+  Binning(const Contour& points, const ShapeContextOptions& options)
+      : nr_(options.radial_bins), na_(options.angular_bins) {
+    // Mean pairwise distance of the contour: the scale unit.
+    const int n = static_cast<int>(points.cols());
+    double total = 0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) total += (points.col(i) - points.col(j)).norm();
+    }
+    const double mean = total / (0.5 * n * (n - 1));
+    CMOTION_CHECK_GT(mean, 0) << "all points coincide";
+    // Squared radial edges in absolute units: edge_k = mean * r_inner * ratio^k.
+    edge2_.resize(nr_ + 1);
+    const double log_in = std::log(options.r_inner), log_out = std::log(options.r_outer);
+    for (int k = 0; k <= nr_; ++k) {
+      const double e = mean * std::exp(log_in + (log_out - log_in) * k / nr_);
+      edge2_[k] = e * e;
+    }
+    for (int q = 1; q < na_ / 4; ++q) tan_edge_.push_back(std::tan(kTwoPi * q / na_));
+  }
+  int bins() const { return nr_ * na_; }
+  int angular_bins() const { return na_; }
+
+  // Radial bin of squared distance r2, or -1 when it is not counted.
+  int Radial(double r2) const {
+    if (r2 >= edge2_[nr_] || r2 < 1e-18) return -1;
+    // First k with r2 < edge2[k + 1] (bin 0 also takes r < edge_0).
+    int rb = 0;
+    while (rb < nr_ - 1 && r2 >= edge2_[rb + 1]) ++rb;
+    return rb;
+  }
+
+  // Angular bin of the offset (u, v), already in the query's frame: θ in
+  // [0, 2π) counter-clockwise from +u, bins [k 2π/na, (k + 1) 2π/na).
+  int Angular(double u, double v) const {
+    if (na_ % 4 != 0) {
+      double theta = FastAtan2(v, u);
+      theta -= kTwoPi * std::floor(theta / kTwoPi);
+      return std::min(na_ - 1, static_cast<int>(theta / kTwoPi * na_));
+    }
+    // By comparisons: quadrant q covers [q π/2, (q + 1) π/2), its lower
+    // edge included (θ = π is quadrant 2); (x, y) is the offset rotated back
+    // by q π/2, x > 0, y >= 0, and the bin inside it is found from
+    // y against tan(edge) x.
+    int quadrant;
+    double x, y;
+    if (u > 0 && v >= 0) {
+      quadrant = 0, x = u, y = v;
+    } else if (u <= 0 && v > 0) {
+      quadrant = 1, x = v, y = -u;
+    } else if (u < 0 && v <= 0) {
+      quadrant = 2, x = -u, y = -v;
+    } else {
+      quadrant = 3, x = -v, y = u;
+    }
+    const int per_quadrant = na_ / 4;
+    int inner = 0;
+    while (inner < per_quadrant - 1 && y >= tan_edge_[inner] * x) ++inner;
+    return quadrant * per_quadrant + inner;
+  }
+
+ private:
+  static constexpr double kTwoPi = 2 * std::numbers::pi;
+  int nr_, na_;
+  std::vector<double> edge2_, tan_edge_;
+};
+
+void Normalize(const std::vector<int>& counts, int counted, Eigen::MatrixXd* hist, int row) {
+  if (counted == 0) return;
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    (*hist)(row, static_cast<Eigen::Index>(k)) = static_cast<double>(counts[k]) / counted;
+  }
+}
+
+}  // namespace
+
 Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tangents,
                                 const Contour& points, const ShapeContextOptions& options) {
   options.Check();
   const int n = static_cast<int>(points.cols()), q_count = static_cast<int>(queries.cols());
   CMOTION_CHECK_GE(n, 2);
   CMOTION_CHECK_EQ(query_tangents.cols(), queries.cols());
-  const int nr = options.radial_bins, na = options.angular_bins;
-  // Mean pairwise distance of the contour: the scale unit.
-  double total = 0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) total += (points.col(i) - points.col(j)).norm();
-  }
-  const double mean = total / (0.5 * n * (n - 1));
-  CMOTION_CHECK_GT(mean, 0) << "all points coincide";
-  // Squared radial edges in absolute units: edge_k = mean * r_inner * ratio^k.
-  std::vector<double> edge2(nr + 1);
-  const double log_in = std::log(options.r_inner), log_out = std::log(options.r_outer);
-  for (int k = 0; k <= nr; ++k) {
-    const double e = mean * std::exp(log_in + (log_out - log_in) * k / nr);
-    edge2[k] = e * e;
-  }
-  const double two_pi = 2 * std::numbers::pi;
-  // Angular bins by comparisons when they split the quadrants evenly: the
-  // offset (rotated into the query's reference frame) picks a quadrant by
-  // signs and a bin inside it by |y| against tan(boundary) |x|.
-  const bool by_quadrant = na % 4 == 0;
-  const int per_quadrant = na / 4;
-  std::vector<double> tan_edge;
-  for (int q = 1; q < per_quadrant; ++q) tan_edge.push_back(std::tan(two_pi * q / na));
-  Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, nr * na);
-  std::vector<int> counts(static_cast<std::size_t>(nr) * na);
+  const Binning binning(points, options);
+  const int na = binning.angular_bins();
+  Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, binning.bins());
+  std::vector<int> counts(binning.bins());
   for (int i = 0; i < q_count; ++i) {
-    const double ref =
-        options.tangent_relative ? std::atan2(query_tangents(1, i), query_tangents(0, i)) : 0.0;
-    const double cr = std::cos(ref), sr = std::sin(ref);
+    double cr = 1, sr = 0;
+    if (options.tangent_relative) {
+      const double ref = std::atan2(query_tangents(1, i), query_tangents(0, i));
+      cr = std::cos(ref), sr = std::sin(ref);
+    }
     std::fill(counts.begin(), counts.end(), 0);
     int counted = 0;
     for (int j = 0; j < n; ++j) {
       const double dx = points(0, j) - queries(0, i), dy = points(1, j) - queries(1, i);
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= edge2[nr] || r2 < 1e-18) continue;
-      // Radial bin: first k with r2 < edge2[k + 1] (bin 0 also takes r < edge_0).
-      int rb = 0;
-      while (rb < nr - 1 && r2 >= edge2[rb + 1]) ++rb;
-      int ab;
-      if (by_quadrant) {
-        // (u, v): the offset at angle θ - ref, θ ∈ [0, 2π) counter-clockwise
-        // from +x in the (x, y) coordinates of the points.
-        const double u = cr * dx + sr * dy, v = cr * dy - sr * dx;
-        // Quadrant q covers [q π/2, (q + 1) π/2), its lower edge included
-        // (θ = π is quadrant 2); (x, y): the offset rotated back by q π/2,
-        // x > 0, y >= 0.
-        int quadrant;
-        double x, y;
-        if (u > 0 && v >= 0) {
-          quadrant = 0, x = u, y = v;
-        } else if (u <= 0 && v > 0) {
-          quadrant = 1, x = v, y = -u;
-        } else if (u < 0 && v <= 0) {
-          quadrant = 2, x = -u, y = -v;
-        } else {
-          quadrant = 3, x = -v, y = u;
-        }
-        int inner = 0;
-        while (inner < per_quadrant - 1 && y >= tan_edge[inner] * x) ++inner;
-        ab = quadrant * per_quadrant + inner;
-      } else {
-        double theta = FastAtan2(dy, dx) - ref;
-        theta -= two_pi * std::floor(theta / two_pi);
-        ab = static_cast<int>(theta / two_pi * na);
-        if (ab >= na) ab = na - 1;
-      }
+      const int rb = binning.Radial(dx * dx + dy * dy);
+      if (rb < 0) continue;
+      // The offset at angle θ − ref.
+      const int ab = options.tangent_relative
+                         ? binning.Angular(cr * dx + sr * dy, cr * dy - sr * dx)
+                         : binning.Angular(dx, dy);
       ++counts[rb * na + ab];
       ++counted;
     }
-    if (counted > 0) {
-      for (int k = 0; k < nr * na; ++k) hist(i, k) = static_cast<double>(counts[k]) / counted;
-    }
+    Normalize(counts, counted, &hist, i);
   }
   return hist;
 }
@@ -124,7 +156,37 @@ Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& 
   Points2 tangents(2, n);
   for (int i = 0; i < n; ++i)
     tangents.col(i) = points.col((i + 1) % n) - points.col((i + n - 1) % n);
-  return ShapeContextsAt(points, tangents, points, options);
+  options.Check();
+  if (options.tangent_relative || options.angular_bins % 2 != 0) {
+    return ShapeContextsAt(points, tangents, points, options);
+  }
+  // Absolute angles and an even bin count: the offset j − i falls in the
+  // radial bin of i − j and the angular bin half a turn away (bins are
+  // half-open, so the shift by π is exactly na/2 bins), so each pair is
+  // binned once.
+  CMOTION_CHECK_GE(n, 2);
+  const Binning binning(points, options);
+  const int na = binning.angular_bins(), half_turn = na / 2, bins = binning.bins();
+  std::vector<int> counts(static_cast<std::size_t>(n) * bins, 0), counted(n, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const double dx = points(0, j) - points(0, i), dy = points(1, j) - points(1, i);
+      const int rb = binning.Radial(dx * dx + dy * dy);
+      if (rb < 0) continue;
+      const int ab = binning.Angular(dx, dy);
+      ++counts[static_cast<std::size_t>(i) * bins + rb * na + ab];
+      ++counts[static_cast<std::size_t>(j) * bins + rb * na + (ab + half_turn) % na];
+      ++counted[i];
+      ++counted[j];
+    }
+  }
+  Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(n, bins);
+  std::vector<int> row(bins);
+  for (int i = 0; i < n; ++i) {
+    std::copy_n(counts.begin() + static_cast<std::ptrdiff_t>(i) * bins, bins, row.begin());
+    Normalize(row, counted[i], &hist, i);
+  }
+  return hist;
 }
 
 namespace {

@@ -57,8 +57,9 @@ TEST(ShapeContext, ChiSquaredMatchesEquationTwo) {
 }
 
 // Belongie's histogram written out directly (std::atan2, std::log), against
-// the fast binning: by quadrant comparisons (12 bins, absolute and
-// tangent-relative) and by the polynomial atan2 (10 bins).
+// the fast binning: by quadrant comparisons (12 bins) or the polynomial
+// atan2 (10, 9 bins), each pair once (absolute angles, even bin counts) or
+// from every query (tangent-relative, odd counts).
 Eigen::MatrixXd DirectHistograms(const Contour& p, const ShapeContextOptions& o) {
   const int n = static_cast<int>(p.cols());
   double mean = 0;
@@ -93,7 +94,7 @@ TEST(ShapeContext, BinningMatchesTheDirectDefinition) {
   std::normal_distribution<double> g(0, 3);
   Contour a = Ellipse(90, 40, 70, 100, 120);
   for (int i = 0; i < a.cols(); ++i) a.col(i) += Eigen::Vector2d(g(rng), g(rng));
-  for (int bins : {12, 10}) {
+  for (int bins : {12, 10, 9}) {
     for (bool relative : {false, true}) {
       ShapeContextOptions o;
       o.angular_bins = bins;
