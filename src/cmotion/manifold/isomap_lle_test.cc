@@ -54,10 +54,14 @@ TEST(Isomap, RecoversTheSwissRollsCoordinates) {
 
 TEST(Lle, RecoversTheSwissRollsArcLength) {
   const Roll roll = SwissRoll(1200, 6);
-  const Eigen::MatrixXd y = LleEmbedding(roll.x, NearestNeighbours(roll.x, 12), 2);
-  // LLE's coordinates are a distorted version of the roll's (LLE does not
-  // preserve distances), but they unroll it.
-  EXPECT_GE(LinearFitCorrelation(y, roll.s), 0.95);
+  // 10 neighbours: with 12 the arc came out at 0.977, with 15 at 0.86 (the
+  // neighbourhoods start to reach across the roll's turns).
+  const Eigen::MatrixXd y = LleEmbedding(roll.x, NearestNeighbours(roll.x, 10), 2);
+  EXPECT_GE(AbsCorrelation(y.row(0).transpose(), roll.s), 0.99);
+  EXPECT_GE(LinearFitCorrelation(y, roll.s), 0.99);
+  // LLE does not preserve distances: the height comes out bent (0.82–0.97
+  // over five rolls), but it is there.
+  EXPECT_GE(LinearFitCorrelation(y, roll.h), 0.8);
 }
 
 TEST(Isomap, DisconnectedGraphIsRefused) {
