@@ -6,6 +6,8 @@
 # Prints mask IoU (mean and worst frame) and texture error per case, with the
 # `hold` baseline (the photo unchanged). Usage: measure-animate.sh [BIN] [FRAMES]
 set -euo pipefail
+# Extra `cmotion animate` flags: ANIMATE_FLAGS="--synthesis displacement" …
+ANIMATE_FLAGS=${ANIMATE_FLAGS:-}
 bin=${1:-build/src/cmotion/cmotion}
 frames=${2:-24}
 work=$(mktemp -d)
@@ -18,7 +20,7 @@ for motion in walk run wave jumpingjack squat kick bend; do
     "$bin" synth --motion "$motion" --body "$body" --root-from adult --frames "$frames" --travel 0.5 \
       --output "$work/truth" -q
     "$bin" animate --image "$work/truth/frame_0000.png" --mask "$work/truth/mask_0000.png" \
-      --reference "$work/ref" --output "$work/pred" -q
+      --reference "$work/ref" --output "$work/pred" -q $ANIMATE_FLAGS
     mkdir -p "$work/hold"
     for ((t = 0; t < frames; t++)); do cp "$work/truth/mask_0000.png" "$(printf '%s/hold/mask_%04d.png' "$work" "$t")"; done
     "$bin" eval --pred "$work/pred" --truth "$work/truth" --json >"$work/e.json"

@@ -153,6 +153,18 @@ expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/
 expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"
 expect_bad_input "animate empty mask" "$work/an3" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/blank.png" --reference "$work/refw" --output "$work/an3"
 expect_bad_input "animate bad background" "$work/an4" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an4" --background purple
+# --start auto finds the reference frame the photo was posed at (photo =
+# another body's kick frame 3; measured eq. 16 distances 0.254 0.236 0.158
+# 0.106 0.202 …), plays from it, and says so in run.json.
+"$bin" synth --motion kick --body child --frames 4 --output "$work/kickphoto" -q
+"$bin" synth --motion kick --body adult --frames 8 --output "$work/kickref" -q --background plain
+"$bin" animate --image "$work/kickphoto/frame_0003.png" --mask "$work/kickphoto/mask_0003.png" \
+  --reference "$work/kickref" --output "$work/anim_auto" --start auto --mesh-overlay -q && pass || fail "animate --start auto"
+n=$(ls "$work/anim_auto" | grep -c '^frame_'); [ "$n" -eq 5 ] && pass || fail "animate --start auto wrote $n frames (want 5)"
+python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['parameters']['start'] == 3 and len(r['start_distances']) == 7" \
+  "$work/anim_auto/run.json" && pass || fail "animate --start auto run.json"
+expect_bad_input "animate bad start" "$work/an5" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an5" --start 7
+expect_bad_input "animate start not a number" "$work/an6" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an6" --start soon
 expect_bad_input "animate onto reference" "" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/refw"
 
 # --- bench and measure ------------------------------------------------------------

@@ -40,9 +40,13 @@ cmotion_add_library(cmotion_render
   SOURCES render/arap.cc render/texture.cc
   DEPS cmotion_mesh_cgal opencv_core)
 
+cmotion_add_library(cmotion_synth
+  SOURCES synth/shape_synthesis.cc
+  DEPS cmotion_core)
+
 cmotion_add_library(cmotion_pipeline
   SOURCES pipeline/animate.cc
-  DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold opencv_photo)
+  DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth opencv_photo)
 
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc

@@ -60,7 +60,7 @@ int RunAnimate(int argc, char** argv) {
   std::string image_path, mask_path, bbox, reference, output, background = "inpaint";
   AnimateOptions options;
   double fps = 10;
-  bool quiet = false, no_manifold = false;
+  bool quiet = false, no_manifold = false, no_segment_scale = false;
   app.add_option("--image", image_path, "the photo")->required();
   app.add_option("--mask", mask_path, "the person's mask in the photo");
   app.add_option("--bbox", bbox, "X,Y,W,H around the person (GrabCut finds the mask)");
@@ -71,10 +71,48 @@ int RunAnimate(int argc, char** argv) {
   app.add_option("--points", options.points, "contour points")->capture_default_str();
   app.add_option("--fps", fps, "frame rate of a video output")->capture_default_str();
   app.add_flag("--no-manifold", no_manifold, "use the raw reference trajectories");
+  std::string synthesis = "displacement";
+  app.add_option("--synthesis", synthesis,
+                 "shape synthesis: displacement, or segments (eq. 11, per-segment similarity)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"segments", "displacement"}));
+  app.add_option("--segment-window", options.synthesis.window,
+                 "segments: reference samples each side fitted for a segment's similarity")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--anchor-weight", options.synthesis.anchor_weight,
+                 "segments: pull of each point towards its displacement target")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-segment-scale", no_segment_scale, "segments: rotation only");
+  app.add_flag("--mesh-overlay", options.mesh_overlay, "draw the deformed mesh on the frames");
+  bool no_carve = false;
+  app.add_flag("--no-carve", no_carve,
+               "keep the whole moved photo where the reference shows background inside it");
+  std::string start_frame = "0";
+  app.add_option("--start", start_frame,
+                 "reference frame the photo's pose matches (the motion plays from it): a "
+                 "number, or auto (the frame most like the photo, eq. 16)")
+      ->capture_default_str();
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   options.use_manifold = !no_manifold;
+  options.synthesis.method =
+      synthesis == "segments" ? Synthesis::kSegments : Synthesis::kDisplacement;
+  options.synthesis.scale = !no_segment_scale;
+  options.carve = !no_carve;
+  if (start_frame == "auto") {
+    options.start = -1;
+  } else {
+    try {
+      std::size_t used = 0;
+      options.start = std::stoi(start_frame, &used);
+      if (used != start_frame.size() || options.start < 0) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw InputError("--start", "expected a frame number or auto, got '" + start_frame + "'");
+    }
+  }
   if (options.points < 8 || options.points > 5000) throw InputError("--points", "must be 8..5000");
   if (!(fps > 0 && fps <= 240)) throw InputError("--fps", "must be in (0, 240]");
   static const std::regex kColour(R"(#([0-9a-fA-F]{2})([0-9a-fA-F]{2})([0-9a-fA-F]{2}))");
@@ -135,7 +173,14 @@ int RunAnimate(int argc, char** argv) {
                                   {"background", background},
                                   {"manifold", options.use_manifold},
                                   {"supersample", options.supersample},
-                                  {"synthesis", "displacement"}}},
+                                  {"synthesis", synthesis},
+                                  {"segment_window", options.synthesis.window},
+                                  {"segment_scale", options.synthesis.scale},
+                                  {"anchor_weight", options.synthesis.anchor_weight},
+                                  {"carve", options.carve},
+                                  {"carve_margin", options.carve_margin},
+                                  {"mesh_overlay", options.mesh_overlay},
+                                  {"start", result.start}}},
                                 {"seconds",
                                  {{"contours", tm.contours},
                                   {"correspondence", tm.correspondence},
@@ -143,7 +188,9 @@ int RunAnimate(int argc, char** argv) {
                                   {"mesh", tm.mesh},
                                   {"frames", tm.frames},
                                   {"total", total}}}};
-    const std::string text = run.dump(1) + "\n";
+    nlohmann::json with_start = run;
+    if (!result.start_distances.empty()) with_start["start_distances"] = result.start_distances;
+    const std::string text = with_start.dump(1) + "\n";
     WriteFileAtomically(out / "run.json", text.data(), text.size());
     out.Commit();
   }

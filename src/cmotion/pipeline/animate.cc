@@ -1,5 +1,6 @@
 #include "cmotion/pipeline/animate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -12,6 +13,8 @@
 #include "cmotion/io/image_io.h"
 #include "cmotion/manifold/contour_manifold.h"
 #include "cmotion/match/correspondence.h"
+#include "cmotion/match/shape_distance.h"
+#include "cmotion/match/tps.h"
 #include "cmotion/match/trajectories.h"
 #include "cmotion/render/arap.h"
 #include "cmotion/render/mesh.h"
@@ -27,10 +30,81 @@ double Since(Clock::time_point t0) {
 
 double Height(const Contour& c) { return c.row(1).maxCoeff() - c.row(1).minCoeff(); }
 
+// The reference silhouette `ref_mask` carried into the synthesized frame:
+// a TPS from the synthesized contour points `synthesized` to their
+// reference partners `partners` maps each pixel of `box` (on a grid of
+// `step` pixels, bilinear between) to the reference, where the mask is
+// read. Returns a CV_8UC1 mask of `size` (0 outside the box).
+cv::Mat CarryReferenceMask(const cv::Mat& ref_mask, const Points2& synthesized,
+                           const Points2& partners, const cv::Rect& box, cv::Size size, int step) {
+  std::vector<int> all(synthesized.cols());
+  for (int i = 0; i < static_cast<int>(all.size()); ++i) all[i] = i;
+  const int count = std::min<int>(100, static_cast<int>(all.size()));
+  Points2 src(2, count), dst(2, count);
+  for (int k = 0; k < count; ++k) {
+    const int i = static_cast<int>(static_cast<long>(k) * synthesized.cols() / count);
+    src.col(k) = synthesized.col(i);
+    dst.col(k) = partners.col(i);
+  }
+  const ThinPlateSpline tps(src, dst, 0.1);
+  const int gw = box.width / step + 2, gh = box.height / step + 2;
+  Points2 grid(2, gw * gh);
+  for (int gy = 0; gy < gh; ++gy) {
+    for (int gx = 0; gx < gw; ++gx) {
+      grid.col(gy * gw + gx) << box.x + gx * step, box.y + gy * step;
+    }
+  }
+  const Points2 mapped = tps.Apply(grid);
+  cv::Mat out = cv::Mat::zeros(size, CV_8UC1);
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    const double fy = static_cast<double>(y - box.y) / step;
+    const int gy = std::min(gh - 2, static_cast<int>(fy));
+    const double wy = fy - gy;
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      const double fx = static_cast<double>(x - box.x) / step;
+      const int gx = std::min(gw - 2, static_cast<int>(fx));
+      const double wx = fx - gx;
+      const Eigen::Vector2d p =
+          (1 - wy) * ((1 - wx) * mapped.col(gy * gw + gx) + wx * mapped.col(gy * gw + gx + 1)) +
+          wy *
+              ((1 - wx) * mapped.col((gy + 1) * gw + gx) + wx * mapped.col((gy + 1) * gw + gx + 1));
+      const int rx = static_cast<int>(std::lround(p.x())),
+                ry = static_cast<int>(std::lround(p.y()));
+      if (rx >= 0 && ry >= 0 && rx < ref_mask.cols && ry < ref_mask.rows &&
+          ref_mask.at<uchar>(ry, rx)) {
+        out.at<uchar>(y, x) = 255;
+      }
+    }
+  }
+  return out;
+}
+
+// The mesh's edges, drawn anti-aliased on `frame` (CV_8UC4) with the
+// contour edges (the handles) in their own colour (Figs. 8 and 10).
+void DrawMesh(const TriangleMesh& mesh, const Points2& vertices, cv::Mat* frame) {
+  constexpr int kShift = 4;  // sub-pixel line ends
+  auto at = [&](int v) {
+    return cv::Point(static_cast<int>(std::lround(vertices(0, v) * (1 << kShift))),
+                     static_cast<int>(std::lround(vertices(1, v) * (1 << kShift))));
+  };
+  for (Eigen::Index f = 0; f < mesh.triangles.cols(); ++f) {
+    for (int e = 0; e < 3; ++e) {
+      const int a = mesh.triangles(e, f), b = mesh.triangles((e + 1) % 3, f);
+      if (a > b) continue;  // interior edges are shared: draw once
+      cv::line(*frame, at(a), at(b), cv::Scalar(255, 255, 255, 255), 1, cv::LINE_AA, kShift);
+    }
+  }
+  const int n = mesh.boundary_handles;
+  for (int i = 0; i < n; ++i) {
+    cv::line(*frame, at(i), at((i + 1) % n), cv::Scalar(0, 0, 255, 255), 1, cv::LINE_AA, kShift);
+  }
+}
+
 }  // namespace
 
 void AnimateOptions::Check() const {
   CMOTION_CHECK(points >= 8 && points <= 5000) << "AnimateOptions.points";
+  CMOTION_CHECK_GE(start, -1) << "AnimateOptions.start";
   CMOTION_CHECK(supersample >= 1 && supersample <= 8) << "AnimateOptions.supersample";
 }
 
@@ -59,6 +133,23 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
     m.push_back(ExtractContour(reference[t], co, "reference frame " + std::to_string(t)));
   }
   result.timings.contours = Since(t0);
+  // The start: given, or the reference frame nearest the photo (eq. 16).
+  int start = options.start;
+  if (start < 0) {
+    start = 0;
+    for (std::size_t t = 0; t + 1 < m.size(); ++t) {
+      result.start_distances.push_back(ShapeDistance(s1, m[t]));
+      if (result.start_distances.back() < result.start_distances[start])
+        start = static_cast<int>(t);
+    }
+  }
+  if (start + 2 > static_cast<int>(m.size())) {
+    throw InputError("--start", "frame " + std::to_string(start) +
+                                    " leaves fewer than two of the " + std::to_string(m.size()) +
+                                    " reference frames");
+  }
+  m.erase(m.begin(), m.begin() + start);
+  result.start = start;
 
   // Reference trajectories from M_0's samples, and the photo's contour
   // matched onto M_0 (eq. 1-4 and the final alignment).
@@ -75,16 +166,11 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   result.timings.manifold = Since(t0);
 
   // Each photo point's partner on M_0 as a fractional sample index.
-  const Eigen::VectorXd arc0 = ArcLengths(m[0]);
   const double perimeter0 = Perimeter(m[0]);
   const int n_ref = static_cast<int>(m[0].cols());
-  std::vector<std::pair<int, double>> partner(s1.cols());
-  for (Eigen::Index i = 0; i < s1.cols(); ++i) {
-    const double f = photo_to_ref.target_arc(i) / perimeter0 * n_ref;
-    const int j = static_cast<int>(std::floor(f)) % n_ref;
-    partner[i] = {j, f - std::floor(f)};
-  }
+  const Eigen::VectorXd partner = photo_to_ref.target_arc / perimeter0 * n_ref;
   const double ratio = Height(s1) / std::max(1.0, Height(m[0]));
+  const ShapeSynthesizer synthesizer(s1, partner, n_ref, ratio, options.synthesis);
 
   t0 = Clock::now();
   const TriangleMesh mesh = TriangulateContour(s1);
@@ -117,26 +203,41 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   to.supersample = options.supersample;
   const int frames = static_cast<int>(traj.size());
   for (int t = 0; t < frames; ++t) {
-    Points2 targets(2, s1.cols());
-    for (Eigen::Index i = 0; i < s1.cols(); ++i) {
-      const auto [j, f] = partner[i];
-      const int j1 = (j + 1) % n_ref;
-      const Eigen::Vector2d pt = (1 - f) * traj[t].col(j) + f * traj[t].col(j1);
-      const Eigen::Vector2d p0 = (1 - f) * traj[0].col(j) + f * traj[0].col(j1);
-      targets.col(i) = s1.col(i) + ratio * (pt - p0);
-    }
+    const Points2 targets = synthesizer.Synthesize(traj[0], traj[t]);
     const Points2 vertices = t == 0 ? mesh.vertices : arap.Solve(targets);
-    const cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
+    cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
     cv::Mat alpha;
     cv::extractChannel(person, alpha, 3);
-    result.masks.push_back(alpha > 127);
-    if (options.background == BackgroundMode::kTransparent) {
-      result.frames.push_back(person);
-    } else {
-      cv::Mat frame;
-      cv::cvtColor(CompositeOver(person, background), frame, cv::COLOR_BGR2BGRA);
-      result.frames.push_back(frame);
+    if (options.carve && t == 0) {
+      // The photo's own silhouette: holes (feet that touch enclose one)
+      // are not in its outer contour, so not in the mesh.
+      cv::Mat keep;
+      cv::GaussianBlur(photo_mask, keep, cv::Size(0, 0), 0.5);
+      cv::multiply(alpha, keep, alpha, 1.0 / 255);
+      cv::insertChannel(alpha, person, 3);
+    } else if (options.carve) {
+      // Where the reference shows background inside the moved photo (legs
+      // that touch in the photo and part in the motion, holes), the mesh is
+      // cut.
+      const cv::Rect box = cv::boundingRect(alpha) & cv::Rect(0, 0, alpha.cols, alpha.rows);
+      if (box.area() > 0) {
+        cv::Mat keep = CarryReferenceMask(reference[start + t], targets,
+                                          synthesizer.PartnerPoints(traj[t]), box, alpha.size(), 4);
+        const int r = options.carve_margin;
+        cv::dilate(keep, keep,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+        cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
+        cv::multiply(alpha, keep, alpha, 1.0 / 255);
+        cv::insertChannel(alpha, person, 3);
+      }
     }
+    result.masks.push_back(alpha > 127);
+    cv::Mat frame = person;
+    if (options.background != BackgroundMode::kTransparent) {
+      cv::cvtColor(CompositeOver(person, background), frame, cv::COLOR_BGR2BGRA);
+    }
+    if (options.mesh_overlay) DrawMesh(mesh, vertices, &frame);
+    result.frames.push_back(frame);
     if (progress) progress(t + 1, frames);
   }
   result.timings.frames = Since(t0);

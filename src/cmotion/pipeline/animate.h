@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "cmotion/core/types.h"
+#include "cmotion/synth/shape_synthesis.h"
 
 namespace cmotion {
 
@@ -22,6 +23,19 @@ struct AnimateOptions {
   /// Denoise the reference trajectories on the contour manifold.
   bool use_manifold = true;
   int supersample = 2;
+  ShapeSynthesisOptions synthesis;
+  /// Cut the moved photo where the reference silhouette, carried into the
+  /// frame by a TPS on the contour partners, shows background farther than
+  /// `carve_margin` pixels from it (the photo's touching legs parting).
+  bool carve = true;
+  int carve_margin = 2;
+  /// Draw the deformed mesh on the frames (white; the contour in red). The
+  /// masks are not affected.
+  bool mesh_overlay = false;
+  /// The reference frame whose pose the photo matches; the motion plays from
+  /// it to the last frame. -1: the frame most like the photo by the shape
+  /// distance of eq. 16.
+  int start = 0;
   void Check() const;
 };
 
@@ -33,15 +47,20 @@ struct AnimateTimings {
 struct AnimateResult {
   std::vector<cv::Mat> frames;  // CV_8UC4, the photo's size
   std::vector<cv::Mat> masks;   // CV_8UC1 0/255: the person's coverage
+  int start = 0;                // the reference frame of output frame 0
+  /// Eq. 16 distance of the photo's shape to each reference frame (filled
+  /// when the start was chosen automatically).
+  std::vector<double> start_distances;
   AnimateTimings timings;
 };
 
 /// Animates the person of `photo` (CV_8UC3/4) with foreground `photo_mask`
-/// (CV_8UC1) by the motion of `reference` (masks of one size, frame 0 first).
-/// Frame 0 is the person as in the photo; frame t moves every contour point
-/// of the photo by its reference partner's displacement from frame 0 to t
-/// (scaled by the ratio of the two heights), the mesh follows by ARAP and
-/// the texture by barycentric transfer from the photo. `progress` (may be
+/// (CV_8UC1) by the motion of `reference` (masks of one size, frame 0 first),
+/// from reference frame `options.start` on. Frame 0 is the person as in the
+/// photo; frame t moves the photo's contour with the reference from its
+/// start frame to start + t (shape synthesis, synth/shape_synthesis.h), the
+/// mesh follows by ARAP and the texture by barycentric transfer from the
+/// photo. `progress` (may be
 /// empty) is called after each frame with (done, total).
 AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
                       const std::vector<cv::Mat>& reference, const AnimateOptions& options,
