@@ -69,14 +69,20 @@ cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Poin
     const int x1 = std::min(w - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
     const int y1 = std::min(h - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
+    // Eq. 15: barycentric coordinates in the deformed triangle, linear in
+    // the pixel position, so stepped along each row.
+    const double l1_dx = (b - c).y() / area2, l1_dy = (c - b).x() / area2;
+    const double l2_dx = (c - a).y() / area2, l2_dy = (a - c).x() / area2;
+    const Eigen::Vector2d p0(x0 + 0.5, y0 + 0.5);
+    const double l1_0 = ((b - p0).x() * (c - p0).y() - (b - p0).y() * (c - p0).x()) / area2;
+    const double l2_0 = ((c - p0).x() * (a - p0).y() - (c - p0).y() * (a - p0).x()) / area2;
+    const Eigen::Vector2d ra = rest.vertices.col(ia), rb = rest.vertices.col(ib),
+                          rc = rest.vertices.col(ic);
     for (int y = y0; y <= y1; ++y) {
       float* z = zbuf.ptr<float>(y);
       cv::Vec4f* col = colour.ptr<cv::Vec4f>(y);
-      for (int x = x0; x <= x1; ++x) {
-        const Eigen::Vector2d p(x + 0.5, y + 0.5);
-        // Eq. 15: barycentric coordinates in the deformed triangle.
-        const double l1 = ((b - p).x() * (c - p).y() - (b - p).y() * (c - p).x()) / area2;
-        const double l2 = ((c - p).x() * (a - p).y() - (c - p).y() * (a - p).x()) / area2;
+      double l1 = l1_0 + (y - y0) * l1_dy, l2 = l2_0 + (y - y0) * l2_dy;
+      for (int x = x0; x <= x1; ++x, l1 += l1_dx, l2 += l2_dx) {
         const double l3 = 1 - l1 - l2;
         constexpr double kEdge = -1e-9;  // shared edges belong to both sides
         if (l1 < kEdge || l2 < kEdge || l3 < kEdge) continue;
@@ -84,8 +90,7 @@ cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Poin
         if (d <= z[x]) continue;
         z[x] = d;
         // Eq. 14: the same barycentric point in the rest triangle.
-        const Eigen::Vector2d src =
-            l1 * rest.vertices.col(ia) + l2 * rest.vertices.col(ib) + l3 * rest.vertices.col(ic);
+        const Eigen::Vector2d src = l1 * ra + l2 * rb + l3 * rc;
         col[x] = Bilinear(photo, src.x(), src.y());
       }
     }
