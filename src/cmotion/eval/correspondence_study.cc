@@ -111,7 +111,7 @@ std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
 }
 
 std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOptions& study,
-                                                   int frames, bool tracked) {
+                                                   int frames, ChainMode mode) {
   std::vector<TrajectoryStudyRow> rows;
   for (const std::string& motion : puppet::MotionNames()) {
     std::vector<double> sum(frames, 0.0);
@@ -129,8 +129,7 @@ std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOpti
         f.push_back(MakeFrame(seq, o, t, study, static_cast<unsigned>(t)));
         contours.push_back(f.back().contour);
       }
-      const std::vector<Points2> traj = ChainTrajectories(
-          contours, study.correspondence, tracked ? ChainMode::kTracked : ChainMode::kOwnSamples);
+      const std::vector<Points2> traj = ChainTrajectories(contours, study.correspondence, mode);
       for (int t = 0; t < frames; ++t) {
         // Truth: frame 0's points followed by their material.
         const CorrespondenceTruth truth =

@@ -8,6 +8,7 @@
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/match/correspondence.h"
+#include "cmotion/match/trajectories.h"
 
 namespace cmotion {
 
@@ -57,7 +58,7 @@ struct TrajectoryStudyRow {
   double mean = 0;                  // over frames 1 .. m-1
 };
 std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOptions& options,
-                                                   int frames, bool tracked);
+                                                   int frames, ChainMode mode);
 
 /// Totals per pair kind over all motions.
 StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, PairKind kind);

@@ -85,6 +85,12 @@ int RunAnimate(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-segment-scale", no_segment_scale, "segments: rotation only");
+  std::string chain = "anchored";
+  app.add_option("--trajectories", chain,
+                 "reference trajectories: anchored (re-aligned to frame 0 each frame), own "
+                 "(chained samples) or tracked")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"anchored", "own", "tracked"}));
   app.add_flag("--mesh-overlay", options.mesh_overlay, "draw the deformed mesh on the frames");
   bool no_carve = false;
   app.add_flag("--no-carve", no_carve,
@@ -102,6 +108,9 @@ int RunAnimate(int argc, char** argv) {
       synthesis == "segments" ? Synthesis::kSegments : Synthesis::kDisplacement;
   options.synthesis.scale = !no_segment_scale;
   options.carve = !no_carve;
+  options.chain = chain == "anchored" ? ChainMode::kAnchored
+                  : chain == "own"    ? ChainMode::kOwnSamples
+                                      : ChainMode::kTracked;
   if (start_frame == "auto") {
     options.start = -1;
   } else {
@@ -180,6 +189,7 @@ int RunAnimate(int argc, char** argv) {
                                   {"carve", options.carve},
                                   {"carve_margin", options.carve_margin},
                                   {"mesh_overlay", options.mesh_overlay},
+                                  {"trajectories", chain},
                                   {"start", result.start}}},
                                 {"seconds",
                                  {{"contours", tm.contours},

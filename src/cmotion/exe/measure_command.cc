@@ -139,9 +139,11 @@ int RunMeasure(int argc, char** argv) {
       std::printf("%-12s %-12s %7s %7s %7s %7s %7s\n", "motion", "chaining", "t=1", "t=5", "t=10",
                   "t=last", "mean");
     }
-    for (bool tracked : {false, true}) {
-      const char* mode = tracked ? "tracked" : "own-samples";
-      const auto rows = RunTrajectoryStudy(study, frames, tracked);
+    for (ChainMode chain : {ChainMode::kOwnSamples, ChainMode::kTracked, ChainMode::kAnchored}) {
+      const char* mode = chain == ChainMode::kOwnSamples ? "own-samples"
+                         : chain == ChainMode::kTracked  ? "tracked"
+                                                         : "anchored";
+      const auto rows = RunTrajectoryStudy(study, frames, chain);
       double total = 0;
       for (const auto& r : rows) {
         auto at = [&](int t) { return r.accuracy_at[std::min<int>(t, frames - 1)]; };

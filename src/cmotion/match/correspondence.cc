@@ -208,8 +208,12 @@ std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int 
   return member;
 }
 
-Correspondence Correspond(const Contour& a, const Contour& b,
-                          const CorrespondenceOptions& options) {
+namespace {
+
+// Correspond, or, with `prior` (an index into b per point of a), the final
+// stage alone around it.
+Correspondence CorrespondImpl(const Contour& a, const Contour& b,
+                              const CorrespondenceOptions& options, const std::vector<int>* prior) {
   options.Check();
   const int na = static_cast<int>(a.cols()), nb = static_cast<int>(b.cols());
   CMOTION_CHECK(na >= 8 && nb >= 8) << "contours need at least 8 points";
@@ -219,11 +223,16 @@ Correspondence Correspond(const Contour& a, const Contour& b,
   const Eigen::MatrixXd ha = ShapeContexts(a, options.shape_context);
   const Eigen::MatrixXd hb = ShapeContexts(b, options.shape_context);
   const Eigen::MatrixXd cost = ChiSquaredCosts(ha, hb);
-  result.assignment = SolveAssignment(cost, 1.0).row_to_col;
+  if (prior != nullptr) {
+    CMOTION_CHECK_EQ(static_cast<int>(prior->size()), na);
+    result.assignment = *prior;
+  } else {
+    result.assignment = SolveAssignment(cost, 1.0).row_to_col;
+  }
   result.corrected = result.assignment;
   result.error_match.assign(na, false);
 
-  if (options.correct_order) {
+  if (options.correct_order && prior == nullptr) {
     // Eq. 3.
     const std::vector<bool> inlier = LongestCyclicOrderedSubset(result.assignment, nb);
     std::vector<int> inliers;
@@ -403,6 +412,19 @@ Correspondence Correspond(const Contour& a, const Contour& b,
     result.target_points.col(i) = PointAtArc(b, arc_b, sarc);
   }
   return result;
+}
+
+}  // namespace
+
+Correspondence Correspond(const Contour& a, const Contour& b,
+                          const CorrespondenceOptions& options) {
+  return CorrespondImpl(a, b, options, nullptr);
+}
+
+Correspondence CorrespondNear(const Contour& a, const Contour& b, const std::vector<int>& prior,
+                              const CorrespondenceOptions& options) {
+  for (int j : prior) CMOTION_CHECK(j >= 0 && j < b.cols()) << "prior index out of range";
+  return CorrespondImpl(a, b, options, &prior);
 }
 
 }  // namespace cmotion

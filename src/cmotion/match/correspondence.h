@@ -73,6 +73,13 @@ struct Correspondence {
 Correspondence Correspond(const Contour& a, const Contour& b,
                           const CorrespondenceOptions& options = {});
 
+/// The final stage alone: a's points aligned with b within `options.band`
+/// samples of `prior` (an index into b per point of a, in cyclic order), on
+/// shape-context costs. Eq. 1–4 are skipped: `assignment` and `corrected`
+/// are the prior.
+Correspondence CorrespondNear(const Contour& a, const Contour& b, const std::vector<int>& prior,
+                              const CorrespondenceOptions& options = {});
+
 /// Eq. 3 on a closed contour: the largest set of indices i (in a's cyclic
 /// order) whose matches `match[i]` (indices into a cycle of `target_size`,
 /// -1 = none) are in the same cyclic order. Returns true for the members.

@@ -17,6 +17,11 @@ enum class ChainMode {
   /// Points are carried: point i at frame t+1 is the final (sub-sample)
   /// match on frame t+1's contour of point i at frame t.
   kTracked,
+  /// As kOwnSamples, then every frame's points are re-aligned against frame
+  /// 0's shape contexts within a band around the chained positions
+  /// (CorrespondNear), and the chain goes on from the re-aligned samples:
+  /// descriptor errors do not accumulate from frame to frame.
+  kAnchored,
 };
 
 /// Trajectories of the points of contours[0] through every contour (each

@@ -51,5 +51,26 @@ TEST(Trajectories, TrackedPointsLieOnEachFramesContour) {
   }
 }
 
+// A motion that comes back to its first pose: anchored chaining re-aligns
+// every frame against frame 0, so the points come back to where they
+// started; chaining alone carries the frame-to-frame errors along.
+TEST(Trajectories, AnchoredPointsReturnWithThePose) {
+  std::vector<Contour> contours = WaveContours(7);
+  contours.push_back(contours[0]);
+  const double spacing = Perimeter(contours[0]) / contours[0].cols();
+  auto returned = [&](ChainMode mode) {
+    const auto traj = ChainTrajectories(contours, {}, mode);
+    int back = 0;
+    for (Eigen::Index i = 0; i < contours[0].cols(); ++i) {
+      back += (traj.back().col(i) - contours[0].col(i)).norm() <= spacing;
+    }
+    return static_cast<double>(back) / static_cast<double>(contours[0].cols());
+  };
+  const double anchored = returned(ChainMode::kAnchored);
+  const double own = returned(ChainMode::kOwnSamples);
+  EXPECT_GE(anchored, 0.97) << "own samples " << own;
+  EXPECT_GE(anchored, own);
+}
+
 }  // namespace
 }  // namespace cmotion

@@ -154,7 +154,7 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   // Reference trajectories from M_0's samples, and the photo's contour
   // matched onto M_0 (eq. 1-4 and the final alignment).
   t0 = Clock::now();
-  const std::vector<Points2> chained = ChainTrajectories(m, {}, ChainMode::kOwnSamples);
+  const std::vector<Points2> chained = ChainTrajectories(m, {}, options.chain);
   const Correspondence photo_to_ref = Correspond(s1, m[0]);
   result.timings.correspondence = Since(t0);
 

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "cmotion/core/types.h"
+#include "cmotion/match/trajectories.h"
 #include "cmotion/synth/shape_synthesis.h"
 
 namespace cmotion {
@@ -22,6 +23,8 @@ struct AnimateOptions {
   cv::Scalar colour = cv::Scalar(255, 255, 255);  // kColour
   /// Denoise the reference trajectories on the contour manifold.
   bool use_manifold = true;
+  /// How the reference trajectories are chained (match/trajectories.h).
+  ChainMode chain = ChainMode::kAnchored;
   int supersample = 2;
   ShapeSynthesisOptions synthesis;
   /// Cut the moved photo where the reference silhouette, carried into the
