@@ -19,11 +19,12 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/isomap_lle_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/contour_manifold_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/synth/shape_synthesis_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/segment/silhouettes_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/render/render_test.cc
 )
 add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
 target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold cmotion_render
-  cmotion_synth cmotion_pipeline
+  cmotion_synth cmotion_pipeline cmotion_segment
   GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json cmotion_build_flags)
 gtest_discover_tests(cmotion_tests DISCOVERY_TIMEOUT 120)
 

@@ -139,6 +139,20 @@ mkdir -p "$work/one" && cp "$work/a/mask_0000.png" "$work/one/"
 expect_bad_input "manifold one frame" "$work/m3.png" -- "$bin" manifold --reference "$work/one" --output "$work/m3.png"
 expect_bad_input "manifold mixed sizes" "$work/m4.png" -- "$bin" manifold --reference "$work/pp" --output "$work/m4.png"
 
+# --- silhouettes ----------------------------------------------------------------
+# The figure walking over its textured scene, as a folder of frames: the
+# median background recovers its masks (measured IoU 0.992).
+"$bin" synth --motion walk --body adult --frames 20 --output "$work/sil_in" -q
+"$bin" silhouettes --input "$work/sil_in" --output "$work/sil" --track 85,184 -q && pass || fail "silhouettes"
+n=$(ls "$work/sil" | grep -c '^mask_'); [ "$n" -eq 20 ] && pass || fail "silhouettes wrote $n masks"
+"$bin" eval --pred "$work/sil" --truth "$work/sil_in" --json >"$work/sil_eval.json" && pass || fail "silhouettes eval"
+python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.95, e['mean']['iou']" \
+  "$work/sil_eval.json" && pass || fail "silhouettes IoU"
+expect_bad_input "silhouettes seed off the person" "$work/sil2" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil2" --track 5,5
+expect_bad_input "silhouettes seed outside" "$work/sil3" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil3" --track 5000,5
+expect_bad_input "silhouettes bad seed" "$work/sil4" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil4" --track here
+expect_bad_input "silhouettes bad range" "$work/sil5" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil5" --track 85,184 --from 30
+
 # --- animate -------------------------------------------------------------------
 "$bin" synth --motion wave --body child --frames 1 --output "$work/photo" -q
 "$bin" synth --motion wave --body adult --frames 8 --output "$work/refw" -q --background plain

@@ -40,6 +40,10 @@ cmotion_add_library(cmotion_render
   SOURCES render/arap.cc render/texture.cc
   DEPS cmotion_mesh_cgal opencv_core)
 
+cmotion_add_library(cmotion_segment
+  SOURCES segment/silhouettes.cc
+  DEPS cmotion_core opencv_core opencv_imgproc opencv_video)
+
 cmotion_add_library(cmotion_synth
   SOURCES synth/shape_synthesis.cc
   DEPS cmotion_core)
@@ -56,10 +60,10 @@ cmotion_add_library(cmotion_eval
 add_executable(cmotion
   exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc
   exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc
-  exe/manifold_command.cc exe/animate_command.cc)
+  exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
-  cmotion_render cmotion_pipeline CLI11::CLI11
+  cmotion_render cmotion_pipeline cmotion_segment CLI11::CLI11
   nlohmann_json::nlohmann_json cmotion_build_flags)
 
 if(CMOTION_BUILD_BENCHMARKS)

@@ -141,8 +141,8 @@ int RunAnimate(int argc, char** argv) {
   }
   if (IsVideoPath(reference)) {
     throw InputError(reference,
-                     "video references need silhouette extraction, which this "
-                     "version does not have yet; pass a folder of masks");
+                     "is a video: extract the person's masks first with "
+                     "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
   }
   const bool video_out = IsVideoPath(output);
   const std::vector<std::filesystem::path> inputs = {image_path, mask_path, reference};

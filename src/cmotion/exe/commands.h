@@ -12,5 +12,6 @@ int RunCorrespond(int argc, char** argv);
 int RunBench(int argc, char** argv);
 int RunManifold(int argc, char** argv);
 int RunAnimate(int argc, char** argv);
+int RunSilhouettes(int argc, char** argv);
 
 }  // namespace cmotion

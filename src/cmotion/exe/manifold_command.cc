@@ -110,8 +110,8 @@ int RunManifold(int argc, char** argv) {
   }
   if (IsVideoPath(reference)) {
     throw InputError(reference,
-                     "video references need silhouette extraction, which this "
-                     "version does not have yet; pass a folder of masks");
+                     "is a video: extract the person's masks first with "
+                     "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
   }
   CheckOutputTarget(output, {reference});
   const MaskSequence masks = ReadMaskFolder(reference);
