@@ -142,9 +142,8 @@ TEST(Texture, IdentityDeformationReproducesThePhoto) {
   cv::cvtColor(out, bgr, cv::COLOR_BGRA2BGR);
   const auto e = TextureError(bgr, f.image, inner, inner);
   ASSERT_TRUE(e.has_value());
-  // The 2 x 2 supersampling averages four bilinear samples a quarter pixel
-  // off the centre: a slight blur of the 3-pixel stripes, nothing more.
-  EXPECT_LT(*e, 4.0);
+  // Colour is sampled at each pixel's centre: the photo's own pixels.
+  EXPECT_LT(*e, 0.01);  // measured 0
 }
 
 TEST(Texture, TranslationMovesTheTexture) {

@@ -55,8 +55,9 @@ cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Poin
   // Depth: rest distance from the rest centroid.
   const Eigen::Vector2d centroid = rest.vertices.rowwise().mean();
   const Eigen::VectorXd depth = (rest.vertices.colwise() - centroid).colwise().norm().transpose();
+  // Per sample: the depth and the front triangle.
   cv::Mat zbuf(h, w, CV_32F, cv::Scalar(-1.0f));
-  cv::Mat colour(h, w, CV_32FC4, cv::Scalar(0, 0, 0, 0));
+  cv::Mat front(h, w, CV_32S, cv::Scalar(-1));
   for (Eigen::Index f = 0; f < rest.triangles.cols(); ++f) {
     const int ia = rest.triangles(0, f), ib = rest.triangles(1, f), ic = rest.triangles(2, f);
     // Deformed corners in supersample pixel units.
@@ -70,49 +71,59 @@ cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Poin
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
     const int y1 = std::min(h - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
     // Eq. 15: barycentric coordinates in the deformed triangle, linear in
-    // the pixel position, so stepped along each row.
+    // the sample position, so stepped along each row.
     const double l1_dx = (b - c).y() / area2, l1_dy = (c - b).x() / area2;
     const double l2_dx = (c - a).y() / area2, l2_dy = (a - c).x() / area2;
     const Eigen::Vector2d p0(x0 + 0.5, y0 + 0.5);
     const double l1_0 = ((b - p0).x() * (c - p0).y() - (b - p0).y() * (c - p0).x()) / area2;
     const double l2_0 = ((c - p0).x() * (a - p0).y() - (c - p0).y() * (a - p0).x()) / area2;
-    const Eigen::Vector2d ra = rest.vertices.col(ia), rb = rest.vertices.col(ib),
-                          rc = rest.vertices.col(ic);
+    const double da = depth(ia), db = depth(ib), dc = depth(ic);
     for (int y = y0; y <= y1; ++y) {
       float* z = zbuf.ptr<float>(y);
-      cv::Vec4f* col = colour.ptr<cv::Vec4f>(y);
+      int* tri = front.ptr<int>(y);
       double l1 = l1_0 + (y - y0) * l1_dy, l2 = l2_0 + (y - y0) * l2_dy;
       for (int x = x0; x <= x1; ++x, l1 += l1_dx, l2 += l2_dx) {
         const double l3 = 1 - l1 - l2;
         constexpr double kEdge = -1e-9;  // shared edges belong to both sides
         if (l1 < kEdge || l2 < kEdge || l3 < kEdge) continue;
-        const float d = static_cast<float>(l1 * depth(ia) + l2 * depth(ib) + l3 * depth(ic));
+        const float d = static_cast<float>(l1 * da + l2 * db + l3 * dc);
         if (d <= z[x]) continue;
         z[x] = d;
-        // Eq. 14: the same barycentric point in the rest triangle.
-        const Eigen::Vector2d src = l1 * ra + l2 * rb + l3 * rc;
-        col[x] = Bilinear(photo, src.x(), src.y());
+        tri[x] = static_cast<int>(f);
       }
     }
   }
-  // Box-filter the supersamples: alpha = coverage × sampled alpha, colour =
-  // alpha-weighted mean.
+  // Resolve each pixel: coverage = the fraction of its samples inside the
+  // mesh; colour = eq. 14 at the pixel centre in its front-most triangle
+  // (the one of its deepest sample), sampled once from the photo; alpha =
+  // coverage × the photo's alpha there.
   for (int y = 0; y < box.height; ++y) {
     cv::Vec4b* o = out.ptr<cv::Vec4b>(y + by0) + bx0;
     for (int x = 0; x < box.width; ++x) {
-      double sum[3] = {0, 0, 0}, alpha = 0;
+      int covered = 0, tri = -1;
+      float best = -1;
       for (int sy = 0; sy < ss; ++sy) {
-        const cv::Vec4f* col = colour.ptr<cv::Vec4f>(y * ss + sy);
+        const float* z = zbuf.ptr<float>(y * ss + sy) + x * ss;
+        const int* t = front.ptr<int>(y * ss + sy) + x * ss;
         for (int sx = 0; sx < ss; ++sx) {
-          const cv::Vec4f& c = col[x * ss + sx];
-          const double a = static_cast<double>(c[3]) / 255.0;
-          for (int k = 0; k < 3; ++k) sum[k] += a * static_cast<double>(c[k]);
-          alpha += a;
+          if (t[sx] < 0) continue;
+          ++covered;
+          if (z[sx] > best) best = z[sx], tri = t[sx];
         }
       }
-      if (alpha <= 0) continue;
-      for (int k = 0; k < 3; ++k) o[x][k] = cv::saturate_cast<uchar>(sum[k] / alpha);
-      o[x][3] = cv::saturate_cast<uchar>(255.0 * alpha / (ss * ss));
+      if (covered == 0) continue;
+      const int ia = rest.triangles(0, tri), ib = rest.triangles(1, tri),
+                ic = rest.triangles(2, tri);
+      const Eigen::Vector2d a = deformed.col(ia), b = deformed.col(ib), c = deformed.col(ic);
+      const Eigen::Vector2d p(bx0 + x + 0.5, by0 + y + 0.5);
+      const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+      const double l1 = ((b - p).x() * (c - p).y() - (b - p).y() * (c - p).x()) / area2;
+      const double l2 = ((c - p).x() * (a - p).y() - (c - p).y() * (a - p).x()) / area2;
+      const Eigen::Vector2d src = l1 * rest.vertices.col(ia) + l2 * rest.vertices.col(ib) +
+                                  (1 - l1 - l2) * rest.vertices.col(ic);
+      const cv::Vec4f colour = Bilinear(photo, src.x(), src.y());
+      for (int k = 0; k < 3; ++k) o[x][k] = cv::saturate_cast<uchar>(colour[k]);
+      o[x][3] = cv::saturate_cast<uchar>(colour[3] * covered / (ss * ss));
     }
   }
   return out;
