@@ -12,7 +12,7 @@ bin=${1:-build/src/cmotion/cmotion}
 frames=${2:-24}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-printf '%-12s %-12s %8s %8s %8s %9s %9s\n' motion body iou worst texture hold_iou hold_worst
+printf '%-12s %-12s %8s %8s %8s %9s %9s\n' motion body iou worst texture hold_iou hold_worst | tee "$work/table"
 for motion in walk run wave jumpingjack squat kick bend; do
   "$bin" synth --motion "$motion" --body adult --frames "$frames" --travel 0.5 --background plain \
     --output "$work/ref" -q
@@ -25,7 +25,7 @@ for motion in walk run wave jumpingjack squat kick bend; do
     for ((t = 0; t < frames; t++)); do cp "$work/truth/mask_0000.png" "$(printf '%s/hold/mask_%04d.png' "$work" "$t")"; done
     "$bin" eval --pred "$work/pred" --truth "$work/truth" --json >"$work/e.json"
     "$bin" eval --pred "$work/hold" --truth "$work/truth" --json >"$work/h.json"
-    python3 - "$motion" "$body" "$work/e.json" "$work/h.json" <<'PY'
+    python3 - "$motion" "$body" "$work/e.json" "$work/h.json" <<'PY' | tee -a "$work/table"
 import json, sys
 e = json.load(open(sys.argv[3])); h = json.load(open(sys.argv[4]))
 worst = min(f["iou"] for f in e["frames"]); hworst = min(f["iou"] for f in h["frames"])
@@ -36,3 +36,6 @@ PY
     rm -rf "$work/hold"
   done
 done
+awk 'NR > 1 { iou += $3; tex += $5; hold += $6; n++; if (worst == "" || $4 < worst) { worst = $4; at = $1 " " $2 } }
+     END { printf "all %d cases: mean IoU %.3f, worst frame %.3f (%s), texture error %.2f, hold %.3f\n",
+                   n, iou / n, worst, at, tex / n, hold / n }' "$work/table"
