@@ -6,12 +6,6 @@
 #include "cmotion/core/check.h"
 
 namespace cmotion {
-namespace {
-
-int Wrap(int i, int n) { return ((i % n) + n) % n; }
-
-}  // namespace
-
 void ContourManifoldOptions::Check() const {
   CMOTION_CHECK_GE(dims, 1) << "ContourManifoldOptions.dims";
   CMOTION_CHECK_GE(temporal_radius, 0) << "ContourManifoldOptions.temporal_radius";
@@ -30,8 +24,8 @@ Eigen::SparseMatrix<double> ContourGraph(int frames, int points) {
   for (int f = 0; f < frames; ++f) {
     for (int i = 0; i < points; ++i) {
       const int node = f * points + i;
-      t.emplace_back(node, f * points + Wrap(i + 1, points), 1.0);
-      t.emplace_back(node, f * points + Wrap(i - 1, points), 1.0);
+      t.emplace_back(node, f * points + CyclicIndex(i + 1, points), 1.0);
+      t.emplace_back(node, f * points + CyclicIndex(i - 1, points), 1.0);
       if (f + 1 < frames) t.emplace_back(node, node + points, 1.0);
       if (f > 0) t.emplace_back(node, node - points, 1.0);
     }
@@ -67,7 +61,7 @@ Eigen::MatrixXd NodeFeatures(const std::vector<Points2>& traj,
       for (int dt = -w; dt <= w; ++dt) {
         const int tt = std::clamp(t + dt, 0, frames - 1);
         for (int ds = -s; ds <= s; ++ds, ++c) {
-          const Eigen::Vector2d p = traj[tt].col(Wrap(i + ds, points));
+          const Eigen::Vector2d p = traj[tt].col(CyclicIndex(i + ds, points));
           col.segment<2>(2 * c) = p;
           mean += p;
         }
@@ -110,7 +104,7 @@ std::vector<Points2> ContourManifold::BackProject(const std::vector<Points2>& tr
       for (int dt = -w; dt <= w; ++dt) {
         const int tt = std::clamp(t + dt, 0, m_ - 1);
         for (int ds = -s; ds <= s; ++ds, ++c) {
-          feature.segment<2>(2 * c) = traj[tt].col(Wrap(i + ds, n_));
+          feature.segment<2>(2 * c) = traj[tt].col(CyclicIndex(i + ds, n_));
           mean += feature.segment<2>(2 * c);
         }
       }
@@ -122,7 +116,7 @@ std::vector<Points2> ContourManifold::BackProject(const std::vector<Points2>& tr
         const int tt = t + dt;
         for (int ds = -s; ds <= s; ++ds, ++c) {
           if (tt < 0 || tt >= m_) continue;  // clamped copies are not estimates
-          const int ii = Wrap(i + ds, n_);
+          const int ii = CyclicIndex(i + ds, n_);
           out[tt].col(ii) += recon.segment<2>(2 * c) + mu.segment<2>(2 * c) + mean;
           weight[tt](ii) += 1;
         }

@@ -12,8 +12,6 @@
 namespace cmotion {
 namespace {
 
-int Mod(int a, int n) { return ((a % n) + n) % n; }
-
 // At most `limit` of `indices`, evenly spread: TPS control points (the fit
 // is cubic in their number; a smooth warp of a contour needs no more).
 std::vector<int> EvenlySpread(const std::vector<int>& indices, int limit) {
@@ -116,7 +114,7 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
       lo[r] = 0, hi[r] = std::min(m, r * max_step);
       continue;
     }
-    int c = Mod(centre[(start + r) % na] - d_start, m);
+    int c = CyclicIndex(centre[(start + r) % na] - d_start, m);
     if (r > na / 2 && c < m / 4) c += m;
     if (r < na / 2 && c > 3 * m / 4) c -= m;
     lo[r] = std::max(0, c - half_width);
@@ -187,7 +185,7 @@ std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int 
     if (match[q] < 0) return;
     for (int k = 0; k < n; ++k) {
       const int m = match[(q + k) % n];
-      values[k] = m < 0 ? -1 : Mod(m - match[q], target_size);
+      values[k] = m < 0 ? -1 : CyclicIndex(m - match[q], target_size);
     }
     std::vector<int> lis = LongestIncreasing(values);
     if (lis.size() > best.size()) {
@@ -325,22 +323,23 @@ Correspondence CorrespondImpl(const Contour& a, const Contour& b,
   auto anchor = [&](int i) {
     for (int r = 0; r < na; ++r) {
       for (int q : {i + r, i - r}) {
-        const int s2 = Mod(q, na);
+        const int s2 = CyclicIndex(q, na);
         if (!result.error_match[s2] && result.corrected[s2] >= 0) {
           const double pos =
               arc_b(result.corrected[s2]) / perimeter * m - static_cast<double>(q - i) * m / na;
-          return Mod(static_cast<int>(std::lround(pos)), m);
+          return CyclicIndex(static_cast<int>(std::lround(pos)), m);
         }
       }
     }
-    return Mod(static_cast<int>(std::lround(static_cast<double>(i) * m / na)), m);
+    return CyclicIndex(static_cast<int>(std::lround(static_cast<double>(i) * m / na)), m);
   };
   // The band's centre: π' (order-preserving), in dense positions.
   std::vector<int> centre(na);
   for (int i = 0; i < na; ++i) {
     centre[i] =
         result.corrected[i] >= 0
-            ? Mod(static_cast<int>(std::lround(arc_b(result.corrected[i]) / perimeter * m)), m)
+            ? CyclicIndex(static_cast<int>(std::lround(arc_b(result.corrected[i]) / perimeter * m)),
+                          m)
             : anchor(i);
   }
   const int half_width = options.band > 0 ? options.band * u : m;
@@ -380,9 +379,9 @@ Correspondence CorrespondImpl(const Contour& a, const Contour& b,
     auto combined = [&](int i, int k) {
       return sc_cost(i, k) + g * (warped.col(i) - dense.col(k)).squaredNorm();
     };
-    for (int i = 0; i < na; ++i) centre[i] = Mod(static_cast<int>(std::lround(pos[i])), m);
-    align(combined, Mod(static_cast<int>(std::lround(pos[0])), m),
-          Mod(static_cast<int>(std::lround(pos[half])), m));
+    for (int i = 0; i < na; ++i) centre[i] = CyclicIndex(static_cast<int>(std::lround(pos[i])), m);
+    align(combined, CyclicIndex(static_cast<int>(std::lround(pos[0])), m),
+          CyclicIndex(static_cast<int>(std::lround(pos[half])), m));
   }
   // Unwrap to a non-decreasing sequence, smooth cyclically, wrap back.
   for (int i = 1; i < na; ++i) {
@@ -398,7 +397,7 @@ Correspondence CorrespondImpl(const Contour& a, const Contour& b,
         const int q = i + r;
         const double turns = std::floor(static_cast<double>(q) / na);
         const double w = std::exp(-0.5 * r * r / (options.smoothing * options.smoothing));
-        acc += w * (pos[Mod(q, na)] + turns * m);
+        acc += w * (pos[CyclicIndex(q, na)] + turns * m);
         wsum += w;
       }
       smooth[i] = acc / wsum;

@@ -153,11 +153,11 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
 
 Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& options) {
   const int n = static_cast<int>(points.cols());
-  Points2 tangents(2, n);
-  for (int i = 0; i < n; ++i)
-    tangents.col(i) = points.col((i + 1) % n) - points.col((i + n - 1) % n);
   options.Check();
   if (options.tangent_relative || options.angular_bins % 2 != 0) {
+    Points2 tangents(2, n);
+    for (int i = 0; i < n; ++i)
+      tangents.col(i) = points.col((i + 1) % n) - points.col((i + n - 1) % n);
     return ShapeContextsAt(points, tangents, points, options);
   }
   // Absolute angles and an even bin count: the offset j − i falls in the

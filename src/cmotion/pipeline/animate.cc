@@ -13,6 +13,7 @@
 #include "cmotion/io/image_io.h"
 #include "cmotion/manifold/contour_manifold.h"
 #include "cmotion/match/correspondence.h"
+#include "cmotion/match/shape_context.h"
 #include "cmotion/match/shape_distance.h"
 #include "cmotion/match/tps.h"
 #include "cmotion/match/trajectories.h"
@@ -37,9 +38,7 @@ double Height(const Contour& c) { return c.row(1).maxCoeff() - c.row(1).minCoeff
 // read. Returns a CV_8UC1 mask of `size` (0 outside the box).
 cv::Mat CarryReferenceMask(const cv::Mat& ref_mask, const Points2& synthesized,
                            const Points2& partners, const cv::Rect& box, cv::Size size, int step) {
-  std::vector<int> all(synthesized.cols());
-  for (int i = 0; i < static_cast<int>(all.size()); ++i) all[i] = i;
-  const int count = std::min<int>(100, static_cast<int>(all.size()));
+  const int count = std::min<int>(100, static_cast<int>(synthesized.cols()));
   Points2 src(2, count), dst(2, count);
   for (int k = 0; k < count; ++k) {
     const int i = static_cast<int>(static_cast<long>(k) * synthesized.cols() / count);
@@ -137,8 +136,10 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   int start = options.start;
   if (start < 0) {
     start = 0;
+    const Eigen::MatrixXd photo_histograms = ShapeContexts(s1);
     for (std::size_t t = 0; t + 1 < m.size(); ++t) {
-      result.start_distances.push_back(ShapeDistance(s1, m[t]));
+      result.start_distances.push_back(
+          ShapeDistanceFromHistograms(photo_histograms, ShapeContexts(m[t])));
       if (result.start_distances.back() < result.start_distances[start])
         start = static_cast<int>(t);
     }
@@ -208,25 +209,24 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
     cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
     cv::Mat alpha;
     cv::extractChannel(person, alpha, 3);
-    if (options.carve && t == 0) {
-      // The photo's own silhouette: holes (feet that touch enclose one)
-      // are not in its outer contour, so not in the mesh.
+    if (options.carve) {
       cv::Mat keep;
-      cv::GaussianBlur(photo_mask, keep, cv::Size(0, 0), 0.5);
-      cv::multiply(alpha, keep, alpha, 1.0 / 255);
-      cv::insertChannel(alpha, person, 3);
-    } else if (options.carve) {
-      // Where the reference shows background inside the moved photo (legs
-      // that touch in the photo and part in the motion, holes), the mesh is
-      // cut.
-      const cv::Rect box = cv::boundingRect(alpha) & cv::Rect(0, 0, alpha.cols, alpha.rows);
-      if (box.area() > 0) {
-        cv::Mat keep = CarryReferenceMask(reference[start + t], targets,
-                                          synthesizer.PartnerPoints(traj[t]), box, alpha.size(), 4);
+      if (t == 0) {
+        // The photo's own silhouette: holes (feet that touch enclose one)
+        // are not in its outer contour, so not in the mesh.
+        cv::GaussianBlur(photo_mask, keep, cv::Size(0, 0), 0.5);
+      } else if (const cv::Rect box = cv::boundingRect(alpha); box.area() > 0) {
+        // Where the reference shows background inside the moved photo
+        // (legs that touch in the photo and part in the motion, holes), the
+        // photo is cut.
+        keep = CarryReferenceMask(reference[start + t], targets, synthesizer.PartnerPoints(traj[t]),
+                                  box, alpha.size(), 4);
         const int r = options.carve_margin;
         cv::dilate(keep, keep,
                    cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
+      }
+      if (!keep.empty()) {
         cv::multiply(alpha, keep, alpha, 1.0 / 255);
         cv::insertChannel(alpha, person, 3);
       }

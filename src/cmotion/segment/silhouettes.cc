@@ -1,6 +1,7 @@
 #include "cmotion/segment/silhouettes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -33,6 +34,23 @@ cv::Mat MedianBackground(const std::vector<cv::Mat>& frames, int samples) {
     }
   }
   return bg;
+}
+
+// The median of a CV_8UC1 image's values (the element at total / 2 in
+// sorted order), from its histogram.
+int MedianValue(const cv::Mat& image) {
+  std::array<long, 256> counts{};
+  for (int y = 0; y < image.rows; ++y) {
+    const uchar* row = image.ptr<uchar>(y);
+    for (int x = 0; x < image.cols; ++x) ++counts[row[x]];
+  }
+  const long rank = static_cast<long>(image.total()) / 2;
+  long below = 0;
+  for (int v = 0; v < 256; ++v) {
+    below += counts[v];
+    if (below > rank) return v;
+  }
+  return 255;
 }
 
 cv::Mat Clean(const cv::Mat& mask, const SilhouetteOptions& o) {
@@ -75,9 +93,7 @@ std::vector<cv::Mat> ForegroundMasks(const std::vector<cv::Mat>& frames,
       if (limit <= 0) {
         // The median difference is the background's noise (most pixels are
         // background); 1.4826 × median absolute deviation ≈ σ.
-        std::vector<uchar> v(d.begin<uchar>(), d.end<uchar>());
-        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-        limit = std::max(15.0, 5 * 1.4826 * v[v.size() / 2]);
+        limit = std::max(15.0, 5 * 1.4826 * MedianValue(d));
       }
       out.push_back(Clean(d > limit, options));
     }
@@ -120,8 +136,19 @@ Track TrackPerson(const std::vector<cv::Mat>& foreground, const TrackOptions& op
     const int count = cv::connectedComponentsWithStats(foreground[t], labels, stats, centroids, 8);
     int best = -1;
     double best_score = 0;
-    cv::Mat grown;
-    if (!previous.empty()) cv::dilate(previous, grown, Disc(5));
+    // Each component's overlap with the previous mask (grown), in one pass.
+    std::vector<int> overlaps(count, 0);
+    if (!previous.empty()) {
+      cv::Mat grown;
+      cv::dilate(previous, grown, Disc(5));
+      for (int y = 0; y < labels.rows; ++y) {
+        const int* l = labels.ptr<int>(y);
+        const uchar* g = grown.ptr<uchar>(y);
+        for (int x = 0; x < labels.cols; ++x) {
+          if (g[x]) ++overlaps[l[x]];
+        }
+      }
+    }
     for (int c = 1; c < count; ++c) {
       if (stats.at<int>(c, cv::CC_STAT_AREA) < options.min_area) continue;
       const cv::Point2d at(centroids.at<double>(c, 0), centroids.at<double>(c, 1));
@@ -134,7 +161,7 @@ Track TrackPerson(const std::vector<cv::Mat>& foreground, const TrackOptions& op
         if (!under && jump > options.max_jump) continue;
         score = under ? 1e9 : 1.0 / (1.0 + jump);
       } else {
-        const double overlap = cv::countNonZero((labels == c) & grown);
+        const double overlap = overlaps[c];
         const double jump = cv::norm(at - centre);
         if (overlap == 0 && jump > options.max_jump) continue;
         score = overlap > 0 ? 1e3 + overlap : 1.0 / (1.0 + jump);

@@ -6,12 +6,6 @@
 #include "cmotion/core/check.h"
 
 namespace cmotion {
-namespace {
-
-int Wrap(int i, int n) { return ((i % n) + n) % n; }
-
-}  // namespace
-
 void ShapeSynthesisOptions::Check() const {
   CMOTION_CHECK_GE(window, 1) << "ShapeSynthesisOptions.window";
   CMOTION_CHECK(anchor_weight > 0) << "ShapeSynthesisOptions.anchor_weight";
@@ -36,8 +30,8 @@ ShapeSynthesizer::ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& 
   std::vector<Eigen::Triplet<double>> t;
   for (int i = 0; i < n; ++i) {
     t.emplace_back(i, i, 2.0 + options_.anchor_weight);
-    t.emplace_back(i, Wrap(i + 1, n), -1.0);
-    t.emplace_back(i, Wrap(i - 1, n), -1.0);
+    t.emplace_back(i, CyclicIndex(i + 1, n), -1.0);
+    t.emplace_back(i, CyclicIndex(i - 1, n), -1.0);
   }
   Eigen::SparseMatrix<double> a(n, n);
   a.setFromTriplets(t.begin(), t.end());
@@ -47,8 +41,8 @@ ShapeSynthesizer::ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& 
 
 Eigen::Vector2d ShapeSynthesizer::Partner(const Points2& ref, int i) const {
   const double f = partner_(i) - std::floor(partner_(i));
-  const int j = Wrap(static_cast<int>(std::floor(partner_(i))), n_ref_);
-  return (1 - f) * ref.col(j) + f * ref.col(Wrap(j + 1, n_ref_));
+  const int j = CyclicIndex(static_cast<int>(std::floor(partner_(i))), n_ref_);
+  return (1 - f) * ref.col(j) + f * ref.col(CyclicIndex(j + 1, n_ref_));
 }
 
 Points2 ShapeSynthesizer::PartnerPoints(const Points2& ref) const {
@@ -75,14 +69,14 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t) 
   const int w = options_.window;
   Points2 g(2, n);
   for (int i = 0; i < n; ++i) {
-    const int i1 = Wrap(i + 1, n);
+    const int i1 = CyclicIndex(i + 1, n);
     double p0 = partner_(i), p1 = partner_(i1);
     if (p1 < p0 - 0.5 * n_ref_) p1 += n_ref_;
     if (p1 > p0 + 0.5 * n_ref_) p1 -= n_ref_;
     const int centre = static_cast<int>(std::lround(0.5 * (p0 + p1)));
     Eigen::Vector2d m0 = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
     for (int k = -w; k <= w; ++k) {
-      const int j = Wrap(centre + k, n_ref_);
+      const int j = CyclicIndex(centre + k, n_ref_);
       m0 += ref0.col(j);
       mt += ref_t.col(j);
     }
@@ -90,7 +84,7 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t) 
     mt /= 2 * w + 1;
     double dot = 0, cross = 0, n0 = 0, nt = 0;
     for (int k = -w; k <= w; ++k) {
-      const int j = Wrap(centre + k, n_ref_);
+      const int j = CyclicIndex(centre + k, n_ref_);
       const Eigen::Vector2d u = ref0.col(j) - m0, v = ref_t.col(j) - mt;
       dot += u.dot(v);
       cross += u.x() * v.y() - u.y() * v.x();
@@ -107,7 +101,7 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t) 
   Eigen::MatrixXd rhs(n, 2);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d r =
-        g.col(Wrap(i - 1, n)) - g.col(i) + options_.anchor_weight * target.col(i);
+        g.col(CyclicIndex(i - 1, n)) - g.col(i) + options_.anchor_weight * target.col(i);
     rhs.row(i) = r.transpose();
   }
   const Eigen::MatrixXd q = solver_.solve(rhs);
