@@ -52,9 +52,33 @@ int RunMeasure(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
   app.add_option("--smoothing", study.correspondence.smoothing)->capture_default_str();
+  std::string angles = "both";
+  app.add_option("--angles", angles, "shape-context angles from: image, tangent, both")
+      ->check(CLI::IsMember({"image", "tangent", "both"}))
+      ->capture_default_str();
+  app.add_option("--r-inner", study.correspondence.shape_context.r_inner,
+                 "shape-context innermost radius, mean pairwise distances")
+      ->capture_default_str();
+  app.add_option("--r-outer", study.correspondence.shape_context.r_outer,
+                 "shape-context outermost radius, mean pairwise distances")
+      ->capture_default_str();
+  app.add_option("--radial-bins", study.correspondence.shape_context.radial_bins)
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.add_option("--angular-bins", study.correspondence.shape_context.angular_bins)
+      ->capture_default_str()
+      ->check(CLI::Range(1, 360));
+  app.add_option("--tangent-span", study.correspondence.shape_context.tangent_span,
+                 "tangent chord half-length, samples")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_flag("--json", json, "print JSON on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  using Angles = ShapeContextOptions::Angles;
+  study.correspondence.shape_context.angles = angles == "image"     ? Angles::kImage
+                                              : angles == "tangent" ? Angles::kTangent
+                                                                    : Angles::kBoth;
   if (what != "correspondence" && what != "trajectories" && what != "manifold") {
     throw InputError("what", "unknown measurement '" + what +
                                  "' (known: correspondence, trajectories, manifold)");

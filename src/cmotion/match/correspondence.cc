@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
@@ -21,6 +22,8 @@ std::vector<int> EvenlySpread(const std::vector<int>& indices, int limit) {
   return out;
 }
 constexpr int kMaxControlPoints = 100;
+// Marks a cost not yet computed (χ² costs are >= 0 up to rounding).
+constexpr double kNotComputed = -1e30;
 
 // Longest strictly increasing subsequence of `values` (entries < 0 are
 // skipped); returns the positions of its members.
@@ -298,23 +301,32 @@ Correspondence CorrespondImpl(const Contour& a, const Contour& b,
   // histograms, or, with interpolate_costs, costs linear between samples.
   Contour dense(2, m);
   for (int k = 0; k < m; ++k) dense.col(k) = PointAtArc(b, arc_b, perimeter * k / m);
-  Eigen::MatrixXd between_cost;  // na by (u - 1) nb: dense k = u j + f, column j (u - 1) + f - 1
+  // Between-sample costs, na by (u - 1) nb (dense k = u j + f is column
+  // j (u - 1) + f - 1), computed when the alignment first asks for them:
+  // its band needs a tenth of them.
+  std::optional<ChiSquaredPairs> between_chi;
+  Eigen::MatrixXd between_cost;
   if (!options.interpolate_costs && u > 1) {
     Points2 between(2, (u - 1) * nb), between_tangent(2, (u - 1) * nb);
     for (int j = 0; j < nb; ++j) {
       for (int f = 1; f < u; ++f) {
         const int k = u * j + f, c = j * (u - 1) + f - 1;
         between.col(c) = dense.col(k);
-        between_tangent.col(c) = dense.col((k + 1) % m) - dense.col((k + m - 1) % m);
+        const int span = (options.shape_context.tangent_span * u) % m;
+        between_tangent.col(c) = dense.col((k + span) % m) - dense.col((k + m - span) % m);
       }
     }
-    between_cost =
-        ChiSquaredCosts(ha, ShapeContextsAt(between, between_tangent, b, options.shape_context));
+    between_chi.emplace(ha, ShapeContextsAt(between, between_tangent, b, options.shape_context));
+    between_cost = Eigen::MatrixXd::Constant(na, (u - 1) * nb, kNotComputed);
   }
   auto sc_cost = [&](int i, int k) {
     const int j = k / u, f = k - j * u;
     if (f == 0) return cost(i, j);
-    if (!options.interpolate_costs) return between_cost(i, j * (u - 1) + f - 1);
+    if (!options.interpolate_costs) {
+      double& c = between_cost(i, j * (u - 1) + f - 1);
+      if (c == kNotComputed) c = (*between_chi)(i, j * (u - 1) + f - 1);
+      return c;
+    }
     const double w = static_cast<double>(f) / u;
     return (1 - w) * cost(i, j) + w * cost(i, (j + 1) % nb);
   };

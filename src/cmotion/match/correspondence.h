@@ -37,7 +37,7 @@ struct CorrespondenceOptions {
   /// contour.
   int band = 10;
   /// Weight of the squared relative stretch of each alignment step.
-  double stretch_penalty = 0.05;
+  double stretch_penalty = 0.2;
   /// Gaussian smoothing of the final match positions along the source, in
   /// samples; 0: none.
   double smoothing = 1.0;

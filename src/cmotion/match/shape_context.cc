@@ -35,6 +35,7 @@ void ShapeContextOptions::Check() const {
   CMOTION_CHECK(radial_bins >= 1 && radial_bins <= 64) << "ShapeContextOptions.radial_bins";
   CMOTION_CHECK(angular_bins >= 1 && angular_bins <= 360) << "ShapeContextOptions.angular_bins";
   CMOTION_CHECK(r_inner > 0 && r_outer > r_inner) << "ShapeContextOptions.r_inner/r_outer";
+  CMOTION_CHECK(tangent_span >= 1) << "ShapeContextOptions.tangent_span";
 }
 
 namespace {
@@ -61,7 +62,6 @@ class Binning {
     }
     for (int q = 1; q < na_ / 4; ++q) tan_edge_.push_back(std::tan(kTwoPi * q / na_));
   }
-  int bins() const { return nr_ * na_; }
   int angular_bins() const { return na_; }
 
   // Radial bin of squared distance r2, or -1 when it is not counted.
@@ -108,6 +108,22 @@ class Binning {
   std::vector<double> edge2_, tan_edge_;
 };
 
+// Coordinates of an offset in a point's tangent frame: (u, v) at angle
+// θ − ref, ref the tangent's direction (0 for a zero tangent).
+class TangentFrame {
+ public:
+  TangentFrame() = default;
+  explicit TangentFrame(const Eigen::Vector2d& t) {
+    const double ref = std::atan2(t.y(), t.x());
+    c_ = std::cos(ref), s_ = std::sin(ref);
+  }
+  double U(double dx, double dy) const { return c_ * dx + s_ * dy; }
+  double V(double dx, double dy) const { return c_ * dy - s_ * dx; }
+
+ private:
+  double c_ = 1, s_ = 0;
+};
+
 void Normalize(const std::vector<int>& counts, int counted, Eigen::MatrixXd* hist, int row) {
   if (counted == 0) return;
   for (std::size_t k = 0; k < counts.size(); ++k) {
@@ -123,30 +139,29 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
   const int n = static_cast<int>(points.cols()), q_count = static_cast<int>(queries.cols());
   CMOTION_CHECK_GE(n, 2);
   CMOTION_CHECK_EQ(query_tangents.cols(), queries.cols());
+  using Angles = ShapeContextOptions::Angles;
+  const bool image = options.angles != Angles::kTangent;
+  const bool tangent = options.angles != Angles::kImage;
   const Binning binning(points, options);
-  const int na = binning.angular_bins();
-  Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, binning.bins());
-  std::vector<int> counts(binning.bins());
+  const int na = binning.angular_bins(), single = options.radial_bins * na;
+  // With both references the tangent bins follow the image ones.
+  const int tangent_offset = image ? single : 0;
+  Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, options.bins());
+  std::vector<int> counts(options.bins());
   for (int i = 0; i < q_count; ++i) {
-    double cr = 1, sr = 0;
-    if (options.tangent_relative) {
-      const double ref = std::atan2(query_tangents(1, i), query_tangents(0, i));
-      cr = std::cos(ref), sr = std::sin(ref);
-    }
+    const TangentFrame f = tangent ? TangentFrame(query_tangents.col(i)) : TangentFrame();
     std::fill(counts.begin(), counts.end(), 0);
     int counted = 0;
     for (int j = 0; j < n; ++j) {
       const double dx = points(0, j) - queries(0, i), dy = points(1, j) - queries(1, i);
       const int rb = binning.Radial(dx * dx + dy * dy);
       if (rb < 0) continue;
+      if (image) ++counts[rb * na + binning.Angular(dx, dy)];
       // The offset at angle θ − ref.
-      const int ab = options.tangent_relative
-                         ? binning.Angular(cr * dx + sr * dy, cr * dy - sr * dx)
-                         : binning.Angular(dx, dy);
-      ++counts[rb * na + ab];
+      if (tangent) ++counts[tangent_offset + rb * na + binning.Angular(f.U(dx, dy), f.V(dx, dy))];
       ++counted;
     }
-    Normalize(counts, counted, &hist, i);
+    Normalize(counts, image && tangent ? 2 * counted : counted, &hist, i);
   }
   return hist;
 }
@@ -154,28 +169,46 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
 Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& options) {
   const int n = static_cast<int>(points.cols());
   options.Check();
-  if (options.tangent_relative || options.angular_bins % 2 != 0) {
-    Points2 tangents(2, n);
-    for (int i = 0; i < n; ++i)
-      tangents.col(i) = points.col((i + 1) % n) - points.col((i + n - 1) % n);
-    return ShapeContextsAt(points, tangents, points, options);
-  }
-  // Absolute angles and an even bin count: the offset j − i falls in the
-  // radial bin of i − j and the angular bin half a turn away (bins are
-  // half-open, so the shift by π is exactly na/2 bins), so each pair is
-  // binned once.
   CMOTION_CHECK_GE(n, 2);
+  using Angles = ShapeContextOptions::Angles;
+  const bool image = options.angles != Angles::kTangent;
+  const bool tangent = options.angles != Angles::kImage;
+  // Each pair is binned once: the offset j − i falls in the radial bin of
+  // i − j; its image angle is half a turn away (with an even bin count the
+  // bins are half-open, so the shift by π is exactly na/2 bins); its angle
+  // from j's tangent is that of the negated offset in j's frame, exactly
+  // what ShapeContextsAt computes from j.
   const Binning binning(points, options);
-  const int na = binning.angular_bins(), half_turn = na / 2, bins = binning.bins();
+  const int na = binning.angular_bins(), half_turn = na / 2, bins = options.bins();
+  const bool even = na % 2 == 0;
+  const int tangent_offset = image ? options.radial_bins * na : 0;
+  std::vector<TangentFrame> frame;
+  if (tangent) {
+    const int span = options.tangent_span % n;
+    frame.resize(n);
+    for (int i = 0; i < n; ++i) {
+      frame[i] = TangentFrame(points.col((i + span) % n) - points.col((i + n - span) % n));
+    }
+  }
   std::vector<int> counts(static_cast<std::size_t>(n) * bins, 0), counted(n, 0);
   for (int i = 0; i < n; ++i) {
+    int* ci = counts.data() + static_cast<std::ptrdiff_t>(i) * bins;
     for (int j = i + 1; j < n; ++j) {
       const double dx = points(0, j) - points(0, i), dy = points(1, j) - points(1, i);
       const int rb = binning.Radial(dx * dx + dy * dy);
       if (rb < 0) continue;
-      const int ab = binning.Angular(dx, dy);
-      ++counts[static_cast<std::size_t>(i) * bins + rb * na + ab];
-      ++counts[static_cast<std::size_t>(j) * bins + rb * na + (ab + half_turn) % na];
+      int* cj = counts.data() + static_cast<std::ptrdiff_t>(j) * bins;
+      if (image) {
+        const int ab = binning.Angular(dx, dy);
+        ++ci[rb * na + ab];
+        ++cj[rb * na + (even ? (ab + half_turn) % na : binning.Angular(-dx, -dy))];
+      }
+      if (tangent) {
+        const TangentFrame& fi = frame[i];
+        const TangentFrame& fj = frame[j];
+        ++ci[tangent_offset + rb * na + binning.Angular(fi.U(dx, dy), fi.V(dx, dy))];
+        ++cj[tangent_offset + rb * na + binning.Angular(-fj.U(dx, dy), -fj.V(dx, dy))];
+      }
       ++counted[i];
       ++counted[j];
     }
@@ -184,7 +217,7 @@ Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& 
   std::vector<int> row(bins);
   for (int i = 0; i < n; ++i) {
     std::copy_n(counts.begin() + static_cast<std::ptrdiff_t>(i) * bins, bins, row.begin());
-    Normalize(row, counted[i], &hist, i);
+    Normalize(row, image && tangent ? 2 * counted[i] : counted[i], &hist, i);
   }
   return hist;
 }
@@ -220,17 +253,31 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void CrossSums(cons
 
 }  // namespace
 
+namespace {
+
+int PaddedStride(Eigen::Index bins) {
+  return static_cast<int>((bins + kLanes - 1) / kLanes) * kLanes;
+}
+
+// Row-major single-precision copy of histograms, each padded with empty
+// bins to `stride`. Bin values are counts / total in [0, 1], where float's
+// 24-bit mantissa keeps the cost to ~1e-7.
+Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> PaddedFloat(
+    const Eigen::MatrixXd& h, int stride) {
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out =
+      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(h.rows(),
+                                                                                  stride);
+  out.leftCols(h.cols()) = h.cast<float>();
+  return out;
+}
+
+}  // namespace
+
 Eigen::MatrixXd ChiSquaredCosts(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   CMOTION_CHECK_EQ(a.cols(), b.cols());
-  const Eigen::Index na = a.rows(), nb = b.rows(), k = a.cols();
-  // Row-major single-precision copies, each histogram padded with empty
-  // bins to a multiple of kLanes. Bin values are counts / total in [0, 1],
-  // where float's 24-bit mantissa keeps the cost to ~1e-7.
-  const int stride = static_cast<int>((k + kLanes - 1) / kLanes) * kLanes;
-  using RowMajorF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajorF af = RowMajorF::Zero(na, stride), bf = RowMajorF::Zero(nb, stride);
-  af.leftCols(k) = a.cast<float>();
-  bf.leftCols(k) = b.cast<float>();
+  const Eigen::Index na = a.rows(), nb = b.rows();
+  const int stride = PaddedStride(a.cols());
+  const auto af = PaddedFloat(a, stride), bf = PaddedFloat(b, stride);
   const Eigen::VectorXd sa = a.rowwise().sum(), sb = b.rowwise().sum();
   Eigen::MatrixXd cost(na, nb);
   // (x - y)² / (x + y) = (x + y) - 4xy / (x + y), so
@@ -243,6 +290,22 @@ Eigen::MatrixXd ChiSquaredCosts(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
     }
   }
   return cost;
+}
+
+ChiSquaredPairs::ChiSquaredPairs(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
+    : stride_(PaddedStride(a.cols())),
+      a_(PaddedFloat(a, stride_)),
+      b_(PaddedFloat(b, stride_)),
+      sum_a_(a.rowwise().sum()),
+      sum_b_(b.rowwise().sum()) {
+  CMOTION_CHECK_EQ(a.cols(), b.cols());
+}
+
+double ChiSquaredPairs::operator()(int i, int j) const {
+  float cross = 0;
+  CrossSums(a_.data() + static_cast<std::ptrdiff_t>(i) * stride_,
+            b_.data() + static_cast<std::ptrdiff_t>(j) * stride_, 1, stride_, &cross);
+  return 0.5 * (sum_a_(i) + sum_b_(j)) - 2.0 * static_cast<double>(cross);
 }
 
 }  // namespace cmotion

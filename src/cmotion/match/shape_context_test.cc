@@ -23,7 +23,7 @@ TEST(ShapeContext, HistogramsAreNormalizedAndInvariantToTranslationAndScale) {
   const Contour a = Ellipse(80, 30, 50, 100, 100);
   const Contour b = (a * 2.5).colwise() + Eigen::Vector2d(-40, 17);
   const Eigen::MatrixXd ha = ShapeContexts(a), hb = ShapeContexts(b);
-  ASSERT_EQ(ha.cols(), 60);
+  ASSERT_EQ(ha.cols(), 2 * 5 * 12);  // image and tangent angles
   for (int i = 0; i < ha.rows(); ++i) EXPECT_NEAR(ha.row(i).sum(), 1.0, 1e-12);
   // Identical but for points exactly on a bin edge, which rounding may put
   // on either side: at most a count or two per histogram.
@@ -58,18 +58,19 @@ TEST(ShapeContext, ChiSquaredMatchesEquationTwo) {
 
 // Belongie's histogram written out directly (std::atan2, std::log), against
 // the fast binning: by quadrant comparisons (12 bins) or the polynomial
-// atan2 (10, 9 bins), each pair once (absolute angles, even bin counts) or
-// from every query (tangent-relative, odd counts).
-Eigen::MatrixXd DirectHistograms(const Contour& p, const ShapeContextOptions& o) {
+// atan2 (10, 9 bins), each pair once (image angles, even bin counts) or
+// from every query (tangent angles, both, odd counts). One reference angle.
+Eigen::MatrixXd DirectHistograms(const Contour& p, const ShapeContextOptions& o, bool tangent) {
   const int n = static_cast<int>(p.cols());
   double mean = 0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) mean += (p.col(i) - p.col(j)).norm();
   mean /= 0.5 * n * (n - 1);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, o.radial_bins * o.angular_bins);
+  const int s = o.tangent_span;
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d t = p.col((i + 1) % n) - p.col((i + n - 1) % n);
-    const double ref = o.tangent_relative ? std::atan2(t.y(), t.x()) : 0.0;
+    const Eigen::Vector2d t = p.col((i + s) % n) - p.col((i + n - s) % n);
+    const double ref = tangent ? std::atan2(t.y(), t.x()) : 0.0;
     for (int j = 0; j < n; ++j) {
       if (j == i) continue;
       const Eigen::Vector2d d = p.col(j) - p.col(i);
@@ -89,20 +90,33 @@ Eigen::MatrixXd DirectHistograms(const Contour& p, const ShapeContextOptions& o)
   return h;
 }
 
+Eigen::MatrixXd DirectHistograms(const Contour& p, const ShapeContextOptions& o) {
+  using Angles = ShapeContextOptions::Angles;
+  if (o.angles != Angles::kBoth) return DirectHistograms(p, o, o.angles == Angles::kTangent);
+  Eigen::MatrixXd h(p.cols(), o.bins());
+  h << 0.5 * DirectHistograms(p, o, false), 0.5 * DirectHistograms(p, o, true);
+  return h;
+}
+
 TEST(ShapeContext, BinningMatchesTheDirectDefinition) {
+  using Angles = ShapeContextOptions::Angles;
   std::mt19937 rng(5);
   std::normal_distribution<double> g(0, 3);
   Contour a = Ellipse(90, 40, 70, 100, 120);
   for (int i = 0; i < a.cols(); ++i) a.col(i) += Eigen::Vector2d(g(rng), g(rng));
   for (int bins : {12, 10, 9}) {
-    for (bool relative : {false, true}) {
-      ShapeContextOptions o;
-      o.angular_bins = bins;
-      o.tangent_relative = relative;
-      const Eigen::MatrixXd fast = ShapeContexts(a, o), direct = DirectHistograms(a, o);
-      // Random points fall on a boundary only by rounding: no count moves.
-      EXPECT_LT((fast - direct).cwiseAbs().maxCoeff(), 1e-12)
-          << bins << " bins, relative " << relative;
+    for (Angles angles : {Angles::kImage, Angles::kTangent, Angles::kBoth}) {
+      for (int span : {1, 3}) {
+        ShapeContextOptions o;
+        o.angular_bins = bins;
+        o.angles = angles;
+        o.tangent_span = span;
+        const Eigen::MatrixXd fast = ShapeContexts(a, o), direct = DirectHistograms(a, o);
+        ASSERT_EQ(fast.cols(), o.bins());
+        // Random points fall on a boundary only by rounding: no count moves.
+        EXPECT_LT((fast - direct).cwiseAbs().maxCoeff(), 1e-12)
+            << bins << " bins, angles " << static_cast<int>(angles) << ", span " << span;
+      }
     }
   }
   // Points on a pixel lattice: offsets exactly along the axes and the
@@ -110,6 +124,7 @@ TEST(ShapeContext, BinningMatchesTheDirectDefinition) {
   Contour grid(2, 36);
   for (int i = 0; i < 36; ++i) grid.col(i) << 10.5 + (i % 6) * 4, 20.5 + (i / 6) * 4;
   ShapeContextOptions o;
+  o.angles = Angles::kImage;
   EXPECT_LT((ShapeContexts(grid, o) - DirectHistograms(grid, o)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -123,7 +138,7 @@ TEST(ShapeContext, DistinctPointsOfAShapeHaveDistinctDescriptors) {
 
 TEST(ShapeContext, TangentRelativeAnglesAreRotationInvariant) {
   ShapeContextOptions o;
-  o.tangent_relative = true;
+  o.angles = ShapeContextOptions::Angles::kTangent;
   const Contour a = Ellipse(72, 30, 50, 0, 0);
   Eigen::Matrix2d rot;
   rot << std::cos(0.7), -std::sin(0.7), std::sin(0.7), std::cos(0.7);
