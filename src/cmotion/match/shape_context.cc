@@ -265,8 +265,7 @@ int PaddedStride(Eigen::Index bins) {
 Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> PaddedFloat(
     const Eigen::MatrixXd& h, int stride) {
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out =
-      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(h.rows(),
-                                                                                  stride);
+      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(h.rows(), stride);
   out.leftCols(h.cols()) = h.cast<float>();
   return out;
 }

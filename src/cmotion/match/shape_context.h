@@ -26,9 +26,7 @@ struct ShapeContextOptions {
   /// The tangent at point i is the chord from point i − span to i + span.
   int tangent_span = 3;
   void Check() const;
-  int bins() const {
-    return radial_bins * angular_bins * (angles == Angles::kBoth ? 2 : 1);
-  }
+  int bins() const { return radial_bins * angular_bins * (angles == Angles::kBoth ? 2 : 1); }
 };
 
 /// One normalized log-polar histogram per point of the closed contour
