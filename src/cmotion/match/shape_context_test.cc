@@ -128,6 +128,50 @@ TEST(ShapeContext, BinningMatchesTheDirectDefinition) {
   EXPECT_LT((ShapeContexts(grid, o) - DirectHistograms(grid, o)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// ShapeContextsAt from the contour's own points and tangents is
+// ShapeContexts: the per-query path and the each-pair-once path agree, for
+// the default bins (branch-free kernel) and others (scalar binning).
+TEST(ShapeContext, QueriesAtTheContourPointsGiveItsOwnHistograms) {
+  using Angles = ShapeContextOptions::Angles;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0, 2);
+  Contour a = Ellipse(150, 60, 90, 200, 180);
+  for (int i = 0; i < a.cols(); ++i) a.col(i) += Eigen::Vector2d(g(rng), g(rng));
+  for (int bins : {12, 10}) {
+    for (Angles angles : {Angles::kImage, Angles::kTangent, Angles::kBoth}) {
+      ShapeContextOptions o;
+      o.angular_bins = bins;
+      o.angles = angles;
+      const int n = static_cast<int>(a.cols()), s = o.tangent_span;
+      Points2 tangents(2, n);
+      for (int i = 0; i < n; ++i) tangents.col(i) = a.col((i + s) % n) - a.col((i + n - s) % n);
+      const Eigen::MatrixXd own = ShapeContexts(a, o), at = ShapeContextsAt(a, tangents, a, o);
+      EXPECT_LT((own - at).cwiseAbs().maxCoeff(), 1e-12)
+          << bins << " bins, angles " << static_cast<int>(angles);
+      // Against std::atan2: exact with 12 bins (comparisons); the 1e-5 rad
+      // polynomial atan2 of other counts may move a count at a bin edge.
+      const double slack = bins == 12 ? 1e-12 : 1.0 / (n - 1) + 1e-12;
+      EXPECT_LE((own - DirectHistograms(a, o)).cwiseAbs().maxCoeff(), slack)
+          << bins << " bins, angles " << static_cast<int>(angles);
+    }
+  }
+}
+
+TEST(ShapeContext, PairCostsEqualTheCostMatrix) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::MatrixXd a(6, 120), b(8, 120);
+  for (int i = 0; i < a.size(); ++i) a.data()[i] = u(rng) < 0.5 ? 0.0 : u(rng);
+  for (int i = 0; i < b.size(); ++i) b.data()[i] = u(rng) < 0.5 ? 0.0 : u(rng);
+  for (int i = 0; i < a.rows(); ++i) a.row(i) /= a.row(i).sum();
+  for (int i = 0; i < b.rows(); ++i) b.row(i) /= b.row(i).sum();
+  const Eigen::MatrixXd cost = ChiSquaredCosts(a, b);
+  const ChiSquaredPairs pairs(a, b);
+  for (int i = 0; i < a.rows(); ++i) {
+    for (int j = 0; j < b.rows(); ++j) EXPECT_EQ(pairs(i, j), cost(i, j)) << i << ", " << j;
+  }
+}
+
 TEST(ShapeContext, DistinctPointsOfAShapeHaveDistinctDescriptors) {
   const Contour a = Ellipse(60, 20, 60, 0, 0);
   const Eigen::MatrixXd h = ShapeContexts(a);
