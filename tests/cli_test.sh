@@ -187,6 +187,22 @@ python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["benchmarks"]; asser
   && pass || fail "bench JSON"
 expect_bad_input "bench unknown filter" "" -- "$bin" bench --filter 'NoSuchBenchmark' --repetitions 1
 expect_bad_input "measure unknown" "" -- "$bin" measure everything
+# The synthesis study, short: every motion x body; the adult driving itself
+# must come back close to its own masks (measured 0.94 at 6 frames, 100
+# points; the other bodies 0.89).
+"$bin" measure synthesis --frames 6 --points 100 --json >"$work/synthesis.json" && pass || fail "measure synthesis"
+python3 - "$work/synthesis.json" <<'PY' && pass || fail "measure synthesis JSON"
+import json, sys
+rows = json.load(open(sys.argv[1]))
+assert len(rows) == 35, len(rows)
+for r in rows:
+    for k in ("estimated", "worst", "true_partners", "true_paths"):
+        assert 0 <= r[k] <= 1, r
+same = [r["estimated"] for r in rows if r["body"] == "adult"]
+other = [r["estimated"] for r in rows if r["body"] != "adult"]
+assert sum(same) / len(same) > 0.9, same
+assert sum(other) / len(other) > 0.8, other
+PY
 
 # --- help and version ----------------------------------------------------------
 "$bin" --version | grep -q '^cmotion [0-9]' && pass || fail "--version"

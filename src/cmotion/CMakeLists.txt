@@ -54,8 +54,8 @@ cmotion_add_library(cmotion_pipeline
 
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
-          eval/manifold_study.cc
-  DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet)
+          eval/manifold_study.cc eval/synthesis_study.cc
+  DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet cmotion_synth)
 
 add_executable(cmotion
   exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc

@@ -60,7 +60,7 @@ int RunAnimate(int argc, char** argv) {
   std::string image_path, mask_path, bbox, reference, output, background = "inpaint";
   AnimateOptions options;
   double fps = 10;
-  bool quiet = false, no_manifold = false, no_segment_scale = false;
+  bool quiet = false, use_manifold = false, no_segment_scale = false;
   app.add_option("--image", image_path, "the photo")->required();
   app.add_option("--mask", mask_path, "the person's mask in the photo");
   app.add_option("--bbox", bbox, "X,Y,W,H around the person (GrabCut finds the mask)");
@@ -70,7 +70,9 @@ int RunAnimate(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--points", options.points, "contour points")->capture_default_str();
   app.add_option("--fps", fps, "frame rate of a video output")->capture_default_str();
-  app.add_flag("--no-manifold", no_manifold, "use the raw reference trajectories");
+  app.add_flag("--manifold", use_manifold,
+               "denoise the reference trajectories on the contour manifold (off: measured worse "
+               "on clean and noisy masks)");
   std::string synthesis = "displacement";
   app.add_option("--synthesis", synthesis,
                  "shape synthesis: displacement, or segments (eq. 11, per-segment similarity)")
@@ -103,7 +105,7 @@ int RunAnimate(int argc, char** argv) {
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
-  options.use_manifold = !no_manifold;
+  options.use_manifold = use_manifold;
   options.synthesis.method =
       synthesis == "segments" ? Synthesis::kSegments : Synthesis::kDisplacement;
   options.synthesis.scale = !no_segment_scale;

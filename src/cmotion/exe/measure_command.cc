@@ -10,6 +10,7 @@
 #include "cmotion/core/error.h"
 #include "cmotion/eval/correspondence_study.h"
 #include "cmotion/eval/manifold_study.h"
+#include "cmotion/eval/synthesis_study.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
 
@@ -35,8 +36,10 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--pca-tolerance", pca_tolerance,
                  "manifold: PCA variance cut-off of the truncated window rows")
       ->capture_default_str();
-  app.add_option("what", what, "what to measure: correspondence, trajectories")->required();
-  app.add_option("--frames", frames, "frames per sequence (trajectories)")->capture_default_str();
+  app.add_option("what", what, "what to measure: correspondence, trajectories, manifold, synthesis")
+      ->required();
+  app.add_option("--frames", frames, "frames per sequence (trajectories, manifold, synthesis)")
+      ->capture_default_str();
   app.add_option("--points", study.contour.points, "contour points")->capture_default_str();
   app.add_option("--jitter", study.boundary_jitter, "boundary jitter of the masks, ±pixels")
       ->capture_default_str();
@@ -52,7 +55,13 @@ int RunMeasure(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
   app.add_option("--smoothing", study.correspondence.smoothing)->capture_default_str();
-  std::string angles = "both";
+  std::string angles = "both", synthesis = "displacement";
+  bool use_manifold = false;
+  app.add_flag("--manifold", use_manifold,
+               "synthesis: the trajectories denoised on the contour manifold");
+  app.add_option("--synthesis", synthesis, "synthesis: displacement or segments")
+      ->check(CLI::IsMember({"displacement", "segments"}))
+      ->capture_default_str();
   app.add_option("--angles", angles, "shape-context angles from: image, tangent, both")
       ->check(CLI::IsMember({"image", "tangent", "both"}))
       ->capture_default_str();
@@ -79,9 +88,10 @@ int RunMeasure(int argc, char** argv) {
   study.correspondence.shape_context.angles = angles == "image"     ? Angles::kImage
                                               : angles == "tangent" ? Angles::kTangent
                                                                     : Angles::kBoth;
-  if (what != "correspondence" && what != "trajectories" && what != "manifold") {
+  if (what != "correspondence" && what != "trajectories" && what != "manifold" &&
+      what != "synthesis") {
     throw InputError("what", "unknown measurement '" + what +
-                                 "' (known: correspondence, trajectories, manifold)");
+                                 "' (known: correspondence, trajectories, manifold, synthesis)");
   }
   if (frames < 2 || frames > 1000) throw InputError("--frames", "must be 2..1000");
   if (robust < 0 || robust > 1000) throw InputError("--robust-iterations", "must be 0..1000");
@@ -90,6 +100,53 @@ int RunMeasure(int argc, char** argv) {
   }
   if (study.correspondence.density < 1 || study.correspondence.density > 16) {
     throw InputError("--density", "must be 1..16");
+  }
+  if (what == "synthesis") {
+    SynthesisStudyOptions so;
+    so.points = study.contour.points;
+    so.frames = frames;
+    so.use_manifold = use_manifold;
+    so.jitter = study.boundary_jitter;
+    so.synthesis.method = synthesis == "segments" ? Synthesis::kSegments : Synthesis::kDisplacement;
+    const auto rows = RunSynthesisStudy(so);
+    nlohmann::json out = nlohmann::json::array();
+    if (!json) {
+      std::printf(
+          "shape synthesis (%s): IoU of the filled synthesized contour against the object "
+          "body's true mask, frames 1-%d, n = %d; estimated = animate's trajectories and "
+          "partners; then true partners; then the reference's true material trajectories\n",
+          synthesis.c_str(), so.frames - 1, so.points);
+      std::printf("%-12s %-12s %9s %9s %9s %9s\n", "motion", "body", "estimated", "worst",
+                  "true-part", "true-path");
+    }
+    double sum[3] = {0, 0, 0}, same[3] = {0, 0, 0};
+    int count = 0, same_count = 0;
+    for (const auto& r : rows) {
+      if (json) {
+        out.push_back({{"motion", r.motion},
+                       {"body", r.body},
+                       {"estimated", r.estimated},
+                       {"worst", r.worst},
+                       {"true_partners", r.true_partners},
+                       {"true_paths", r.true_paths}});
+      } else {
+        std::printf("%-12s %-12s %9.3f %9.3f %9.3f %9.3f\n", r.motion.c_str(), r.body.c_str(),
+                    r.estimated, r.worst, r.true_partners, r.true_paths);
+      }
+      double* acc = r.body == "adult" ? same : sum;
+      acc[0] += r.estimated, acc[1] += r.true_partners, acc[2] += r.true_paths;
+      ++(r.body == "adult" ? same_count : count);
+    }
+    if (json) {
+      std::printf("%s\n", out.dump(2).c_str());
+    } else if (count > 0 && same_count > 0) {
+      std::printf(
+          "other bodies: estimated %.3f, true partners %.3f, true paths %.3f; "
+          "the adult itself: %.3f, %.3f, %.3f\n",
+          sum[0] / count, sum[1] / count, sum[2] / count, same[0] / same_count,
+          same[1] / same_count, same[2] / same_count);
+    }
+    return 0;
   }
   if (what == "manifold") {
     ManifoldStudyOptions mo;

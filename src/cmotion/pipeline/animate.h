@@ -21,8 +21,12 @@ struct AnimateOptions {
   int points = 200;
   BackgroundMode background = BackgroundMode::kInpaint;
   cv::Scalar colour = cv::Scalar(255, 255, 255);  // kColour
-  /// Denoise the reference trajectories on the contour manifold.
-  bool use_manifold = true;
+  /// Denoise the reference trajectories on the contour manifold before the
+  /// synthesis. Off by default: on the figure generator's truth it lowers
+  /// the mask IoU, clean and with ±2 px jittered reference masks alike (it
+  /// smooths the points' sliding along the contour into cut corners; see
+  /// `cmotion measure synthesis` and docs/paper-map.md).
+  bool use_manifold = false;
   /// How the reference trajectories are chained (match/trajectories.h).
   ChainMode chain = ChainMode::kAnchored;
   int supersample = 2;

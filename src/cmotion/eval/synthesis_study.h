@@ -1,0 +1,42 @@
+// The shape-synthesis measurement on the figure generator's truth: where
+// animate's mask IoU is lost. For every motion (reference: the adult) and
+// object body, the photo's contour S_1 is moved through the reference
+// motion (synth/shape_synthesis) and S_t, filled, is scored against the
+// object body's true mask at t — no mesh, texture or carving. The same with
+// the true partners (S_1's material on the reference), with the reference's
+// true trajectories (frame 0's material followed through the motion, hidden
+// or not), and with the adult itself as the photo (same body: the ceiling
+// of the reference trajectories).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cmotion/synth/shape_synthesis.h"
+
+namespace cmotion {
+
+struct SynthesisStudyOptions {
+  int points = 200;
+  int frames = 24;
+  ShapeSynthesisOptions synthesis;
+  /// The trajectories denoised on the contour manifold (animate's
+  /// --manifold; off by default there too, see docs/paper-map.md).
+  bool use_manifold = false;
+  /// Boundary jitter of the reference masks (±pixels; the truth stays clean).
+  double jitter = 0;
+};
+
+struct SynthesisStudyRow {
+  std::string motion;
+  std::string body;  // "adult": the reference's own body as the photo
+  /// Mean IoU over frames 1…frames−1 of the filled S_t against the truth.
+  double estimated = 0;      // animate's trajectories and partners
+  double true_partners = 0;  // estimated trajectories, true partners
+  double true_paths = 0;     // true material trajectories, estimated partners
+  double worst = 1;          // worst frame of `estimated`
+};
+
+std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& options);
+
+}  // namespace cmotion
