@@ -31,15 +31,21 @@ TEST(ShapeContext, HistogramsAreNormalizedAndInvariantToTranslationAndScale) {
   EXPECT_LT(ChiSquaredCosts(ha, hb).diagonal().maxCoeff(), 0.03);
 }
 
+// `rows` random normalized histograms of `bins` bins, a fraction `empty` of
+// the bins empty.
+Eigen::MatrixXd RandomHistograms(int rows, int bins, double empty, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::MatrixXd h(rows, bins);
+  for (int i = 0; i < h.size(); ++i) h.data()[i] = u(rng) < empty ? 0.0 : u(rng);
+  for (int i = 0; i < rows; ++i) h.row(i) /= h.row(i).sum();
+  return h;
+}
+
 // Eq. 2 written out directly, against the fast evaluation.
 TEST(ShapeContext, ChiSquaredMatchesEquationTwo) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0, 1);
-  Eigen::MatrixXd a(7, 20), b(9, 20);
-  for (int i = 0; i < a.size(); ++i) a.data()[i] = u(rng) < 0.4 ? 0.0 : u(rng);
-  for (int i = 0; i < b.size(); ++i) b.data()[i] = u(rng) < 0.4 ? 0.0 : u(rng);
-  for (int i = 0; i < a.rows(); ++i) a.row(i) /= a.row(i).sum();
-  for (int i = 0; i < b.rows(); ++i) b.row(i) /= b.row(i).sum();
+  const Eigen::MatrixXd a = RandomHistograms(7, 20, 0.4, rng);
+  const Eigen::MatrixXd b = RandomHistograms(9, 20, 0.4, rng);
   const Eigen::MatrixXd cost = ChiSquaredCosts(a, b);
   for (int i = 0; i < a.rows(); ++i) {
     for (int j = 0; j < b.rows(); ++j) {
@@ -159,12 +165,8 @@ TEST(ShapeContext, QueriesAtTheContourPointsGiveItsOwnHistograms) {
 
 TEST(ShapeContext, PairCostsEqualTheCostMatrix) {
   std::mt19937 rng(4);
-  std::uniform_real_distribution<double> u(0, 1);
-  Eigen::MatrixXd a(6, 120), b(8, 120);
-  for (int i = 0; i < a.size(); ++i) a.data()[i] = u(rng) < 0.5 ? 0.0 : u(rng);
-  for (int i = 0; i < b.size(); ++i) b.data()[i] = u(rng) < 0.5 ? 0.0 : u(rng);
-  for (int i = 0; i < a.rows(); ++i) a.row(i) /= a.row(i).sum();
-  for (int i = 0; i < b.rows(); ++i) b.row(i) /= b.row(i).sum();
+  const Eigen::MatrixXd a = RandomHistograms(6, 120, 0.5, rng);
+  const Eigen::MatrixXd b = RandomHistograms(8, 120, 0.5, rng);
   const Eigen::MatrixXd cost = ChiSquaredCosts(a, b);
   const ChiSquaredPairs pairs(a, b);
   for (int i = 0; i < a.rows(); ++i) {
