@@ -213,16 +213,21 @@ namespace {
 
 // Correspond, or, with `prior` (an index into b per point of a), the final
 // stage alone around it.
-Correspondence CorrespondImpl(const Contour& a, const Contour& b,
+Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour& db,
                               const CorrespondenceOptions& options, const std::vector<int>* prior) {
   options.Check();
+  const Contour& a = da.points;
+  const Contour& b = db.points;
+  const Eigen::MatrixXd& ha = da.histograms;
+  const Eigen::MatrixXd& hb = db.histograms;
   const int na = static_cast<int>(a.cols()), nb = static_cast<int>(b.cols());
   CMOTION_CHECK(na >= 8 && nb >= 8) << "contours need at least 8 points";
+  CMOTION_CHECK(ha.rows() == na && hb.rows() == nb && ha.cols() == options.shape_context.bins() &&
+                hb.cols() == ha.cols())
+      << "contours described with other shape-context options";
   Correspondence result;
 
   // Eq. 1–2.
-  const Eigen::MatrixXd ha = ShapeContexts(a, options.shape_context);
-  const Eigen::MatrixXd hb = ShapeContexts(b, options.shape_context);
   const Eigen::MatrixXd cost = ChiSquaredCosts(ha, hb);
   if (prior != nullptr) {
     CMOTION_CHECK_EQ(static_cast<int>(prior->size()), na);
@@ -427,15 +432,29 @@ Correspondence CorrespondImpl(const Contour& a, const Contour& b,
 
 }  // namespace
 
-Correspondence Correspond(const Contour& a, const Contour& b,
+DescribedContour Describe(const Contour& points, const CorrespondenceOptions& options) {
+  return {points, ShapeContexts(points, options.shape_context)};
+}
+
+Correspondence Correspond(const DescribedContour& a, const DescribedContour& b,
                           const CorrespondenceOptions& options) {
   return CorrespondImpl(a, b, options, nullptr);
 }
 
+Correspondence Correspond(const Contour& a, const Contour& b,
+                          const CorrespondenceOptions& options) {
+  return Correspond(Describe(a, options), Describe(b, options), options);
+}
+
+Correspondence CorrespondNear(const DescribedContour& a, const DescribedContour& b,
+                              const std::vector<int>& prior, const CorrespondenceOptions& options) {
+  for (int j : prior) CMOTION_CHECK(j >= 0 && j < b.points.cols()) << "prior index out of range";
+  return CorrespondImpl(a, b, options, &prior);
+}
+
 Correspondence CorrespondNear(const Contour& a, const Contour& b, const std::vector<int>& prior,
                               const CorrespondenceOptions& options) {
-  for (int j : prior) CMOTION_CHECK(j >= 0 && j < b.cols()) << "prior index out of range";
-  return CorrespondImpl(a, b, options, &prior);
+  return CorrespondNear(Describe(a, options), Describe(b, options), prior, options);
 }
 
 }  // namespace cmotion

@@ -73,11 +73,27 @@ struct Correspondence {
 Correspondence Correspond(const Contour& a, const Contour& b,
                           const CorrespondenceOptions& options = {});
 
+/// A contour with its shape contexts, for matching one contour against
+/// several (a sequence's frames) without describing it again each time.
+struct DescribedContour {
+  Contour points;
+  Eigen::MatrixXd histograms;  // ShapeContexts(points, options.shape_context)
+};
+DescribedContour Describe(const Contour& points, const CorrespondenceOptions& options = {});
+
+/// Correspond on described contours (described with the same options):
+/// the same result as Correspond(a.points, b.points, options).
+Correspondence Correspond(const DescribedContour& a, const DescribedContour& b,
+                          const CorrespondenceOptions& options = {});
+
 /// The final stage alone: a's points aligned with b within `options.band`
 /// samples of `prior` (an index into b per point of a, in cyclic order), on
 /// shape-context costs. Eq. 1–4 are skipped: `assignment` and `corrected`
 /// are the prior.
 Correspondence CorrespondNear(const Contour& a, const Contour& b, const std::vector<int>& prior,
+                              const CorrespondenceOptions& options = {});
+Correspondence CorrespondNear(const DescribedContour& a, const DescribedContour& b,
+                              const std::vector<int>& prior,
                               const CorrespondenceOptions& options = {});
 
 /// Eq. 3 on a closed contour: the largest set of indices i (in a's cyclic

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmotion/contour/contour.h"
+#include "cmotion/core/check.h"
 #include "cmotion/eval/correspondence_truth.h"
 #include "cmotion/eval/noise.h"
 #include "cmotion/puppet/sequence.h"
@@ -124,6 +125,30 @@ TEST(Correspondence, RecoversACyclicShift) {
   EXPECT_GE(exact, a.cols() - 2);
   // Final matches are sub-sample and smoothed: within a third of a spacing.
   EXPECT_LT((c.target_points - a).cwiseAbs().maxCoeff(), Perimeter(a) / a.cols() / 3);
+}
+
+// Described contours (shape contexts computed once, as in sequences) give
+// exactly the plain result, for Correspond and CorrespondNear.
+TEST(Correspondence, DescribedContoursGiveTheSameMatches) {
+  puppet::SequenceOptions o;
+  o.motion = "kick";
+  o.frames = 6;
+  const puppet::Sequence seq = puppet::GenerateSequence(o);
+  cv::Mat ma, mb;
+  puppet::RenderPose(seq.poses[1], o.render, nullptr, &ma);
+  puppet::RenderPose(seq.poses[5], o.render, nullptr, &mb);
+  const Contour a = ExtractContour(ma), b = ExtractContour(mb);
+  const Correspondence plain = Correspond(a, b);
+  const Correspondence described = Correspond(Describe(a), Describe(b));
+  EXPECT_EQ(plain.corrected, described.corrected);
+  EXPECT_EQ((plain.target_points - described.target_points).cwiseAbs().maxCoeff(), 0.0);
+  const Correspondence near_plain = CorrespondNear(a, b, plain.corrected);
+  const Correspondence near_described = CorrespondNear(Describe(a), Describe(b), plain.corrected);
+  EXPECT_EQ((near_plain.target_arc - near_described.target_arc).cwiseAbs().maxCoeff(), 0.0);
+  // Histograms from other options are refused.
+  CorrespondenceOptions image;
+  image.shape_context.angles = ShapeContextOptions::Angles::kImage;
+  EXPECT_THROW(Correspond(Describe(a), Describe(b), image), CheckError);
 }
 
 struct PairCase {
