@@ -47,6 +47,8 @@ double Perimeter(const Contour& p) {
   return total;
 }
 
+double ContourHeight(const Contour& p) { return p.row(1).maxCoeff() - p.row(1).minCoeff(); }
+
 double SignedArea2(const Contour& p) {
   double a = 0;
   const int n = static_cast<int>(p.cols());

@@ -44,6 +44,9 @@ Contour ResampleClosed(const Contour& polygon, int n);
 /// Perimeter of the closed polygon.
 double Perimeter(const Contour& polygon);
 
+/// Vertical extent (largest minus smallest y) of the points.
+double ContourHeight(const Contour& polygon);
+
 /// Twice the signed area (shoelace) of the closed polygon; positive for the
 /// convention above.
 double SignedArea2(const Contour& polygon);

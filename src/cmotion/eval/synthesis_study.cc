@@ -14,8 +14,6 @@
 namespace cmotion {
 namespace {
 
-double Height(const Contour& c) { return c.row(1).maxCoeff() - c.row(1).minCoeff(); }
-
 std::vector<cv::Mat> Masks(const puppet::Sequence& seq, const puppet::SequenceOptions& o) {
   std::vector<cv::Mat> masks(seq.poses.size());
   for (std::size_t t = 0; t < seq.poses.size(); ++t) {
@@ -71,7 +69,7 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
         true_partner(i) =
             ProjectToPolygon(m[0], arc0, ref.poses[0].PointOf(mat), 0, n_ref) / perimeter0 * n_ref;
       }
-      const double ratio = Height(s1) / std::max(1.0, Height(m[0]));
+      const double ratio = ContourHeight(s1) / std::max(1.0, ContourHeight(m[0]));
       const ShapeSynthesizer est(s1, partner, n_ref, ratio, options.synthesis);
       const ShapeSynthesizer tru(s1, true_partner, n_ref, ratio, options.synthesis);
       SynthesisStudyRow row;

@@ -173,36 +173,35 @@ int RunAnimate(int argc, char** argv) {
       WritePng(out / MaskName(static_cast<int>(t)), result.masks[t]);
     }
     const AnimateTimings& tm = result.timings;
-    const nlohmann::json run = {{"command", "animate"},
-                                {"image", image_path},
-                                {"mask", mask_path},
-                                {"bbox", bbox},
-                                {"reference", reference},
-                                {"frames", result.frames.size()},
-                                {"parameters",
-                                 {{"points", options.points},
-                                  {"background", background},
-                                  {"manifold", options.use_manifold},
-                                  {"supersample", options.supersample},
-                                  {"synthesis", synthesis},
-                                  {"segment_window", options.synthesis.window},
-                                  {"segment_scale", options.synthesis.scale},
-                                  {"anchor_weight", options.synthesis.anchor_weight},
-                                  {"carve", options.carve},
-                                  {"carve_margin", options.carve_margin},
-                                  {"mesh_overlay", options.mesh_overlay},
-                                  {"trajectories", chain},
-                                  {"start", result.start}}},
-                                {"seconds",
-                                 {{"contours", tm.contours},
-                                  {"correspondence", tm.correspondence},
-                                  {"manifold", tm.manifold},
-                                  {"mesh", tm.mesh},
-                                  {"frames", tm.frames},
-                                  {"total", total}}}};
-    nlohmann::json with_start = run;
-    if (!result.start_distances.empty()) with_start["start_distances"] = result.start_distances;
-    const std::string text = with_start.dump(1) + "\n";
+    nlohmann::json run = {{"command", "animate"},
+                          {"image", image_path},
+                          {"mask", mask_path},
+                          {"bbox", bbox},
+                          {"reference", reference},
+                          {"frames", result.frames.size()},
+                          {"parameters",
+                           {{"points", options.points},
+                            {"background", background},
+                            {"manifold", options.use_manifold},
+                            {"supersample", options.supersample},
+                            {"synthesis", synthesis},
+                            {"segment_window", options.synthesis.window},
+                            {"segment_scale", options.synthesis.scale},
+                            {"anchor_weight", options.synthesis.anchor_weight},
+                            {"carve", options.carve},
+                            {"carve_margin", options.carve_margin},
+                            {"mesh_overlay", options.mesh_overlay},
+                            {"trajectories", chain},
+                            {"start", result.start}}},
+                          {"seconds",
+                           {{"contours", tm.contours},
+                            {"correspondence", tm.correspondence},
+                            {"manifold", tm.manifold},
+                            {"mesh", tm.mesh},
+                            {"frames", tm.frames},
+                            {"total", total}}}};
+    if (!result.start_distances.empty()) run["start_distances"] = result.start_distances;
+    const std::string text = run.dump(1) + "\n";
     WriteFileAtomically(out / "run.json", text.data(), text.size());
     out.Commit();
   }

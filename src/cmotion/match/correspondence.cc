@@ -312,13 +312,14 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   std::optional<ChiSquaredPairs> between_chi;
   Eigen::MatrixXd between_cost;
   if (!options.interpolate_costs && u > 1) {
+    // Tangents over the same arc length as at b's samples.
+    const Points2 dense_tangent = ChordTangents(dense, options.shape_context.tangent_span * u);
     Points2 between(2, (u - 1) * nb), between_tangent(2, (u - 1) * nb);
     for (int j = 0; j < nb; ++j) {
       for (int f = 1; f < u; ++f) {
         const int k = u * j + f, c = j * (u - 1) + f - 1;
         between.col(c) = dense.col(k);
-        const int span = (options.shape_context.tangent_span * u) % m;
-        between_tangent.col(c) = dense.col((k + span) % m) - dense.col((k + m - span) % m);
+        between_tangent.col(c) = dense_tangent.col(k);
       }
     }
     between_chi.emplace(ha, ShapeContextsAt(between, between_tangent, b, options.shape_context));

@@ -133,6 +133,16 @@ void Normalize(const std::vector<int>& counts, int counted, Eigen::MatrixXd* his
 
 }  // namespace
 
+Points2 ChordTangents(const Contour& points, int span) {
+  const int n = static_cast<int>(points.cols());
+  CMOTION_CHECK(n >= 1 && span >= 1);
+  span %= n;
+  Points2 tangents(2, n);
+  for (int i = 0; i < n; ++i)
+    tangents.col(i) = points.col((i + span) % n) - points.col((i + n - span) % n);
+  return tangents;
+}
+
 Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tangents,
                                 const Contour& points, const ShapeContextOptions& options) {
   options.Check();
@@ -184,11 +194,9 @@ Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& 
   const int tangent_offset = image ? options.radial_bins * na : 0;
   std::vector<TangentFrame> frame;
   if (tangent) {
-    const int span = options.tangent_span % n;
-    frame.resize(n);
-    for (int i = 0; i < n; ++i) {
-      frame[i] = TangentFrame(points.col((i + span) % n) - points.col((i + n - span) % n));
-    }
+    const Points2 tangents = ChordTangents(points, options.tangent_span);
+    frame.reserve(n);
+    for (int i = 0; i < n; ++i) frame.emplace_back(tangents.col(i));
   }
   std::vector<int> counts(static_cast<std::size_t>(n) * bins, 0), counted(n, 0);
   for (int i = 0; i < n; ++i) {

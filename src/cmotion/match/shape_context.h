@@ -29,6 +29,10 @@ struct ShapeContextOptions {
   int bins() const { return radial_bins * angular_bins * (angles == Angles::kBoth ? 2 : 1); }
 };
 
+/// The tangent of every point of the closed contour `points` as the chord
+/// from point i − span to point i + span (2 by n, not normalized).
+Points2 ChordTangents(const Contour& points, int span);
+
 /// One normalized log-polar histogram per point of the closed contour
 /// `points` (2 by n): returns n by bins(), rows summing to 1. Bin index is
 /// radial * angular_bins + angular; with Angles::kBoth the image-axis bins

@@ -19,6 +19,16 @@ Contour Ellipse(int n, double rx, double ry, double cx, double cy, double phase 
   return c;
 }
 
+// An ellipse with Gaussian noise of `sigma` on every point.
+Contour NoisyEllipse(int n, double rx, double ry, double cx, double cy, double sigma,
+                     unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, sigma);
+  Contour c = Ellipse(n, rx, ry, cx, cy);
+  for (int i = 0; i < c.cols(); ++i) c.col(i) += Eigen::Vector2d(g(rng), g(rng));
+  return c;
+}
+
 TEST(ShapeContext, HistogramsAreNormalizedAndInvariantToTranslationAndScale) {
   const Contour a = Ellipse(80, 30, 50, 100, 100);
   const Contour b = (a * 2.5).colwise() + Eigen::Vector2d(-40, 17);
@@ -106,10 +116,7 @@ Eigen::MatrixXd DirectHistograms(const Contour& p, const ShapeContextOptions& o)
 
 TEST(ShapeContext, BinningMatchesTheDirectDefinition) {
   using Angles = ShapeContextOptions::Angles;
-  std::mt19937 rng(5);
-  std::normal_distribution<double> g(0, 3);
-  Contour a = Ellipse(90, 40, 70, 100, 120);
-  for (int i = 0; i < a.cols(); ++i) a.col(i) += Eigen::Vector2d(g(rng), g(rng));
+  const Contour a = NoisyEllipse(90, 40, 70, 100, 120, 3, 5);
   for (int bins : {12, 10, 9}) {
     for (Angles angles : {Angles::kImage, Angles::kTangent, Angles::kBoth}) {
       for (int span : {1, 3}) {
@@ -136,22 +143,18 @@ TEST(ShapeContext, BinningMatchesTheDirectDefinition) {
 
 // ShapeContextsAt from the contour's own points and tangents is
 // ShapeContexts: the per-query path and the each-pair-once path agree, for
-// the default bins (branch-free kernel) and others (scalar binning).
+// 12 bins (comparisons) and 10 (polynomial atan2).
 TEST(ShapeContext, QueriesAtTheContourPointsGiveItsOwnHistograms) {
   using Angles = ShapeContextOptions::Angles;
-  std::mt19937 rng(11);
-  std::normal_distribution<double> g(0, 2);
-  Contour a = Ellipse(150, 60, 90, 200, 180);
-  for (int i = 0; i < a.cols(); ++i) a.col(i) += Eigen::Vector2d(g(rng), g(rng));
+  const Contour a = NoisyEllipse(150, 60, 90, 200, 180, 2, 11);
   for (int bins : {12, 10}) {
     for (Angles angles : {Angles::kImage, Angles::kTangent, Angles::kBoth}) {
       ShapeContextOptions o;
       o.angular_bins = bins;
       o.angles = angles;
-      const int n = static_cast<int>(a.cols()), s = o.tangent_span;
-      Points2 tangents(2, n);
-      for (int i = 0; i < n; ++i) tangents.col(i) = a.col((i + s) % n) - a.col((i + n - s) % n);
-      const Eigen::MatrixXd own = ShapeContexts(a, o), at = ShapeContextsAt(a, tangents, a, o);
+      const int n = static_cast<int>(a.cols());
+      const Eigen::MatrixXd own = ShapeContexts(a, o),
+                            at = ShapeContextsAt(a, ChordTangents(a, o.tangent_span), a, o);
       EXPECT_LT((own - at).cwiseAbs().maxCoeff(), 1e-12)
           << bins << " bins, angles " << static_cast<int>(angles);
       // Against std::atan2: exact with 12 bins (comparisons); the 1e-5 rad

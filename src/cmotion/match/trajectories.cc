@@ -7,27 +7,31 @@
 
 namespace cmotion {
 
-std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
-                                       const CorrespondenceOptions& options, ChainMode mode) {
-  CMOTION_CHECK(!contours.empty());
-  const int n = static_cast<int>(contours[0].cols());
-  std::vector<Points2> frames = {contours[0]};
+namespace {
+
+// The chaining on frames given by `describe(t)` (frame t with its shape
+// contexts), each asked for once.
+template <class DescribeFn>
+std::vector<Points2> Chain(int count, const DescribeFn& describe,
+                           const CorrespondenceOptions& options, ChainMode mode) {
+  CMOTION_CHECK_GE(count, 1);
+  // Frame 0 is the anchor; each later frame is the target of one step and
+  // the source of the next.
+  const DescribedContour first = describe(0);
+  const int n = static_cast<int>(first.points.cols());
+  std::vector<Points2> frames = {first.points};
   std::vector<int> index(n);  // point i's sample index in the current frame
   for (int i = 0; i < n; ++i) index[i] = i;
   CorrespondenceOptions discrete = options;
   discrete.subsample = false;
-  // Each frame is described once: as the target of one step and the
-  // source of the next (and frame 0 as the anchor).
-  const DescribedContour first = Describe(contours[0], options);
   DescribedContour current = first;
-  for (std::size_t t = 0; t + 1 < contours.size(); ++t) {
+  for (int t = 0; t + 1 < count; ++t) {
+    DescribedContour next = describe(t + 1);
     if (mode == ChainMode::kTracked) {
-      const Correspondence c = Correspond(frames.back(), contours[t + 1], options);
-      frames.push_back(c.target_points);
+      frames.push_back(Correspond(Describe(frames.back(), options), next, options).target_points);
       continue;
     }
-    CMOTION_CHECK_EQ(contours[t + 1].cols(), n) << "chaining own samples needs equal point counts";
-    DescribedContour next = Describe(contours[t + 1], options);
+    CMOTION_CHECK_EQ(next.points.cols(), n) << "chaining own samples needs equal point counts";
     const Correspondence c = Correspond(current, next, discrete);
     for (int i = 0; i < n; ++i) {
       index[i] = c.corrected[index[i]];
@@ -35,11 +39,11 @@ std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
     }
     if (mode == ChainMode::kOwnSamples) {
       Points2 points(2, n);
-      for (int i = 0; i < n; ++i) points.col(i) = contours[t + 1].col(index[i]);
+      for (int i = 0; i < n; ++i) points.col(i) = next.points.col(index[i]);
       frames.push_back(points);
     } else {
       const Correspondence near = CorrespondNear(first, next, index, options);
-      const double step = Perimeter(contours[t + 1]) / n;
+      const double step = Perimeter(next.points) / n;
       for (int i = 0; i < n; ++i) {
         index[i] = static_cast<int>(std::lround(near.target_arc(i) / step)) % n;
       }
@@ -48,6 +52,23 @@ std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
     current = std::move(next);
   }
   return frames;
+}
+
+}  // namespace
+
+std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
+                                       const CorrespondenceOptions& options, ChainMode mode) {
+  CMOTION_CHECK(!contours.empty());
+  return Chain(
+      static_cast<int>(contours.size()), [&](int t) { return Describe(contours[t], options); },
+      options, mode);
+}
+
+std::vector<Points2> ChainTrajectories(const std::vector<DescribedContour>& contours,
+                                       const CorrespondenceOptions& options, ChainMode mode) {
+  CMOTION_CHECK(!contours.empty());
+  return Chain(
+      static_cast<int>(contours.size()), [&](int t) { return contours[t]; }, options, mode);
 }
 
 }  // namespace cmotion

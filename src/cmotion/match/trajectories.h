@@ -30,4 +30,9 @@ enum class ChainMode {
 std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
                                        const CorrespondenceOptions& options, ChainMode mode);
 
+/// The same on contours already described with `options` (Describe), for
+/// callers that use the shape contexts elsewhere too.
+std::vector<Points2> ChainTrajectories(const std::vector<DescribedContour>& contours,
+                                       const CorrespondenceOptions& options, ChainMode mode);
+
 }  // namespace cmotion

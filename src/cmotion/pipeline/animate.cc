@@ -13,7 +13,6 @@
 #include "cmotion/io/image_io.h"
 #include "cmotion/manifold/contour_manifold.h"
 #include "cmotion/match/correspondence.h"
-#include "cmotion/match/shape_context.h"
 #include "cmotion/match/shape_distance.h"
 #include "cmotion/match/tps.h"
 #include "cmotion/match/trajectories.h"
@@ -28,8 +27,6 @@ using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-double Height(const Contour& c) { return c.row(1).maxCoeff() - c.row(1).minCoeff(); }
 
 // The reference silhouette `ref_mask` carried into the synthesized frame:
 // a TPS from the synthesized contour points `synthesized` to their
@@ -132,14 +129,20 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
     m.push_back(ExtractContour(reference[t], co, "reference frame " + std::to_string(t)));
   }
   result.timings.contours = Since(t0);
+  // Every contour's shape contexts, computed once: for the start, the
+  // trajectories and the photo's correspondence.
+  t0 = Clock::now();
+  const CorrespondenceOptions correspondence;
+  const DescribedContour photo_contour = Describe(s1, correspondence);
+  std::vector<DescribedContour> described;
+  for (const Contour& c : m) described.push_back(Describe(c, correspondence));
   // The start: given, or the reference frame nearest the photo (eq. 16).
   int start = options.start;
   if (start < 0) {
     start = 0;
-    const Eigen::MatrixXd photo_histograms = ShapeContexts(s1);
     for (std::size_t t = 0; t + 1 < m.size(); ++t) {
       result.start_distances.push_back(
-          ShapeDistanceFromHistograms(photo_histograms, ShapeContexts(m[t])));
+          ShapeDistanceFromHistograms(photo_contour.histograms, described[t].histograms));
       if (result.start_distances.back() < result.start_distances[start])
         start = static_cast<int>(t);
     }
@@ -150,19 +153,19 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
                                     " reference frames");
   }
   m.erase(m.begin(), m.begin() + start);
+  described.erase(described.begin(), described.begin() + start);
   result.start = start;
 
   // Reference trajectories from M_0's samples, and the photo's contour
   // matched onto M_0 (eq. 1-4 and the final alignment).
-  t0 = Clock::now();
-  const std::vector<Points2> chained = ChainTrajectories(m, {}, options.chain);
-  const Correspondence photo_to_ref = Correspond(s1, m[0]);
+  std::vector<Points2> traj = ChainTrajectories(described, correspondence, options.chain);
+  const Correspondence photo_to_ref = Correspond(photo_contour, described[0], correspondence);
+  described.clear();
   result.timings.correspondence = Since(t0);
 
   t0 = Clock::now();
-  std::vector<Points2> traj = chained;
-  if (options.use_manifold && chained.size() >= 3) {
-    traj = ContourManifold(chained, {}).back_projected();
+  if (options.use_manifold && traj.size() >= 3) {
+    traj = ContourManifold(traj, {}).back_projected();
   }
   result.timings.manifold = Since(t0);
 
@@ -170,7 +173,7 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   const double perimeter0 = Perimeter(m[0]);
   const int n_ref = static_cast<int>(m[0].cols());
   const Eigen::VectorXd partner = photo_to_ref.target_arc / perimeter0 * n_ref;
-  const double ratio = Height(s1) / std::max(1.0, Height(m[0]));
+  const double ratio = ContourHeight(s1) / std::max(1.0, ContourHeight(m[0]));
   const ShapeSynthesizer synthesizer(s1, partner, n_ref, ratio, options.synthesis);
 
   t0 = Clock::now();
