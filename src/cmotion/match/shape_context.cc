@@ -40,16 +40,73 @@ void ShapeContextOptions::Check() const {
 
 namespace {
 
-// The bins of an offset (dx, dy) from a query, for one contour's scale.
+// The batch kernels below bin many offsets at once, one array pass per bin
+// edge, without branches, so that the compiler vectorizes them (cloned for
+// AVX2 and picked at run time). They decide exactly as the comparisons of
+// the definitions in their comments.
+
+// out[j] = radial bin of the squared distance r2[j]: the first k with
+// r2 < edge2[k + 1] (bin 0 also takes r < edge_0), or -1 when r2 is at or
+// beyond the outer edge or is (near) zero.
+__attribute__((target_clones("avx2", "default"))) void RadialBins(const double* r2, int count,
+                                                                  const double* edge2, int nr,
+                                                                  int* out) {
+  for (int j = 0; j < count; ++j) out[j] = 0;
+  for (int k = 1; k < nr; ++k) {
+    const double e = edge2[k];
+    for (int j = 0; j < count; ++j) out[j] += r2[j] >= e ? 1 : 0;
+  }
+  const double outer = edge2[nr];
+  for (int j = 0; j < count; ++j) out[j] = (r2[j] >= outer) | (r2[j] < 1e-18) ? -1 : out[j];
+}
+
+// out[j] = angular bin of the offset (u[j], v[j]) for a bin count that is a
+// multiple of 4: quadrant q covers [q π/2, (q + 1) π/2), its lower edge
+// included (θ = π is quadrant 2); (x, y) is the offset rotated back by
+// q π/2, x > 0, y >= 0, and the bin inside the quadrant is the number of
+// inner edges e with y >= tan(e) x. x and y are scratch of `count` values.
+__attribute__((target_clones("avx2", "default"))) void QuadrantBins(const double* u,
+                                                                    const double* v, int count,
+                                                                    const double* tan_edge,
+                                                                    int per_quadrant, double* x,
+                                                                    double* y, int* out) {
+  for (int j = 0; j < count; ++j) {
+    const double uj = u[j], vj = v[j];
+    const bool q0 = (uj > 0) & (vj >= 0), q1 = (uj <= 0) & (vj > 0), q2 = (uj < 0) & (vj <= 0);
+    // One select at a time (a nested conditional is not if-converted).
+    double xj = -vj, yj = uj;
+    int q = 3;
+    xj = q2 ? -uj : xj, yj = q2 ? -vj : yj, q = q2 ? 2 : q;
+    xj = q1 ? vj : xj, yj = q1 ? -uj : yj, q = q1 ? 1 : q;
+    xj = q0 ? uj : xj, yj = q0 ? vj : yj, q = q0 ? 0 : q;
+    x[j] = xj, y[j] = yj, out[j] = q * per_quadrant;
+  }
+  for (int k = 0; k < per_quadrant - 1; ++k) {
+    const double t = tan_edge[k];
+    for (int j = 0; j < count; ++j) out[j] += y[j] >= t * x[j] ? 1 : 0;
+  }
+}
+
+// The bins of offsets from a query, for one contour's scale.
 class Binning {
  public:
-  Binning(const Contour& points, const ShapeContextOptions& options)
+  Binning(const std::vector<double>& px, const std::vector<double>& py,
+          const ShapeContextOptions& options)
       : nr_(options.radial_bins), na_(options.angular_bins) {
-    // Mean pairwise distance of the contour: the scale unit.
-    const int n = static_cast<int>(points.cols());
+    // Mean pairwise distance of the contour: the scale unit, summed in
+    // pair order (i, j > i).
+    const int n = static_cast<int>(px.size());
+    std::vector<double> d(n);
     double total = 0;
     for (int i = 0; i < n; ++i) {
-      for (int j = i + 1; j < n; ++j) total += (points.col(i) - points.col(j)).norm();
+      const int rest = n - 1 - i;
+      const double* xs = px.data() + i + 1;
+      const double* ys = py.data() + i + 1;
+      for (int t = 0; t < rest; ++t) {
+        const double dx = xs[t] - px[i], dy = ys[t] - py[i];
+        d[t] = std::sqrt(dx * dx + dy * dy);
+      }
+      for (int t = 0; t < rest; ++t) total += d[t];
     }
     const double mean = total / (0.5 * n * (n - 1));
     CMOTION_CHECK_GT(mean, 0) << "all points coincide";
@@ -64,42 +121,23 @@ class Binning {
   }
   int angular_bins() const { return na_; }
 
-  // Radial bin of squared distance r2, or -1 when it is not counted.
-  int Radial(double r2) const {
-    if (r2 >= edge2_[nr_] || r2 < 1e-18) return -1;
-    // First k with r2 < edge2[k + 1] (bin 0 also takes r < edge_0).
-    int rb = 0;
-    while (rb < nr_ - 1 && r2 >= edge2_[rb + 1]) ++rb;
-    return rb;
+  void Radial(const double* r2, int count, int* out) const {
+    RadialBins(r2, count, edge2_.data(), nr_, out);
   }
 
-  // Angular bin of the offset (u, v), already in the query's frame: θ in
-  // [0, 2π) counter-clockwise from +u, bins [k 2π/na, (k + 1) 2π/na).
-  int Angular(double u, double v) const {
-    if (na_ % 4 != 0) {
-      double theta = FastAtan2(v, u);
+  // Angular bins of the offsets (u, v), already in the query's frame: θ in
+  // [0, 2π) counter-clockwise from +u, bins [k 2π/na, (k + 1) 2π/na). Bin
+  // counts that are not a multiple of 4 take the polynomial atan2.
+  void Angular(const double* u, const double* v, int count, double* x, double* y, int* out) const {
+    if (na_ % 4 == 0) {
+      QuadrantBins(u, v, count, tan_edge_.data(), na_ / 4, x, y, out);
+      return;
+    }
+    for (int j = 0; j < count; ++j) {
+      double theta = FastAtan2(v[j], u[j]);
       theta -= kTwoPi * std::floor(theta / kTwoPi);
-      return std::min(na_ - 1, static_cast<int>(theta / kTwoPi * na_));
+      out[j] = std::min(na_ - 1, static_cast<int>(theta / kTwoPi * na_));
     }
-    // By comparisons: quadrant q covers [q π/2, (q + 1) π/2), its lower
-    // edge included (θ = π is quadrant 2); (x, y) is the offset rotated back
-    // by q π/2, x > 0, y >= 0, and the bin inside it is found from
-    // y against tan(edge) x.
-    int quadrant;
-    double x, y;
-    if (u > 0 && v >= 0) {
-      quadrant = 0, x = u, y = v;
-    } else if (u <= 0 && v > 0) {
-      quadrant = 1, x = v, y = -u;
-    } else if (u < 0 && v <= 0) {
-      quadrant = 2, x = -u, y = -v;
-    } else {
-      quadrant = 3, x = -v, y = u;
-    }
-    const int per_quadrant = na_ / 4;
-    int inner = 0;
-    while (inner < per_quadrant - 1 && y >= tan_edge_[inner] * x) ++inner;
-    return quadrant * per_quadrant + inner;
   }
 
  private:
@@ -108,27 +146,50 @@ class Binning {
   std::vector<double> edge2_, tan_edge_;
 };
 
-// Coordinates of an offset in a point's tangent frame: (u, v) at angle
-// θ − ref, ref the tangent's direction (0 for a zero tangent).
-class TangentFrame {
- public:
-  TangentFrame() = default;
-  explicit TangentFrame(const Eigen::Vector2d& t) {
-    const double ref = std::atan2(t.y(), t.x());
-    c_ = std::cos(ref), s_ = std::sin(ref);
-  }
-  double U(double dx, double dy) const { return c_ * dx + s_ * dy; }
-  double V(double dx, double dy) const { return c_ * dy - s_ * dx; }
-
- private:
-  double c_ = 1, s_ = 0;
+// Per-offset arrays for one query's row of offsets.
+struct Row {
+  explicit Row(int n)
+      : dx(n), dy(n), r2(n), u(n), v(n), x(n), y(n), radial(n), image(n), own(n), other(n) {}
+  std::vector<double> dx, dy, r2, u, v, x, y;
+  std::vector<int> radial, image, own, other;
 };
 
-void Normalize(const std::vector<int>& counts, int counted, Eigen::MatrixXd* hist, int row) {
-  if (counted == 0) return;
-  for (std::size_t k = 0; k < counts.size(); ++k) {
-    (*hist)(row, static_cast<Eigen::Index>(k)) = static_cast<double>(counts[k]) / counted;
+// The rotation taking a direction to the query's tangent frame: offsets
+// (dx, dy) have coordinates u = c dx + s dy, v = c dy − s dx there, at angle
+// θ − ref, ref the tangent's direction (0 for a zero tangent).
+void TangentRotation(const Points2& tangents, std::vector<double>* c, std::vector<double>* s) {
+  const int n = static_cast<int>(tangents.cols());
+  c->resize(n);
+  s->resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double ref = std::atan2(tangents(1, i), tangents(0, i));
+    (*c)[i] = std::cos(ref);
+    (*s)[i] = std::sin(ref);
   }
+}
+
+// Offsets in the frame rotated by (c, s), negated when `negate`; c and s
+// are per offset (stride 1) or one value (stride 0).
+void Rotate(const Row& row, int count, const double* c, const double* s, int stride, bool negate,
+            double* u, double* v) {
+  const double sign = negate ? -1.0 : 1.0;
+  for (int t = 0; t < count; ++t) {
+    const double ct = c[t * stride], st = s[t * stride];
+    u[t] = sign * (ct * row.dx[t] + st * row.dy[t]);
+    v[t] = sign * (ct * row.dy[t] - st * row.dx[t]);
+  }
+}
+
+void Normalize(const int* counts, int bins, int counted, Eigen::MatrixXd* hist, int row) {
+  if (counted == 0) return;
+  for (int k = 0; k < bins; ++k) (*hist)(row, k) = static_cast<double>(counts[k]) / counted;
+}
+
+void Coordinates(const Points2& points, std::vector<double>* px, std::vector<double>* py) {
+  const int n = static_cast<int>(points.cols());
+  px->resize(n);
+  py->resize(n);
+  for (int i = 0; i < n; ++i) (*px)[i] = points(0, i), (*py)[i] = points(1, i);
 }
 
 }  // namespace
@@ -152,26 +213,40 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
   using Angles = ShapeContextOptions::Angles;
   const bool image = options.angles != Angles::kTangent;
   const bool tangent = options.angles != Angles::kImage;
-  const Binning binning(points, options);
-  const int na = binning.angular_bins(), single = options.radial_bins * na;
+  std::vector<double> px, py, c, s;
+  Coordinates(points, &px, &py);
+  if (tangent) TangentRotation(query_tangents, &c, &s);
+  const Binning binning(px, py, options);
+  const int na = binning.angular_bins(), bins = options.bins();
   // With both references the tangent bins follow the image ones.
-  const int tangent_offset = image ? single : 0;
-  Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, options.bins());
-  std::vector<int> counts(options.bins());
+  const int tangent_offset = image ? options.radial_bins * na : 0;
+  Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(q_count, bins);
+  std::vector<int> counts(bins);
+  Row row(n);
   for (int i = 0; i < q_count; ++i) {
-    const TangentFrame f = tangent ? TangentFrame(query_tangents.col(i)) : TangentFrame();
+    const double qx = queries(0, i), qy = queries(1, i);
+    for (int j = 0; j < n; ++j) {
+      row.dx[j] = px[j] - qx, row.dy[j] = py[j] - qy;
+      row.r2[j] = row.dx[j] * row.dx[j] + row.dy[j] * row.dy[j];
+    }
+    binning.Radial(row.r2.data(), n, row.radial.data());
+    if (image)
+      binning.Angular(row.dx.data(), row.dy.data(), n, row.x.data(), row.y.data(),
+                      row.image.data());
+    if (tangent) {
+      Rotate(row, n, &c[i], &s[i], 0, false, row.u.data(), row.v.data());
+      binning.Angular(row.u.data(), row.v.data(), n, row.x.data(), row.y.data(), row.own.data());
+    }
     std::fill(counts.begin(), counts.end(), 0);
     int counted = 0;
     for (int j = 0; j < n; ++j) {
-      const double dx = points(0, j) - queries(0, i), dy = points(1, j) - queries(1, i);
-      const int rb = binning.Radial(dx * dx + dy * dy);
+      const int rb = row.radial[j];
       if (rb < 0) continue;
-      if (image) ++counts[rb * na + binning.Angular(dx, dy)];
-      // The offset at angle θ − ref.
-      if (tangent) ++counts[tangent_offset + rb * na + binning.Angular(f.U(dx, dy), f.V(dx, dy))];
+      if (image) ++counts[rb * na + row.image[j]];
+      if (tangent) ++counts[tangent_offset + rb * na + row.own[j]];
       ++counted;
     }
-    Normalize(counts, image && tangent ? 2 * counted : counted, &hist, i);
+    Normalize(counts.data(), bins, image && tangent ? 2 * counted : counted, &hist, i);
   }
   return hist;
 }
@@ -188,44 +263,66 @@ Eigen::MatrixXd ShapeContexts(const Contour& points, const ShapeContextOptions& 
   // bins are half-open, so the shift by π is exactly na/2 bins); its angle
   // from j's tangent is that of the negated offset in j's frame, exactly
   // what ShapeContextsAt computes from j.
-  const Binning binning(points, options);
+  std::vector<double> px, py, c, s;
+  Coordinates(points, &px, &py);
+  if (tangent) TangentRotation(ChordTangents(points, options.tangent_span), &c, &s);
+  const Binning binning(px, py, options);
   const int na = binning.angular_bins(), half_turn = na / 2, bins = options.bins();
   const bool even = na % 2 == 0;
   const int tangent_offset = image ? options.radial_bins * na : 0;
-  std::vector<TangentFrame> frame;
-  if (tangent) {
-    const Points2 tangents = ChordTangents(points, options.tangent_span);
-    frame.reserve(n);
-    for (int i = 0; i < n; ++i) frame.emplace_back(tangents.col(i));
-  }
   std::vector<int> counts(static_cast<std::size_t>(n) * bins, 0), counted(n, 0);
+  Row row(n);
+  std::vector<int> back(n);
   for (int i = 0; i < n; ++i) {
+    // Offsets to j = i + 1 + t.
+    const int rest = n - 1 - i;
+    for (int t = 0; t < rest; ++t) {
+      row.dx[t] = px[i + 1 + t] - px[i], row.dy[t] = py[i + 1 + t] - py[i];
+      row.r2[t] = row.dx[t] * row.dx[t] + row.dy[t] * row.dy[t];
+    }
+    binning.Radial(row.r2.data(), rest, row.radial.data());
+    if (image) {
+      binning.Angular(row.dx.data(), row.dy.data(), rest, row.x.data(), row.y.data(),
+                      row.image.data());
+      if (even) {
+        for (int t = 0; t < rest; ++t) {
+          const int shifted = row.image[t] + half_turn;
+          back[t] = shifted >= na ? shifted - na : shifted;
+        }
+      } else {
+        for (int t = 0; t < rest; ++t) row.u[t] = -row.dx[t], row.v[t] = -row.dy[t];
+        binning.Angular(row.u.data(), row.v.data(), rest, row.x.data(), row.y.data(), back.data());
+      }
+    }
+    if (tangent) {
+      Rotate(row, rest, &c[i], &s[i], 0, false, row.u.data(), row.v.data());
+      binning.Angular(row.u.data(), row.v.data(), rest, row.x.data(), row.y.data(), row.own.data());
+      Rotate(row, rest, &c[i + 1], &s[i + 1], 1, true, row.u.data(), row.v.data());
+      binning.Angular(row.u.data(), row.v.data(), rest, row.x.data(), row.y.data(),
+                      row.other.data());
+    }
     int* ci = counts.data() + static_cast<std::ptrdiff_t>(i) * bins;
-    for (int j = i + 1; j < n; ++j) {
-      const double dx = points(0, j) - points(0, i), dy = points(1, j) - points(1, i);
-      const int rb = binning.Radial(dx * dx + dy * dy);
+    for (int t = 0; t < rest; ++t) {
+      const int rb = row.radial[t];
       if (rb < 0) continue;
+      const int j = i + 1 + t;
       int* cj = counts.data() + static_cast<std::ptrdiff_t>(j) * bins;
       if (image) {
-        const int ab = binning.Angular(dx, dy);
-        ++ci[rb * na + ab];
-        ++cj[rb * na + (even ? (ab + half_turn) % na : binning.Angular(-dx, -dy))];
+        ++ci[rb * na + row.image[t]];
+        ++cj[rb * na + back[t]];
       }
       if (tangent) {
-        const TangentFrame& fi = frame[i];
-        const TangentFrame& fj = frame[j];
-        ++ci[tangent_offset + rb * na + binning.Angular(fi.U(dx, dy), fi.V(dx, dy))];
-        ++cj[tangent_offset + rb * na + binning.Angular(-fj.U(dx, dy), -fj.V(dx, dy))];
+        ++ci[tangent_offset + rb * na + row.own[t]];
+        ++cj[tangent_offset + rb * na + row.other[t]];
       }
       ++counted[i];
       ++counted[j];
     }
   }
   Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(n, bins);
-  std::vector<int> row(bins);
   for (int i = 0; i < n; ++i) {
-    std::copy_n(counts.begin() + static_cast<std::ptrdiff_t>(i) * bins, bins, row.begin());
-    Normalize(row, image && tangent ? 2 * counted[i] : counted[i], &hist, i);
+    Normalize(counts.data() + static_cast<std::ptrdiff_t>(i) * bins, bins,
+              image && tangent ? 2 * counted[i] : counted[i], &hist, i);
   }
   return hist;
 }
