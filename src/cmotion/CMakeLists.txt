@@ -46,7 +46,7 @@ cmotion_add_library(cmotion_segment
 
 cmotion_add_library(cmotion_synth
   SOURCES synth/shape_synthesis.cc
-  DEPS cmotion_core)
+  DEPS cmotion_core cmotion_contour)
 
 cmotion_add_library(cmotion_pipeline
   SOURCES pipeline/animate.cc

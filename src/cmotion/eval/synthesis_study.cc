@@ -50,6 +50,8 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
       const puppet::Material mat = ref.poses[0].MaterialOnBoundary(m[0].col(i));
       for (int t = 0; t < options.frames; ++t) true_paths[t].col(i) = ref.poses[t].PointOf(mat);
     }
+    const std::vector<Eigen::Vector2d> root = TrackRoot(estimated),
+                                       true_root = TrackRoot(true_paths);
     const Eigen::VectorXd arc0 = ArcLengths(m[0]);
     const double perimeter0 = Perimeter(m[0]);
 
@@ -80,11 +82,13 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
         return CompareMasks(RasterizeContour(s, size), truth[t]).iou;
       };
       for (int t = 1; t < options.frames; ++t) {
-        const double e = iou(est.Synthesize(estimated[0], estimated[t]), t);
+        const Eigen::Vector2d shift = root[t] - root[0];
+        const double e = iou(est.Synthesize(estimated[0], estimated[t], shift), t);
         row.estimated += e;
         row.worst = std::min(row.worst, e);
-        row.true_partners += iou(tru.Synthesize(estimated[0], estimated[t]), t);
-        row.true_paths += iou(est.Synthesize(true_paths[0], true_paths[t]), t);
+        row.true_partners += iou(tru.Synthesize(estimated[0], estimated[t], shift), t);
+        row.true_paths +=
+            iou(est.Synthesize(true_paths[0], true_paths[t], true_root[t] - true_root[0]), t);
       }
       row.estimated /= options.frames - 1;
       row.true_partners /= options.frames - 1;

@@ -73,11 +73,12 @@ int RunAnimate(int argc, char** argv) {
   app.add_flag("--manifold", use_manifold,
                "denoise the reference trajectories on the contour manifold (off: measured worse "
                "on clean and noisy masks)");
-  std::string synthesis = "displacement";
+  std::string synthesis = "lever";
   app.add_option("--synthesis", synthesis,
-                 "shape synthesis: displacement, or segments (eq. 11, per-segment similarity)")
+                 "shape synthesis: displacement, lever (displacement with the photo's own limb "
+                 "lengths about the root), or segments (eq. 11, per-segment similarity)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"segments", "displacement"}));
+      ->check(CLI::IsMember(SynthesisNames()));
   app.add_option("--segment-window", options.synthesis.window,
                  "segments: reference samples each side fitted for a segment's similarity")
       ->capture_default_str()
@@ -106,8 +107,7 @@ int RunAnimate(int argc, char** argv) {
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   options.use_manifold = use_manifold;
-  options.synthesis.method =
-      synthesis == "segments" ? Synthesis::kSegments : Synthesis::kDisplacement;
+  options.synthesis.method = SynthesisByName(synthesis);
   options.synthesis.scale = !no_segment_scale;
   options.carve = !no_carve;
   options.chain = chain == "anchored" ? ChainMode::kAnchored

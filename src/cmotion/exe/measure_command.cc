@@ -55,12 +55,12 @@ int RunMeasure(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
   app.add_option("--smoothing", study.correspondence.smoothing)->capture_default_str();
-  std::string angles = "both", synthesis = "displacement";
+  std::string angles = "both", synthesis = "lever";
   bool use_manifold = false;
   app.add_flag("--manifold", use_manifold,
                "synthesis: the trajectories denoised on the contour manifold");
-  app.add_option("--synthesis", synthesis, "synthesis: displacement or segments")
-      ->check(CLI::IsMember({"displacement", "segments"}))
+  app.add_option("--synthesis", synthesis, "synthesis: displacement, lever or segments")
+      ->check(CLI::IsMember(SynthesisNames()))
       ->capture_default_str();
   app.add_option("--angles", angles, "shape-context angles from: image, tangent, both")
       ->check(CLI::IsMember({"image", "tangent", "both"}))
@@ -107,7 +107,7 @@ int RunMeasure(int argc, char** argv) {
     so.frames = frames;
     so.use_manifold = use_manifold;
     so.jitter = study.boundary_jitter;
-    so.synthesis.method = synthesis == "segments" ? Synthesis::kSegments : Synthesis::kDisplacement;
+    so.synthesis.method = SynthesisByName(synthesis);
     const auto rows = RunSynthesisStudy(so);
     nlohmann::json out = nlohmann::json::array();
     if (!json) {

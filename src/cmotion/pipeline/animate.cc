@@ -175,6 +175,7 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   const Eigen::VectorXd partner = photo_to_ref.target_arc / perimeter0 * n_ref;
   const double ratio = ContourHeight(s1) / std::max(1.0, ContourHeight(m[0]));
   const ShapeSynthesizer synthesizer(s1, partner, n_ref, ratio, options.synthesis);
+  const std::vector<Eigen::Vector2d> root = TrackRoot(traj);
 
   t0 = Clock::now();
   const TriangleMesh mesh = TriangulateContour(s1);
@@ -207,7 +208,7 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   to.supersample = options.supersample;
   const int frames = static_cast<int>(traj.size());
   for (int t = 0; t < frames; ++t) {
-    const Points2 targets = synthesizer.Synthesize(traj[0], traj[t]);
+    const Points2 targets = synthesizer.Synthesize(traj[0], traj[t], root[t] - root[0]);
     const Points2 vertices = t == 0 ? mesh.vertices : arap.Solve(targets);
     cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
     cv::Mat alpha;

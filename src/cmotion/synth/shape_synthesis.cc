@@ -3,12 +3,83 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
+#include "cmotion/core/error.h"
 
 namespace cmotion {
+
+const std::vector<std::string>& SynthesisNames() {
+  static const std::vector<std::string> names = {"displacement", "lever", "segments"};
+  return names;
+}
+
+Synthesis SynthesisByName(const std::string& name) {
+  if (name == "displacement") return Synthesis::kDisplacement;
+  if (name == "lever") return Synthesis::kLever;
+  if (name == "segments") return Synthesis::kSegments;
+  throw InputError("--synthesis",
+                   "unknown formulation '" + name + "' (known: displacement, lever, segments)");
+}
+
 void ShapeSynthesisOptions::Check() const {
   CMOTION_CHECK_GE(window, 1) << "ShapeSynthesisOptions.window";
   CMOTION_CHECK(anchor_weight > 0) << "ShapeSynthesisOptions.anchor_weight";
+  CMOTION_CHECK(lever_window > 0 && lever_window < 0.5) << "ShapeSynthesisOptions.lever_window";
+  CMOTION_CHECK(lever_min > 0 && lever_max >= lever_min) << "ShapeSynthesisOptions.lever_min/max";
+}
+
+void RootTrackOptions::Check() const {
+  CMOTION_CHECK(hip_height >= 0 && hip_height <= 1) << "RootTrackOptions.hip_height";
+  CMOTION_CHECK(huber > 0) << "RootTrackOptions.huber";
+  CMOTION_CHECK_GE(iterations, 1) << "RootTrackOptions.iterations";
+}
+
+std::vector<Eigen::Vector2d> TrackRoot(const std::vector<Points2>& trajectories,
+                                       const RootTrackOptions& options) {
+  options.Check();
+  CMOTION_CHECK(!trajectories.empty()) << "no trajectories";
+  const Points2& first = trajectories[0];
+  const Eigen::Index n = first.cols();
+  CMOTION_CHECK_GE(n, 3);
+  std::vector<double> xs(first.row(0).data(), first.row(0).data() + n);
+  std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
+  const double top = first.row(1).minCoeff(), bottom = first.row(1).maxCoeff();
+  const double height = std::max(1.0, bottom - top);
+  const Eigen::Vector2d root0(xs[n / 2], bottom - options.hip_height * height);
+  std::vector<Eigen::Vector2d> root = {root0};
+  root.reserve(trajectories.size());
+  const Eigen::VectorXd d0 = (first.colwise() - root0).colwise().norm().transpose();
+  const double c = options.huber * height;
+  for (std::size_t t = 1; t < trajectories.size(); ++t) {
+    const Points2& p = trajectories[t];
+    CMOTION_CHECK_EQ(p.cols(), n);
+    Eigen::Vector2d r = root.back();
+    for (int it = 0; it < options.iterations; ++it) {
+      // Minimize Σ ρ(|r − p_j| − d0_j): normal equations of the linearized
+      // residuals, each weighted by Huber's w = min(1, c / |residual|).
+      Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+      Eigen::Vector2d b = Eigen::Vector2d::Zero();
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const Eigen::Vector2d v = r - p.col(j);
+        const double dist = v.norm();
+        if (dist < 1e-9) continue;
+        const double res = dist - d0(j);
+        const Eigen::Vector2d g = v / dist;
+        const double w = std::abs(res) < c ? 1.0 : c / std::abs(res);
+        a += w * g * g.transpose();
+        b -= w * res * g;
+      }
+      const double det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+      if (std::abs(det) < 1e-12) break;
+      const Eigen::Vector2d step((a(1, 1) * b.x() - a(0, 1) * b.y()) / det,
+                                 (a(0, 0) * b.y() - a(1, 0) * b.x()) / det);
+      r += step;
+      if (step.norm() < 1e-4) break;
+    }
+    root.push_back(r);
+  }
+  return root;
 }
 
 ShapeSynthesizer::ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& partner_index,
@@ -24,7 +95,7 @@ ShapeSynthesizer::ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& 
   CMOTION_CHECK_GE(n, 3);
   CMOTION_CHECK_EQ(partner_.size(), n);
   CMOTION_CHECK_GE(n_ref_, 3);
-  if (options_.method != Synthesis::kSegments) return;
+  if (options_.method != Synthesis::kSegments) return;  // no system to factor
   // Normal equations of Σ_i |q_{i+1} − q_i − g_i|² + λ Σ_i |q_i − d_i|²:
   // (DᵀD + λ I) q = Dᵀ g + λ d, the same for x and y and for every frame.
   std::vector<Eigen::Triplet<double>> t;
@@ -52,7 +123,26 @@ Points2 ShapeSynthesizer::PartnerPoints(const Points2& ref) const {
   return out;
 }
 
-Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t) const {
+Eigen::VectorXd ShapeSynthesizer::LeverScales(const Points2& ref0) const {
+  // Photo arc length per reference arc length between the partners of the
+  // points w samples before and after: (spacing of S_1) / (partner slope ×
+  // spacing of M_0).
+  const int n = static_cast<int>(photo_.cols());
+  const int w = std::max(1, static_cast<int>(std::lround(options_.lever_window * n)));
+  const double photo_spacing = Perimeter(photo_) / n, ref_spacing = Perimeter(ref0) / n_ref_;
+  const double lo = options_.lever_min * ratio_, hi = options_.lever_max * ratio_;
+  Eigen::VectorXd scale(n);
+  for (int i = 0; i < n; ++i) {
+    double span = partner_(CyclicIndex(i + w, n)) - partner_(CyclicIndex(i - w, n));
+    span -= n_ref_ * std::floor(span / n_ref_);  // partners advance along M_0
+    const double slope = span / (2 * w);
+    scale(i) = slope > 0 ? std::clamp(photo_spacing / (slope * ref_spacing), lo, hi) : hi;
+  }
+  return scale;
+}
+
+Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t,
+                                     const Eigen::Vector2d& root_shift) const {
   CMOTION_CHECK_EQ(ref0.cols(), n_ref_);
   CMOTION_CHECK_EQ(ref_t.cols(), n_ref_);
   const int n = static_cast<int>(photo_.cols());
@@ -62,6 +152,15 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t) 
     target.col(i) = photo_.col(i) + ratio_ * (Partner(ref_t, i) - Partner(ref0, i));
   }
   if (options_.method == Synthesis::kDisplacement) return target;
+  if (options_.method == Synthesis::kLever) {
+    // d_i = ratio Δroot + s_i (D_i − Δroot), D_i the partner's displacement.
+    const Eigen::VectorXd scale = LeverScales(ref0);
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d about_root = Partner(ref_t, i) - Partner(ref0, i) - root_shift;
+      target.col(i) = photo_.col(i) + ratio_ * root_shift + scale(i) * about_root;
+    }
+    return target;
+  }
 
   // The similarity of each photo segment (i, i+1): fitted to the reference
   // points within `window` samples of the segment's partner (the midpoint

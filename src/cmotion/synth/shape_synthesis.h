@@ -3,6 +3,7 @@
 // rest pose S_1 (no drift).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -16,6 +17,13 @@ enum class Synthesis {
   /// Every photo point moves by its reference partner's displacement from
   /// frame 0 to t, scaled by the height ratio.
   kDisplacement,
+  /// Displacement transfer with the lever of the photo's own proportions:
+  /// the reference root's displacement is scaled by the height ratio, the
+  /// rest of each partner's displacement (the turn of the limbs and torso
+  /// about the root) by the local length ratio of the photo's contour to
+  /// the reference's around the point, so a longer leg swings its foot
+  /// farther (docs/paper-map.md).
+  kLever,
   /// Eq. 11 per contour segment: each photo segment C^i is rotated and
   /// scaled by the similarity that carries its reference partner's segment
   /// from frame 0 to t (estimated over a window of reference points, so it
@@ -25,9 +33,14 @@ enum class Synthesis {
   kSegments,
 };
 
+/// The names on the command line ("displacement", "lever", "segments").
+const std::vector<std::string>& SynthesisNames();
+/// The formulation named `name` (one of SynthesisNames()).
+Synthesis SynthesisByName(const std::string& name);
+
 struct ShapeSynthesisOptions {
   /// The default is the one that measured best (docs/paper-map.md).
-  Synthesis method = Synthesis::kDisplacement;
+  Synthesis method = Synthesis::kLever;
   /// kSegments: the similarity of a segment is fitted to the reference
   /// points within `window` samples of its partner.
   int window = 4;
@@ -36,8 +49,33 @@ struct ShapeSynthesisOptions {
   /// kSegments: weight of each point's pull towards its displacement target
   /// against the weight 1 of each segment's vector.
   double anchor_weight = 0.05;
+  /// kLever: the local length ratio is measured over `lever_window` times
+  /// the contour's points on each side of a point (about a limb's length),
+  /// and kept within [lever_min, lever_max] times the height ratio.
+  double lever_window = 0.2;
+  double lever_min = 0.7;
+  double lever_max = 1.5;
   void Check() const;
 };
+
+struct RootTrackOptions {
+  /// The root at frame 0: at the median x of the contour, this fraction of
+  /// its height above its lowest point (a standing person's hip).
+  double hip_height = 0.55;
+  /// Huber threshold of the distance residuals, in contour heights.
+  double huber = 0.02;
+  int iterations = 20;
+  void Check() const;
+};
+
+/// The reference's root through its trajectories (m frames of 2 by n
+/// points): at frame 0 from RootTrackOptions::hip_height, then in each frame
+/// the point whose distances to the trajectory points best keep their
+/// frame-0 values (robust Gauss–Newton, Huber weights): the torso and the
+/// thighs keep their distances to the hip, the parts beyond the knees and
+/// elbows, which do not, weigh less. Returns m positions.
+std::vector<Eigen::Vector2d> TrackRoot(const std::vector<Points2>& trajectories,
+                                       const RootTrackOptions& options = {});
 
 class ShapeSynthesizer {
  public:
@@ -49,14 +87,18 @@ class ShapeSynthesizer {
                    double height_ratio, const ShapeSynthesisOptions& options = {});
 
   /// S_t from the reference trajectories at frame 0 (`ref0`) and frame t
-  /// (`ref_t`), both 2 by n_ref.
-  Points2 Synthesize(const Points2& ref0, const Points2& ref_t) const;
+  /// (`ref_t`), both 2 by n_ref, and the reference root's displacement
+  /// from frame 0 to t (TrackRoot; used by kLever only).
+  Points2 Synthesize(const Points2& ref0, const Points2& ref_t,
+                     const Eigen::Vector2d& root_shift) const;
 
   /// Every photo point's partner on the reference frame `ref` (2 by n_ref).
   Points2 PartnerPoints(const Points2& ref) const;
 
  private:
   Eigen::Vector2d Partner(const Points2& ref, int i) const;
+  // kLever: each photo point's local length ratio to the reference.
+  Eigen::VectorXd LeverScales(const Points2& ref0) const;
 
   Contour photo_;
   Eigen::VectorXd partner_;

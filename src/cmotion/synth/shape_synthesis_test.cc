@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "cmotion/contour/contour.h"
+#include "cmotion/puppet/sequence.h"
+
 namespace cmotion {
 namespace {
 
@@ -15,6 +18,8 @@ Contour Ellipse(int n, double rx, double ry, Eigen::Vector2d c) {
   }
   return e;
 }
+
+const Eigen::Vector2d kNoShift = Eigen::Vector2d::Zero();
 
 Eigen::Matrix2d Rotation(double a) {
   Eigen::Matrix2d r;
@@ -32,14 +37,16 @@ struct Case {
 
 TEST(ShapeSynthesis, FrameZeroIsThePhotoAndATranslationIsScaledByTheHeightRatio) {
   const Case c;
-  for (Synthesis method : {Synthesis::kDisplacement, Synthesis::kSegments}) {
+  // The reference's root moves with it (kLever takes the root's shift).
+  const Eigen::Vector2d kShift(5, -3);
+  for (Synthesis method : {Synthesis::kDisplacement, Synthesis::kLever, Synthesis::kSegments}) {
     ShapeSynthesisOptions o;
     o.method = method;
     const ShapeSynthesizer s(c.photo, c.partner, 60, 2.0, o);
-    EXPECT_LT((s.Synthesize(c.ref0, c.ref0) - c.photo).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((s.Synthesize(c.ref0, c.ref0, kNoShift) - c.photo).cwiseAbs().maxCoeff(), 1e-9);
     const Contour moved = c.ref0.colwise() + Eigen::Vector2d(5, -3);
     const Contour expect = c.photo.colwise() + Eigen::Vector2d(10, -6);
-    EXPECT_LT((s.Synthesize(c.ref0, moved) - expect).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((s.Synthesize(c.ref0, moved, kShift) - expect).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
 
@@ -53,7 +60,7 @@ TEST(ShapeSynthesis, SegmentsRotateThePhotoWithTheReference) {
   ShapeSynthesisOptions o;
   o.method = Synthesis::kSegments;
   const ShapeSynthesizer segments(c.photo, c.partner, 60, 2.0, o);
-  const Points2 out = segments.Synthesize(c.ref0, turned);
+  const Points2 out = segments.Synthesize(c.ref0, turned, kNoShift);
   const Contour expect =
       (Rotation(0.4) * (c.photo.colwise() - photo_centre)).colwise() + photo_centre;
   EXPECT_LT((out - expect).cwiseAbs().maxCoeff(), 1e-6);
@@ -61,7 +68,8 @@ TEST(ShapeSynthesis, SegmentsRotateThePhotoWithTheReference) {
   // for a photo twice the size is the same here (a similar figure).
   o.method = Synthesis::kDisplacement;
   const ShapeSynthesizer displacement(c.photo, c.partner, 60, 2.0, o);
-  EXPECT_LT((displacement.Synthesize(c.ref0, turned) - expect).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((displacement.Synthesize(c.ref0, turned, kNoShift) - expect).cwiseAbs().maxCoeff(),
+            1e-9);
 }
 
 TEST(ShapeSynthesis, SegmentsKeepThePhotosProportionsWhereDisplacementsDoNot) {
@@ -81,18 +89,108 @@ TEST(ShapeSynthesis, SegmentsKeepThePhotosProportionsWhereDisplacementsDoNot) {
   o.method = Synthesis::kSegments;
   o.anchor_weight = 1e-4;
   const double seg_err =
-      (ShapeSynthesizer(c.photo, c.partner, 60, 1.0, o).Synthesize(c.ref0, turned) - expect)
+      (ShapeSynthesizer(c.photo, c.partner, 60, 1.0, o).Synthesize(c.ref0, turned, kNoShift) -
+       expect)
           .colwise()
           .norm()
           .maxCoeff();
   o.method = Synthesis::kDisplacement;
   const double disp_err =
-      (ShapeSynthesizer(c.photo, c.partner, 60, 1.0, o).Synthesize(c.ref0, turned) - expect)
+      (ShapeSynthesizer(c.photo, c.partner, 60, 1.0, o).Synthesize(c.ref0, turned, kNoShift) -
+       expect)
           .colwise()
           .norm()
           .maxCoeff();
   EXPECT_LT(seg_err, 1.0);   // measured 0.09 px
   EXPECT_GT(disp_err, 5.0);  // measured 9.9 px
+}
+
+// A thin closed rectangle hanging from the root (0, 0) down to (0, length),
+// sampled uniformly along its outline.
+Contour Limb(int n, double length, double width) {
+  Contour square(2, 4);
+  square << -width / 2, width / 2, width / 2, -width / 2, 0, 0, length, length;
+  Contour limb(2, n);
+  const Eigen::VectorXd arc = ArcLengths(square);
+  const double perimeter = Perimeter(square);
+  for (int i = 0; i < n; ++i) limb.col(i) = PointAtArc(square, arc, perimeter * i / n);
+  return limb;
+}
+
+TEST(ShapeSynthesis, LeverSwingsAPhotosLongerLimbByItsOwnLength) {
+  // The photo's limb is 1.5 times the reference's while the bodies' height
+  // ratio is 1.2: turning the reference limb about the root must turn the
+  // photo's limb about its root (its tip moving 1.5 times as far), where
+  // displacement transfer moves it only 1.2 times as far. A shift of the
+  // root is scaled by the height ratio.
+  const int n = 80;
+  const Contour ref0 = Limb(n, 100, 10), photo = 1.5 * ref0;
+  const Eigen::VectorXd partner = Eigen::VectorXd::LinSpaced(n, 0, n - 1);
+  const Eigen::Vector2d shift(6, -2);
+  const Contour ref_t = (Rotation(0.3) * ref0).colwise() + shift;
+  const Contour expect = (Rotation(0.3) * photo).colwise() + 1.2 * shift;
+  ShapeSynthesisOptions o;
+  o.method = Synthesis::kLever;
+  const ShapeSynthesizer lever(photo, partner, n, 1.2, o);
+  EXPECT_LT((lever.Synthesize(ref0, ref_t, shift) - expect).cwiseAbs().maxCoeff(), 1e-9);
+  o.method = Synthesis::kDisplacement;
+  const ShapeSynthesizer displacement(photo, partner, n, 1.2, o);
+  const double tip_error =
+      (displacement.Synthesize(ref0, ref_t, shift) - expect).colwise().norm().maxCoeff();
+  EXPECT_GT(tip_error, 8.5);  // 2 sin(0.15) × (150 − 120) px at the tip: 8.97 px
+}
+
+TEST(ShapeSynthesis, TrackRootFollowsRigidMotionsExactly) {
+  // Every distance to the root is kept by a rigid motion, so the tracked
+  // root is frame 0's root carried by it: a translation, then a turn about
+  // a point away from the root.
+  const Contour c = Limb(60, 120, 40);
+  const std::vector<Eigen::Vector2d> none = TrackRoot({c});
+  ASSERT_EQ(none.size(), 1u);
+  // Frame 0: the median x (one of the contour's) and 0.55 of the height
+  // above the lowest point.
+  EXPECT_TRUE(none[0].x() >= -20 && none[0].x() <= 20) << none[0].x();
+  EXPECT_NEAR(none[0].y(), 120 - 0.55 * 120, 1e-9);
+  const Eigen::Vector2d pivot(30, -50), move(9, 4);
+  const Contour moved = c.colwise() + move;
+  const Contour turned = (Rotation(0.25) * (c.colwise() - pivot)).colwise() + pivot;
+  const std::vector<Eigen::Vector2d> root = TrackRoot({c, moved, turned});
+  ASSERT_EQ(root.size(), 3u);
+  EXPECT_LT((root[1] - (root[0] + move)).norm(), 1e-6);
+  EXPECT_LT((root[2] - (pivot + Rotation(0.25) * (root[0] - pivot))).norm(), 1e-6);
+}
+
+TEST(ShapeSynthesis, TrackRootFindsTheFiguresHipThroughItsMotion) {
+  // The figure generator's adult walking and squatting, its frame-0 contour
+  // points followed as material (true trajectories): the tracked root's
+  // displacement against the true root's (the hip), in contour heights.
+  for (const std::string motion : {"walk", "squat"}) {
+    puppet::SequenceOptions o;
+    o.motion = motion;
+    o.frames = 24;
+    o.timing.travel = 0.5;
+    const puppet::Sequence seq = puppet::GenerateSequence(o);
+    cv::Mat mask;
+    puppet::RenderPose(seq.poses[0], o.render, nullptr, &mask);
+    const Contour c0 = ExtractContour(mask);
+    std::vector<Points2> paths(o.frames, Points2(2, c0.cols()));
+    for (Eigen::Index i = 0; i < c0.cols(); ++i) {
+      const puppet::Material m = seq.poses[0].MaterialOnBoundary(c0.col(i));
+      for (int t = 0; t < o.frames; ++t) paths[t].col(i) = seq.poses[t].PointOf(m);
+    }
+    const std::vector<Eigen::Vector2d> root = TrackRoot(paths);
+    const double height = ContourHeight(c0);
+    double worst = 0, drop = 0;
+    for (int t = 1; t < o.frames; ++t) {
+      const Eigen::Vector2d truth = seq.poses[t].root - seq.poses[0].root;
+      worst = std::max(worst, (root[t] - root[0] - truth).norm() / height);
+      drop = std::max(drop, truth.norm() / height);
+    }
+    // Measured: walk 0.035 (the root travels 0.28), squat 0.100 (it drops
+    // 0.23; the folding legs are tracked short of the hip's full drop).
+    EXPECT_LT(worst, motion == std::string("walk") ? 0.05 : 0.13) << motion;
+    EXPECT_LT(worst, 0.5 * drop) << motion;  // far better than a root held still
+  }
 }
 
 }  // namespace
