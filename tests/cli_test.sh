@@ -159,13 +159,14 @@ expect_bad_input "silhouettes bad range" "$work/sil5" -- "$bin" silhouettes --in
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim" -q && pass || fail "animate"
 n=$(ls "$work/anim" | grep -c '^frame_'); [ "$n" -eq 8 ] && pass || fail "animate wrote $n frames"
-python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0' \
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever"' \
   "$work/anim/run.json" && pass || fail "animate run.json"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim.gif" -q && [ -s "$work/anim.gif" ] && pass || fail "animate gif"
 expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"
 expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"
 expect_bad_input "animate empty mask" "$work/an3" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/blank.png" --reference "$work/refw" --output "$work/an3"
+expect_bad_input "animate bad synthesis" "$work/an7" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an7" --synthesis rigid
 expect_bad_input "animate bad background" "$work/an4" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an4" --background purple
 # --start auto finds the reference frame the photo was posed at (photo =
 # another body's kick frame 3; measured eq. 16 distances 0.254 0.236 0.158
@@ -202,6 +203,22 @@ same = [r["estimated"] for r in rows if r["body"] == "adult"]
 other = [r["estimated"] for r in rows if r["body"] != "adult"]
 assert sum(same) / len(same) > 0.9, same
 assert sum(other) / len(other) > 0.8, other
+PY
+# The default lever formulation against plain displacement transfer on the
+# same short study: better on the other bodies (measured 0.893 vs 0.886),
+# the same on the adult driving itself (0.939 both).
+"$bin" measure synthesis --frames 6 --points 100 --synthesis displacement --json \
+  >"$work/synthesis_disp.json" && pass || fail "measure synthesis --synthesis displacement"
+python3 - "$work/synthesis.json" "$work/synthesis_disp.json" <<'PY' && pass || fail "lever above displacement"
+import json, sys
+def means(path):
+    rows = json.load(open(path))
+    other = [r["estimated"] for r in rows if r["body"] != "adult"]
+    same = [r["estimated"] for r in rows if r["body"] == "adult"]
+    return sum(other) / len(other), sum(same) / len(same)
+lever, disp = means(sys.argv[1]), means(sys.argv[2])
+assert lever[0] > disp[0] + 0.003, (lever, disp)
+assert abs(lever[1] - disp[1]) < 0.005, (lever, disp)
 PY
 
 # --- help and version ----------------------------------------------------------
