@@ -42,7 +42,8 @@ std::vector<Eigen::Vector2d> TrackRoot(const std::vector<Points2>& trajectories,
   const Points2& first = trajectories[0];
   const Eigen::Index n = first.cols();
   CMOTION_CHECK_GE(n, 3);
-  std::vector<double> xs(first.row(0).data(), first.row(0).data() + n);
+  std::vector<double> xs(n);
+  for (Eigen::Index j = 0; j < n; ++j) xs[j] = first(0, j);
   std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
   const double top = first.row(1).minCoeff(), bottom = first.row(1).maxCoeff();
   const double height = std::max(1.0, bottom - top);

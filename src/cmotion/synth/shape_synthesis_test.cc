@@ -1,5 +1,6 @@
 #include "cmotion/synth/shape_synthesis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -144,13 +145,15 @@ TEST(ShapeSynthesis, TrackRootFollowsRigidMotionsExactly) {
   // Every distance to the root is kept by a rigid motion, so the tracked
   // root is frame 0's root carried by it: a translation, then a turn about
   // a point away from the root.
-  const Contour c = Limb(60, 120, 40);
+  const Contour c = Limb(60, 120, 40).colwise() + Eigen::Vector2d(300, 40);
   const std::vector<Eigen::Vector2d> none = TrackRoot({c});
   ASSERT_EQ(none.size(), 1u);
-  // Frame 0: the median x (one of the contour's) and 0.55 of the height
-  // above the lowest point.
-  EXPECT_TRUE(none[0].x() >= -20 && none[0].x() <= 20) << none[0].x();
-  EXPECT_NEAR(none[0].y(), 120 - 0.55 * 120, 1e-9);
+  // Frame 0: the median of the points' x and 0.55 of the height above the
+  // lowest point.
+  std::vector<double> xs(c.row(0).begin(), c.row(0).end());
+  std::sort(xs.begin(), xs.end());
+  EXPECT_NEAR(none[0].x(), xs[xs.size() / 2], 1e-9);
+  EXPECT_NEAR(none[0].y(), 160 - 0.55 * 120, 1e-9);
   const Eigen::Vector2d pivot(30, -50), move(9, 4);
   const Contour moved = c.colwise() + move;
   const Contour turned = (Rotation(0.25) * (c.colwise() - pivot)).colwise() + pivot;
@@ -186,9 +189,9 @@ TEST(ShapeSynthesis, TrackRootFindsTheFiguresHipThroughItsMotion) {
       worst = std::max(worst, (root[t] - root[0] - truth).norm() / height);
       drop = std::max(drop, truth.norm() / height);
     }
-    // Measured: walk 0.035 (the root travels 0.28), squat 0.100 (it drops
-    // 0.23; the folding legs are tracked short of the hip's full drop).
-    EXPECT_LT(worst, motion == std::string("walk") ? 0.05 : 0.13) << motion;
+    // Measured: walk 0.006 (the root travels 0.30), squat 0.070 (it drops
+    // 0.24; the folding legs are tracked short of the hip's full drop).
+    EXPECT_LT(worst, motion == std::string("walk") ? 0.02 : 0.10) << motion;
     EXPECT_LT(worst, 0.5 * drop) << motion;  // far better than a root held still
   }
 }
