@@ -147,21 +147,20 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t,
   CMOTION_CHECK_EQ(ref0.cols(), n_ref_);
   CMOTION_CHECK_EQ(ref_t.cols(), n_ref_);
   const int n = static_cast<int>(photo_.cols());
-  // Displacement targets d_i.
+  // D_i: each partner's displacement from frame 0 to t.
+  const Points2 moved = PartnerPoints(ref_t) - PartnerPoints(ref0);
   Points2 target(2, n);
-  for (int i = 0; i < n; ++i) {
-    target.col(i) = photo_.col(i) + ratio_ * (Partner(ref_t, i) - Partner(ref0, i));
-  }
-  if (options_.method == Synthesis::kDisplacement) return target;
   if (options_.method == Synthesis::kLever) {
-    // d_i = ratio Δroot + s_i (D_i − Δroot), D_i the partner's displacement.
+    // d_i = ratio Δroot + s_i (D_i − Δroot).
     const Eigen::VectorXd scale = LeverScales(ref0);
     for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d about_root = Partner(ref_t, i) - Partner(ref0, i) - root_shift;
-      target.col(i) = photo_.col(i) + ratio_ * root_shift + scale(i) * about_root;
+      target.col(i) = photo_.col(i) + ratio_ * root_shift + scale(i) * (moved.col(i) - root_shift);
     }
     return target;
   }
+  // Displacement targets d_i = ratio D_i.
+  target = photo_ + ratio_ * moved;
+  if (options_.method == Synthesis::kDisplacement) return target;
 
   // The similarity of each photo segment (i, i+1): fitted to the reference
   // points within `window` samples of the segment's partner (the midpoint
