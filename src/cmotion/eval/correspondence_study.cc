@@ -36,6 +36,7 @@ void Score(const Frame& a, const Frame& b, const CorrespondenceOptions& options,
       scored * MatchAccuracy(ArcOfIndices(c.assignment, b.contour), truth, b.contour);
   acc->corrected += scored * MatchAccuracy(ArcOfIndices(c.corrected, b.contour), truth, b.contour);
   acc->final += scored * MatchAccuracy(c.target_arc, truth, b.contour);
+  acc->swapped += scored * SwapFraction(c.target_arc, truth, b.contour);
   acc->points += scored;
   acc->junctions += truth.junctions;
   acc->hidden += truth.hidden;
@@ -47,6 +48,7 @@ void Normalize(StageAccuracy* acc) {
   acc->assignment /= acc->points;
   acc->corrected /= acc->points;
   acc->final /= acc->points;
+  acc->swapped /= acc->points;
 }
 
 }  // namespace
@@ -161,6 +163,7 @@ StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, Pair
     total.assignment += a.assignment * a.points;
     total.corrected += a.corrected * a.points;
     total.final += a.final * a.points;
+    total.swapped += a.swapped * a.points;
     total.points += a.points;
     total.pairs += a.pairs;
     total.junctions += a.junctions;

@@ -19,6 +19,7 @@ struct StageAccuracy {
   double assignment = 0;  // (a) eq. 1 alone
   double corrected = 0;   // (b) with eq. 3–4
   double final = 0;       // (c) the full method
+  double swapped = 0;     // (c)'s matches on the other side's limb (SwapFraction)
   int pairs = 0;
   int points = 0;     // scored points
   int junctions = 0;  // left out: ambiguous material

@@ -24,6 +24,12 @@ struct CorrespondenceTruth {
   int hidden = 0;
   /// b's sample spacing (perimeter / number of points).
   double spacing = 0;
+  /// For valid points on an arm or a leg: the arc length along b of the
+  /// same material on the other side's limb (left for right), where that
+  /// lies on b's contour; NaN elsewhere. A match there is a side swap, which
+  /// a silhouette alone cannot tell from the truth when the two limbs look
+  /// alike.
+  Eigen::VectorXd mirror_arc;
 };
 
 /// For each point of contour `a` (of pose `pose_a`): its material on the
@@ -38,6 +44,11 @@ CorrespondenceTruth TrueCorrespondence(const puppet::Pose& pose_a, const Contour
 /// the truth, along the closed contour.
 double MatchAccuracy(const Eigen::VectorXd& predicted_arc, const CorrespondenceTruth& truth,
                      const Contour& b, double tolerance = 1.0);
+
+/// Fraction of the valid points matched within `tolerance` spacings of
+/// their mirror material (truth.mirror_arc) and not of the truth.
+double SwapFraction(const Eigen::VectorXd& predicted_arc, const CorrespondenceTruth& truth,
+                    const Contour& b, double tolerance = 1.0);
 
 /// Arc position on b of sample index j (for index-valued matches).
 Eigen::VectorXd ArcOfIndices(const std::vector<int>& indices, const Contour& b);

@@ -42,7 +42,8 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
       m.push_back(ExtractContour(
           JitterMaskBoundary(ref_masks[t], options.jitter, static_cast<unsigned>(7 * t + 1)), co));
     }
-    std::vector<Points2> estimated = ChainTrajectories(m, {}, ChainMode::kAnchored);
+    std::vector<Points2> estimated =
+        ChainTrajectories(m, TrajectoryCorrespondenceOptions(), ChainMode::kAnchored);
     if (options.use_manifold) estimated = ContourManifold(estimated, {}).back_projected();
     const int n_ref = static_cast<int>(m[0].cols());
     std::vector<Points2> true_paths(options.frames, Points2(2, n_ref));

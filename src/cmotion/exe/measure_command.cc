@@ -51,6 +51,9 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--density", study.correspondence.density)->capture_default_str();
   app.add_flag("--interpolate-costs", study.correspondence.interpolate_costs,
                "final stage: dense costs interpolated between samples");
+  app.add_option("--turning-weight", study.correspondence.turning_weight,
+                 "final stage: weight of the local turning angles")
+      ->capture_default_str();
   app.add_option("--band", study.correspondence.band, "alignment band, samples (0: whole contour)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
@@ -254,6 +257,7 @@ int RunMeasure(int argc, char** argv) {
                      {"assignment", r.accuracy.assignment},
                      {"corrected", r.accuracy.corrected},
                      {"final", r.accuracy.final},
+                     {"side_swapped", r.accuracy.swapped},
                      {"pair_count", r.accuracy.pairs},
                      {"points", r.accuracy.points},
                      {"junctions", r.accuracy.junctions},
@@ -264,11 +268,12 @@ int RunMeasure(int argc, char** argv) {
   }
   std::printf("correspondence accuracy (match within one sample spacing of the truth), n = %d\n",
               study.contour.points);
-  std::printf("%-12s %-12s %6s %11s %10s %7s %6s %8s %6s\n", "motion", "pairs", "count",
-              "(a)assign", "(b)corr", "(c)final", "points", "junction", "hidden");
+  std::printf("%-12s %-12s %6s %11s %10s %7s %7s %6s %8s %6s\n", "motion", "pairs", "count",
+              "(a)assign", "(b)corr", "(c)final", "swapped", "points", "junction", "hidden");
   auto print = [](const std::string& motion, const char* kind, const StageAccuracy& a) {
-    std::printf("%-12s %-12s %6d %11.3f %10.3f %7.3f %6d %8d %6d\n", motion.c_str(), kind, a.pairs,
-                a.assignment, a.corrected, a.final, a.points, a.junctions, a.hidden);
+    std::printf("%-12s %-12s %6d %11.3f %10.3f %7.3f %7.3f %6d %8d %6d\n", motion.c_str(), kind,
+                a.pairs, a.assignment, a.corrected, a.final, a.swapped, a.points, a.junctions,
+                a.hidden);
   };
   for (const auto& r : rows) print(r.motion, PairKindName(r.kind), r.accuracy);
   for (PairKind k : kinds) print("ALL", PairKindName(k), TotalForKind(rows, k));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 #include "cmotion/contour/contour.h"
@@ -168,6 +169,7 @@ void CorrespondenceOptions::Check() const {
   shape_context.Check();
   CMOTION_CHECK(tps_lambda >= 0) << "CorrespondenceOptions.tps_lambda";
   CMOTION_CHECK(stretch_penalty >= 0) << "CorrespondenceOptions.stretch_penalty";
+  CMOTION_CHECK(turning_weight >= 0) << "CorrespondenceOptions.turning_weight";
   CMOTION_CHECK(density >= 1 && density <= 16) << "CorrespondenceOptions.density";
   CMOTION_CHECK(band >= 0) << "CorrespondenceOptions.band";
   CMOTION_CHECK(smoothing >= 0) << "CorrespondenceOptions.smoothing";
@@ -325,7 +327,24 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     between_chi.emplace(ha, ShapeContextsAt(between, between_tangent, b, options.shape_context));
     between_cost = Eigen::MatrixXd::Constant(na, (u - 1) * nb, kNotComputed);
   }
-  auto sc_cost = [&](int i, int k) {
+  // Local turning angles of a's points and of the dense positions, at the
+  // same arc spans.
+  constexpr int kTurnScales = 3;
+  TurningMatrix turn_a, turn_b;
+  if (options.turning_weight > 0) {
+    turn_a = TurningAngles(a, 1, kTurnScales);
+    turn_b = TurningAngles(dense, u, kTurnScales);
+  }
+  auto turning = [&](int i, int k) {
+    double sum = 0;
+    for (int s = 0; s < kTurnScales; ++s) {
+      // Turns of ±π (a cusp) are the same turn.
+      const double d = std::remainder(turn_a(i, s) - turn_b(k, s), 2 * std::numbers::pi);
+      sum += d * d;
+    }
+    return options.turning_weight * sum;
+  };
+  auto sc_only = [&](int i, int k) {
     const int j = k / u, f = k - j * u;
     if (f == 0) return cost(i, j);
     if (!options.interpolate_costs) {
@@ -335,6 +354,9 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     }
     const double w = static_cast<double>(f) / u;
     return (1 - w) * cost(i, j) + w * cost(i, (j + 1) % nb);
+  };
+  auto sc_cost = [&](int i, int k) {
+    return options.turning_weight > 0 ? sc_only(i, k) + turning(i, k) : sc_only(i, k);
   };
   // Dense position of a's point i, from the corrected match of the nearest
   // consistent point.
@@ -432,6 +454,36 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
 }
 
 }  // namespace
+
+TurningMatrix TurningAngles(const Contour& points, int unit, int scales) {
+  CMOTION_CHECK(unit >= 1 && scales >= 1);
+  const int n = static_cast<int>(points.cols());
+  TurningMatrix turn(n, scales);
+  Contour q(2, n);
+  for (int s = 0; s < scales; ++s) {
+    const int span = unit << s;
+    // The chords join points smoothed over half the span, so that boundary
+    // noise at the chords' ends does not turn them.
+    const double sigma = 0.5 * span;
+    const int radius = static_cast<int>(std::ceil(3 * sigma));
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector2d acc = Eigen::Vector2d::Zero();
+      double weights = 0;
+      for (int r = -radius; r <= radius; ++r) {
+        const double w = std::exp(-0.5 * r * r / (sigma * sigma));
+        acc += w * points.col(CyclicIndex(i + r, n));
+        weights += w;
+      }
+      q.col(i) = acc / weights;
+    }
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d in = q.col(i) - q.col(CyclicIndex(i - span, n));
+      const Eigen::Vector2d out = q.col(CyclicIndex(i + span, n)) - q.col(i);
+      turn(i, s) = std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out));
+    }
+  }
+  return turn;
+}
 
 DescribedContour Describe(const Contour& points, const CorrespondenceOptions& options) {
   return {points, ShapeContexts(points, options.shape_context)};

@@ -36,6 +36,12 @@ struct CorrespondenceOptions {
   /// its eq. 4 match (of the previous round's, when refining); 0: the whole
   /// contour.
   int band = 10;
+  /// Weight of the local turning angles in the alignment cost: the squared
+  /// differences, in radians, of the contour's turn over ±1, 2 and 4
+  /// samples at the point of a and at the dense position of b. They pin
+  /// knees, heels and armpits along the outline, which the coarse inner
+  /// bins of the shape contexts do not (docs/paper-map.md). 0: none.
+  double turning_weight = 0.2;
   /// Weight of the squared relative stretch of each alignment step.
   double stretch_penalty = 0.2;
   /// Gaussian smoothing of the final match positions along the source, in
@@ -95,6 +101,14 @@ Correspondence CorrespondNear(const Contour& a, const Contour& b, const std::vec
 Correspondence CorrespondNear(const DescribedContour& a, const DescribedContour& b,
                               const std::vector<int>& prior,
                               const CorrespondenceOptions& options = {});
+
+/// The signed turn of the closed contour `points` at each point over spans
+/// of `unit` × 1, 2, 4, … points (`scales` of them): the angle (radians,
+/// positive at convex corners of a contour with positive SignedArea2) from the chord arriving from
+/// point i − span to the chord leaving for point i + span, both on the contour smoothed over span /
+/// 2 points so that boundary noise at the chords' ends does not turn them. n by scales.
+using TurningMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+TurningMatrix TurningAngles(const Contour& points, int unit, int scales);
 
 /// Eq. 3 on a closed contour: the largest set of indices i (in a's cyclic
 /// order) whose matches `match[i]` (indices into a cycle of `target_size`,

@@ -1,6 +1,7 @@
 #include "cmotion/match/correspondence.h"
 
 #include <algorithm>
+#include <numbers>
 #include <numeric>
 #include <random>
 
@@ -149,6 +150,70 @@ TEST(Correspondence, DescribedContoursGiveTheSameMatches) {
   CorrespondenceOptions image;
   image.shape_context.angles = ShapeContextOptions::Angles::kImage;
   EXPECT_THROW(Correspond(Describe(a), Describe(b), image), CheckError);
+}
+
+TEST(TurningAngles, CircleAndSquareMatchClosedForms) {
+  // A circle of n points turns 2π span / n at every point and every scale
+  // (the smoothed circle is a smaller circle).
+  const int n = 64;
+  Contour circle(2, n);
+  for (int i = 0; i < n; ++i) {
+    const double phi = 2 * std::numbers::pi * i / n;
+    circle.col(i) = Eigen::Vector2d(50 + 20 * std::cos(phi), 50 + 20 * std::sin(phi));
+  }
+  ASSERT_GT(SignedArea2(circle), 0);
+  const TurningMatrix turn = TurningAngles(circle, 2, 3);
+  for (int i = 0; i < n; ++i) {
+    for (int s = 0; s < 3; ++s) EXPECT_NEAR(turn(i, s), 2 * std::numbers::pi * (2 << s) / n, 1e-9);
+  }
+  // Reversed, it turns the other way.
+  EXPECT_NEAR(TurningAngles(circle.rowwise().reverse(), 2, 1)(5, 0), -turn(5, 0), 1e-9);
+  // A square of 4 x 10 points: a straight side does not turn; the smoothing
+  // rounds each corner over its neighbours, and at span 1 the turns are the
+  // exterior angles of the smoothed polygon, a full turn in all.
+  Contour square(2, 40);
+  for (int k = 0; k < 10; ++k) {
+    square.col(k) = Eigen::Vector2d(k, 0);
+    square.col(10 + k) = Eigen::Vector2d(10, k);
+    square.col(20 + k) = Eigen::Vector2d(10 - k, 10);
+    square.col(30 + k) = Eigen::Vector2d(0, 10 - k);
+  }
+  const TurningMatrix sq = TurningAngles(square, 1, 1);
+  EXPECT_NEAR(sq(5, 0), 0.0, 1e-9);
+  EXPECT_NEAR(sq.col(0).sum(), 2 * std::numbers::pi, 1e-9);
+  for (int corner : {0, 10, 20, 30}) {
+    EXPECT_NEAR(sq(corner, 0), sq(10, 0), 1e-9);
+    EXPECT_GT(sq(corner, 0), sq(corner + 1, 0));
+    EXPECT_NEAR(sq(corner + 1, 0), sq(CyclicIndex(corner - 1, 40), 0), 1e-9);
+  }
+}
+
+// The turning term pins points that shape contexts let slide: on pairs 5
+// frames apart it raises the final accuracy (docs/paper-map.md).
+TEST(TurningAngles, TermRaisesAccuracyFiveFramesApart) {
+  double with = 0, without = 0;
+  int pairs = 0;
+  for (const char* motion : {"jumpingjack", "squat", "bend", "kick"}) {
+    puppet::SequenceOptions o;
+    o.motion = motion;
+    o.frames = 15;
+    o.timing.travel = 0.5;
+    const puppet::Sequence seq = puppet::GenerateSequence(o);
+    for (int t : {3, 9}) {
+      cv::Mat ma, mb;
+      puppet::RenderPose(seq.poses[t], o.render, nullptr, &ma);
+      puppet::RenderPose(seq.poses[t + 5], o.render, nullptr, &mb);
+      const Contour a = ExtractContour(ma), b = ExtractContour(mb);
+      const CorrespondenceTruth truth = TrueCorrespondence(seq.poses[t], a, seq.poses[t + 5], b);
+      CorrespondenceOptions off;
+      off.turning_weight = 0;
+      with += MatchAccuracy(Correspond(a, b).target_arc, truth, b);
+      without += MatchAccuracy(Correspond(a, b, off).target_arc, truth, b);
+      ++pairs;
+    }
+  }
+  EXPECT_GE(with / pairs, without / pairs + 0.02)
+      << "with " << with / pairs << " without " << without / pairs;
 }
 
 struct PairCase {

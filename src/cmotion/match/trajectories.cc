@@ -56,6 +56,12 @@ std::vector<Points2> Chain(int count, const DescribeFn& describe,
 
 }  // namespace
 
+CorrespondenceOptions TrajectoryCorrespondenceOptions() {
+  CorrespondenceOptions options;
+  options.turning_weight = 0;
+  return options;
+}
+
 std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
                                        const CorrespondenceOptions& options, ChainMode mode) {
   CMOTION_CHECK(!contours.empty());

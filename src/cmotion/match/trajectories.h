@@ -24,6 +24,13 @@ enum class ChainMode {
   kAnchored,
 };
 
+/// The correspondence options reference trajectories are chained with: the
+/// defaults without the local turning term. Anchoring re-aligns frames far
+/// from frame 0 against it, where the turn at a bending joint has changed;
+/// with the term, animate's texture error rose from 20.30 to 20.70
+/// (docs/paper-map.md).
+CorrespondenceOptions TrajectoryCorrespondenceOptions();
+
 /// Trajectories of the points of contours[0] through every contour (each
 /// closed, same orientation). Returns one 2 by n block per frame: column i
 /// is point i in that frame.

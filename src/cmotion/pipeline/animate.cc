@@ -158,7 +158,8 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
 
   // Reference trajectories from M_0's samples, and the photo's contour
   // matched onto M_0 (eq. 1-4 and the final alignment).
-  std::vector<Points2> traj = ChainTrajectories(described, correspondence, options.chain);
+  std::vector<Points2> traj =
+      ChainTrajectories(described, TrajectoryCorrespondenceOptions(), options.chain);
   const Correspondence photo_to_ref = Correspond(photo_contour, described[0], correspondence);
   described.clear();
   result.timings.correspondence = Since(t0);
