@@ -94,6 +94,15 @@ int RunAnimate(int argc, char** argv) {
                  "(chained samples) or tracked")
       ->capture_default_str()
       ->check(CLI::IsMember({"anchored", "own", "tracked"}));
+  app.add_option("--trajectory-smoothing", options.trajectory_smoothing,
+                 "frames over which the reference points' sliding along the contour is "
+                 "smoothed (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--width-turn", options.synthesis.width_turn,
+                 "lever: fraction of a limb's turn applied to the photo's own width across it")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--mesh-overlay", options.mesh_overlay, "draw the deformed mesh on the frames");
   bool no_carve = false;
   app.add_flag("--no-carve", no_carve,
@@ -192,6 +201,8 @@ int RunAnimate(int argc, char** argv) {
                             {"carve_margin", options.carve_margin},
                             {"mesh_overlay", options.mesh_overlay},
                             {"trajectories", chain},
+                            {"trajectory_smoothing", options.trajectory_smoothing},
+                            {"width_turn", options.synthesis.width_turn},
                             {"start", result.start}}},
                           {"seconds",
                            {{"contours", tm.contours},

@@ -1,5 +1,6 @@
 #include "cmotion/match/trajectories.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cmotion/contour/contour.h"
@@ -75,6 +76,50 @@ std::vector<Points2> ChainTrajectories(const std::vector<DescribedContour>& cont
   CMOTION_CHECK(!contours.empty());
   return Chain(
       static_cast<int>(contours.size()), [&](int t) { return contours[t]; }, options, mode);
+}
+
+void SmoothAlongContours(std::vector<Points2>* trajectories, const std::vector<Contour>& contours,
+                         double sigma) {
+  CMOTION_CHECK(sigma >= 0) << "SmoothAlongContours: sigma";
+  std::vector<Points2>& traj = *trajectories;
+  const int frames = static_cast<int>(traj.size());
+  CMOTION_CHECK_EQ(static_cast<int>(contours.size()), frames);
+  if (sigma == 0 || frames < 3) return;
+  const int n = static_cast<int>(traj[0].cols());
+  const int radius = static_cast<int>(std::ceil(3 * sigma));
+  // Contour vertices searched on each side of a point's nearest one.
+  constexpr int kReach = 5;
+  std::vector<Points2> out = traj;
+  for (int t = 1; t < frames; ++t) {
+    const int r_t = std::min({radius, t, frames - 1 - t});
+    if (r_t == 0) continue;
+    Points2 mean = Points2::Zero(2, n);
+    double weights = 0;
+    for (int r = -r_t; r <= r_t; ++r) {
+      const double w = std::exp(-0.5 * r * r / (sigma * sigma));
+      mean += w * traj[t + r];
+      weights += w;
+    }
+    mean /= weights;
+    const Contour& contour = contours[t];
+    const int m = static_cast<int>(contour.cols());
+    CMOTION_CHECK_GE(m, 2 * kReach + 1);
+    const Eigen::VectorXd arc = ArcLengths(contour);
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d p = traj[t].col(i);
+      Eigen::Index nearest = 0;
+      (contour.colwise() - p).colwise().squaredNorm().minCoeff(&nearest);
+      const int k = static_cast<int>(nearest);
+      Eigen::Vector2d along = contour.col((k + 2) % m) - contour.col(CyclicIndex(k - 2, m));
+      if (along.norm() == 0) continue;
+      along.normalize();
+      const Eigen::Vector2d moved = p + along * along.dot(mean.col(i) - p);
+      const double s =
+          ProjectToPolygon(contour, arc, moved, CyclicIndex(k - kReach, m), 2 * kReach);
+      out[t].col(i) = PointAtArc(contour, arc, s);
+    }
+  }
+  traj = std::move(out);
 }
 
 }  // namespace cmotion

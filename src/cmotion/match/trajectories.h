@@ -42,4 +42,14 @@ std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
 std::vector<Points2> ChainTrajectories(const std::vector<DescribedContour>& contours,
                                        const CorrespondenceOptions& options, ChainMode mode);
 
+/// Takes the frame-to-frame sliding out of `trajectories` (one 2 by n block
+/// per frame, each point on `contours[t]`): each point's positions are
+/// averaged over neighbouring frames (a Gaussian of `sigma` frames, cut
+/// symmetrically at the sequence's ends so that steady motion is not
+/// delayed), only the average's component along the contour is kept, and
+/// the point is put back on its frame's contour near where it was. Frame 0
+/// is kept. sigma = 0: unchanged.
+void SmoothAlongContours(std::vector<Points2>* trajectories, const std::vector<Contour>& contours,
+                         double sigma);
+
 }  // namespace cmotion

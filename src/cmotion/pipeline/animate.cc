@@ -168,6 +168,7 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   if (options.use_manifold && traj.size() >= 3) {
     traj = ContourManifold(traj, {}).back_projected();
   }
+  SmoothAlongContours(&traj, m, options.trajectory_smoothing);
   result.timings.manifold = Since(t0);
 
   // Each photo point's partner on M_0 as a fractional sample index.

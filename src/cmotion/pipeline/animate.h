@@ -29,6 +29,10 @@ struct AnimateOptions {
   bool use_manifold = false;
   /// How the reference trajectories are chained (match/trajectories.h).
   ChainMode chain = ChainMode::kAnchored;
+  /// Their sliding along the contour smoothed over this many frames
+  /// (SmoothAlongContours; 0: off): lowers the texture error
+  /// (docs/paper-map.md).
+  double trajectory_smoothing = 1.0;
   int supersample = 2;
   ShapeSynthesisOptions synthesis;
   /// Cut the moved photo where the reference silhouette, carried into the

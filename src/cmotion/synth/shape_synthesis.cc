@@ -22,17 +22,66 @@ Synthesis SynthesisByName(const std::string& name) {
                    "unknown formulation '" + name + "' (known: displacement, lever, segments)");
 }
 
+namespace {
+
+// The similarity (angle, scale) that best carries the reference points
+// within w samples of `centre` from frame 0 (ref0) to frame t (ref_t),
+// about their centroids.
+struct WindowSimilarity {
+  double angle = 0;
+  double scale = 1;
+};
+WindowSimilarity FitWindow(const Points2& ref0, const Points2& ref_t, int centre, int w) {
+  const int n_ref = static_cast<int>(ref0.cols());
+  Eigen::Vector2d m0 = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
+  for (int k = -w; k <= w; ++k) {
+    const int j = CyclicIndex(centre + k, n_ref);
+    m0 += ref0.col(j);
+    mt += ref_t.col(j);
+  }
+  m0 /= 2 * w + 1;
+  mt /= 2 * w + 1;
+  double dot = 0, cross = 0, n0 = 0, nt = 0;
+  for (int k = -w; k <= w; ++k) {
+    const int j = CyclicIndex(centre + k, n_ref);
+    const Eigen::Vector2d u = ref0.col(j) - m0, v = ref_t.col(j) - mt;
+    dot += u.dot(v);
+    cross += u.x() * v.y() - u.y() * v.x();
+    n0 += u.squaredNorm();
+    nt += v.squaredNorm();
+  }
+  return {std::atan2(cross, dot), n0 > 0 ? std::sqrt(nt / n0) : 1.0};
+}
+
+Eigen::Vector2d Rotated(const Eigen::Vector2d& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+}  // namespace
+
 void ShapeSynthesisOptions::Check() const {
   CMOTION_CHECK_GE(window, 1) << "ShapeSynthesisOptions.window";
   CMOTION_CHECK(anchor_weight > 0) << "ShapeSynthesisOptions.anchor_weight";
   CMOTION_CHECK(lever_window > 0 && lever_window < 0.5) << "ShapeSynthesisOptions.lever_window";
   CMOTION_CHECK(lever_min > 0 && lever_max >= lever_min) << "ShapeSynthesisOptions.lever_min/max";
+  CMOTION_CHECK(width_turn >= 0 && width_turn <= 1) << "ShapeSynthesisOptions.width_turn";
 }
 
 void RootTrackOptions::Check() const {
   CMOTION_CHECK(hip_height >= 0 && hip_height <= 1) << "RootTrackOptions.hip_height";
   CMOTION_CHECK(huber > 0) << "RootTrackOptions.huber";
   CMOTION_CHECK_GE(iterations, 1) << "RootTrackOptions.iterations";
+}
+
+Eigen::Vector2d RestRoot(const Points2& points, double hip_height) {
+  const Eigen::Index n = points.cols();
+  CMOTION_CHECK_GE(n, 1);
+  std::vector<double> xs(n);
+  for (Eigen::Index j = 0; j < n; ++j) xs[j] = points(0, j);
+  std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
+  const double top = points.row(1).minCoeff(), bottom = points.row(1).maxCoeff();
+  return {xs[n / 2], bottom - hip_height * std::max(1.0, bottom - top)};
 }
 
 std::vector<Eigen::Vector2d> TrackRoot(const std::vector<Points2>& trajectories,
@@ -42,12 +91,8 @@ std::vector<Eigen::Vector2d> TrackRoot(const std::vector<Points2>& trajectories,
   const Points2& first = trajectories[0];
   const Eigen::Index n = first.cols();
   CMOTION_CHECK_GE(n, 3);
-  std::vector<double> xs(n);
-  for (Eigen::Index j = 0; j < n; ++j) xs[j] = first(0, j);
-  std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
-  const double top = first.row(1).minCoeff(), bottom = first.row(1).maxCoeff();
-  const double height = std::max(1.0, bottom - top);
-  const Eigen::Vector2d root0(xs[n / 2], bottom - options.hip_height * height);
+  const double height = std::max(1.0, first.row(1).maxCoeff() - first.row(1).minCoeff());
+  const Eigen::Vector2d root0 = RestRoot(first, options.hip_height);
   std::vector<Eigen::Vector2d> root = {root0};
   root.reserve(trajectories.size());
   const Eigen::VectorXd d0 = (first.colwise() - root0).colwise().norm().transpose();
@@ -85,17 +130,29 @@ std::vector<Eigen::Vector2d> TrackRoot(const std::vector<Points2>& trajectories,
 
 ShapeSynthesizer::ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& partner_index,
                                    int n_ref, double height_ratio,
-                                   const ShapeSynthesisOptions& options)
+                                   const ShapeSynthesisOptions& options,
+                                   const RootTrackOptions& root_options)
     : photo_(photo),
       partner_(partner_index),
       n_ref_(n_ref),
       ratio_(height_ratio),
-      options_(options) {
+      options_(options),
+      root_options_(root_options) {
   options_.Check();
+  root_options_.Check();
   const int n = static_cast<int>(photo_.cols());
   CMOTION_CHECK_GE(n, 3);
   CMOTION_CHECK_EQ(partner_.size(), n);
   CMOTION_CHECK_GE(n_ref_, 3);
+  // Unit normals of S_1 from chords over ±3 points.
+  normals_.resize(2, n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d chord =
+        photo_.col(CyclicIndex(i + 3, n)) - photo_.col(CyclicIndex(i - 3, n));
+    const double length = chord.norm();
+    normals_.col(i) = length > 0 ? Eigen::Vector2d(Eigen::Vector2d(-chord.y(), chord.x()) / length)
+                                 : Eigen::Vector2d(Eigen::Vector2d::Zero());
+  }
   if (options_.method != Synthesis::kSegments) return;  // no system to factor
   // Normal equations of Σ_i |q_{i+1} − q_i − g_i|² + λ Σ_i |q_i − d_i|²:
   // (DᵀD + λ I) q = Dᵀ g + λ d, the same for x and y and for every frame.
@@ -156,6 +213,24 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t,
     for (int i = 0; i < n; ++i) {
       target.col(i) = photo_.col(i) + ratio_ * root_shift + scale(i) * (moved.col(i) - root_shift);
     }
+    if (options_.width_turn > 0) {
+      // The photo point's offset across its outline from where the lever
+      // puts its partner (relative to each figure's rest root) turns with
+      // the partner's window: a limb thinner or thicker than the
+      // reference's keeps its own width as it swings.
+      const Eigen::Vector2d photo_root = RestRoot(photo_, root_options_.hip_height);
+      const Eigen::Vector2d ref_root = RestRoot(ref0, root_options_.hip_height);
+      const Points2 partners0 = PartnerPoints(ref0);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Vector2d offset =
+            (photo_.col(i) - photo_root) - scale(i) * (partners0.col(i) - ref_root);
+        const Eigen::Vector2d normal = normals_.col(i);
+        const double across = normal.dot(offset);
+        const int centre = static_cast<int>(std::lround(partner_(i)));
+        const double angle = FitWindow(ref0, ref_t, centre, options_.window).angle;
+        target.col(i) += options_.width_turn * across * (Rotated(normal, angle) - normal);
+      }
+    }
     return target;
   }
   // Displacement targets d_i = ratio D_i.
@@ -173,28 +248,9 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t,
     if (p1 < p0 - 0.5 * n_ref_) p1 += n_ref_;
     if (p1 > p0 + 0.5 * n_ref_) p1 -= n_ref_;
     const int centre = static_cast<int>(std::lround(0.5 * (p0 + p1)));
-    Eigen::Vector2d m0 = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
-    for (int k = -w; k <= w; ++k) {
-      const int j = CyclicIndex(centre + k, n_ref_);
-      m0 += ref0.col(j);
-      mt += ref_t.col(j);
-    }
-    m0 /= 2 * w + 1;
-    mt /= 2 * w + 1;
-    double dot = 0, cross = 0, n0 = 0, nt = 0;
-    for (int k = -w; k <= w; ++k) {
-      const int j = CyclicIndex(centre + k, n_ref_);
-      const Eigen::Vector2d u = ref0.col(j) - m0, v = ref_t.col(j) - mt;
-      dot += u.dot(v);
-      cross += u.x() * v.y() - u.y() * v.x();
-      n0 += u.squaredNorm();
-      nt += v.squaredNorm();
-    }
-    const double angle = std::atan2(cross, dot);
-    const double s = options_.scale && n0 > 0 ? std::clamp(std::sqrt(nt / n0), 0.5, 2.0) : 1.0;
-    const Eigen::Vector2d e = photo_.col(i1) - photo_.col(i);
-    const double c = std::cos(angle), sn = std::sin(angle);
-    g.col(i) = s * Eigen::Vector2d(c * e.x() - sn * e.y(), sn * e.x() + c * e.y());
+    const WindowSimilarity fit = FitWindow(ref0, ref_t, centre, w);
+    const double s = options_.scale ? std::clamp(fit.scale, 0.5, 2.0) : 1.0;
+    g.col(i) = s * Rotated(photo_.col(i1) - photo_.col(i), fit.angle);
   }
   // Right-hand side Dᵀ g + λ d, with (D q)_i = q_{i+1} − q_i.
   Eigen::MatrixXd rhs(n, 2);

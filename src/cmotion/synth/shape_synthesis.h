@@ -42,7 +42,8 @@ struct ShapeSynthesisOptions {
   /// The default is the one that measured best (docs/paper-map.md).
   Synthesis method = Synthesis::kLever;
   /// kSegments: the similarity of a segment is fitted to the reference
-  /// points within `window` samples of its partner.
+  /// points within `window` samples of its partner (kLever: the turn that
+  /// width_turn applies).
   int window = 4;
   /// kSegments: the segments' scale s of eq. 11 (false: rotation only).
   bool scale = true;
@@ -55,6 +56,12 @@ struct ShapeSynthesisOptions {
   double lever_window = 0.2;
   double lever_min = 0.7;
   double lever_max = 1.5;
+  /// kLever: the part of each photo point's offset across its outline from
+  /// where the lever puts its partner (a thinner or thicker limb than the
+  /// reference's) is turned by this fraction of the partner window's turn
+  /// from frame 0 to t, so the limb keeps its own width as it swings. 1 is
+  /// exact for a rigid turn; 0.5 measures best (docs/paper-map.md); 0: off.
+  double width_turn = 0.5;
   void Check() const;
 };
 
@@ -67,6 +74,10 @@ struct RootTrackOptions {
   int iterations = 20;
   void Check() const;
 };
+
+/// The root of a figure at rest: at the median x of `points`, `hip_height`
+/// of their height above their lowest point (a standing person's hip).
+Eigen::Vector2d RestRoot(const Points2& points, double hip_height);
 
 /// The reference's root through its trajectories (m frames of 2 by n
 /// points): at frame 0 from RootTrackOptions::hip_height, then in each frame
@@ -84,7 +95,8 @@ class ShapeSynthesizer {
   /// reference trajectories (n_ref points each). `height_ratio`: photo
   /// height over reference height.
   ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& partner_index, int n_ref,
-                   double height_ratio, const ShapeSynthesisOptions& options = {});
+                   double height_ratio, const ShapeSynthesisOptions& options = {},
+                   const RootTrackOptions& root_options = {});
 
   /// S_t from the reference trajectories at frame 0 (`ref0`) and frame t
   /// (`ref_t`), both 2 by n_ref, and the reference root's displacement
@@ -105,6 +117,8 @@ class ShapeSynthesizer {
   int n_ref_;
   double ratio_;
   ShapeSynthesisOptions options_;
+  RootTrackOptions root_options_;
+  Points2 normals_;  // unit normals of S_1
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
 };
 
