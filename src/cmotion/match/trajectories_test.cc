@@ -1,5 +1,7 @@
 #include "cmotion/match/trajectories.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "cmotion/contour/contour.h"
@@ -70,6 +72,56 @@ TEST(Trajectories, AnchoredPointsReturnWithThePose) {
   const double own = returned(ChainMode::kOwnSamples);
   EXPECT_GE(anchored, 0.97) << "own samples " << own;
   EXPECT_GE(anchored, own);
+}
+
+// A circle of m vertices, and n points on it `offset` vertices along from
+// vertex 2i.
+Contour Circle(int m) {
+  Contour c(2, m);
+  for (int j = 0; j < m; ++j) {
+    const double a = 2 * M_PI * j / m;
+    c.col(j) = Eigen::Vector2d(100 + 40 * std::cos(a), 100 + 40 * std::sin(a));
+  }
+  return c;
+}
+
+TEST(Trajectories, SmoothingAlongContoursKeepsSteadyMotionAndRemovesJitter) {
+  const int m = 120, n = 60, frames = 12;
+  const Contour circle = Circle(m);
+  const std::vector<Contour> contours(frames, circle);
+  auto points = [&](auto offset_of_frame) {
+    std::vector<Points2> traj;
+    for (int t = 0; t < frames; ++t) {
+      Points2 p(2, n);
+      for (int i = 0; i < n; ++i) p.col(i) = circle.col((2 * i + offset_of_frame(t)) % m);
+      traj.push_back(p);
+    }
+    return traj;
+  };
+  // Points going steadily round (one vertex per frame) stay where they are.
+  const std::vector<Points2> steady = points([](int t) { return t; });
+  std::vector<Points2> smoothed = steady;
+  SmoothAlongContours(&smoothed, contours, 1.0);
+  for (int t = 0; t < frames; ++t) {
+    EXPECT_LT((smoothed[t] - steady[t]).cwiseAbs().maxCoeff(), 1e-9) << "frame " << t;
+  }
+  // Points jumping one vertex forward and back every frame settle halfway
+  // (within a tenth of a vertex where the whole window fits).
+  std::vector<Points2> jitter = points([](int t) { return t % 2; });
+  SmoothAlongContours(&jitter, contours, 1.0);
+  const double step = (circle.col(1) - circle.col(0)).norm();
+  for (int t = 3; t < frames - 3; ++t) {
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d a = circle.col(2 * i), b = circle.col(2 * i + 1);
+      EXPECT_LT((jitter[t].col(i) - 0.5 * (a + b)).norm(), 0.1 * step);
+    }
+  }
+  // Frame 0 and sigma 0 leave the points alone.
+  const std::vector<Points2> raw = points([](int t) { return t % 2; });
+  EXPECT_EQ((jitter[0] - raw[0]).cwiseAbs().maxCoeff(), 0.0);
+  std::vector<Points2> unchanged = raw;
+  SmoothAlongContours(&unchanged, contours, 0.0);
+  for (int t = 0; t < frames; ++t) EXPECT_EQ((unchanged[t] - raw[t]).cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace

@@ -141,6 +141,56 @@ TEST(ShapeSynthesis, LeverSwingsAPhotosLongerLimbByItsOwnLength) {
   EXPECT_GT(tip_error, 8.5);  // 2 sin(0.15) × (150 − 120) px at the tip: 8.97 px
 }
 
+// A rectangle limb sampled side by side (k points per side, starting at
+// its top-left corner), so that two limbs of different widths have their
+// points at the same heights: partners i ↔ i.
+Contour SidedLimb(int k, double length, double width) {
+  Contour limb(2, 4 * k);
+  for (int j = 0; j < k; ++j) {
+    const double f = static_cast<double>(j) / k;
+    limb.col(j) = Eigen::Vector2d(-width / 2 + f * width, 0);
+    limb.col(k + j) = Eigen::Vector2d(width / 2, f * length);
+    limb.col(2 * k + j) = Eigen::Vector2d(width / 2 - f * width, length);
+    limb.col(3 * k + j) = Eigen::Vector2d(-width / 2, length - f * length);
+  }
+  return limb;
+}
+
+TEST(ShapeSynthesis, WidthTurnKeepsAThinnerLimbsOwnWidth) {
+  // The reference limb (20 px wide) turns rigidly by 0.3 rad about its rest
+  // root; the photo's limb is 10 px wide, points at the same heights. With
+  // the lever's scale held at 1, a full width turn carries the photo's side
+  // points exactly as the photo limb turned about its own rest root; without
+  // it they keep the reference's offsets and the thin limb's sides land
+  // 2 sin(0.15) × ~5 px off.
+  const int k = 40, n = 4 * k;
+  const Contour ref0 = SidedLimb(k, 120, 20), photo = SidedLimb(k, 120, 10);
+  const Eigen::VectorXd partner = Eigen::VectorXd::LinSpaced(n, 0, n - 1);
+  const double hip = RootTrackOptions().hip_height;
+  const Eigen::Vector2d ref_root = RestRoot(ref0, hip), photo_root = RestRoot(photo, hip);
+  const Contour ref_t = (Rotation(0.3) * (ref0.colwise() - ref_root)).colwise() + ref_root;
+  const Contour expect = (Rotation(0.3) * (photo.colwise() - photo_root)).colwise() + photo_root;
+  auto side_error = [&](double width_turn) {
+    ShapeSynthesisOptions o;
+    o.method = Synthesis::kLever;
+    o.lever_min = o.lever_max = 1.0;
+    o.width_turn = width_turn;
+    const Points2 got =
+        ShapeSynthesizer(photo, partner, n, 1.0, o).Synthesize(ref0, ref_t, kNoShift);
+    double worst = 0;
+    for (int side : {1, 3}) {
+      for (int j = k / 5; j < k - k / 5; ++j) {
+        worst = std::max(worst, (got.col(side * k + j) - expect.col(side * k + j)).norm());
+      }
+    }
+    return worst;
+  };
+  EXPECT_LT(side_error(1.0), 1e-9);
+  EXPECT_GT(side_error(0.0), 1.2);
+  // Half the turn leaves half the error.
+  EXPECT_NEAR(side_error(0.5), 0.5 * side_error(0.0), 1e-9);
+}
+
 TEST(ShapeSynthesis, TrackRootFollowsRigidMotionsExactly) {
   // Every distance to the root is kept by a rigid motion, so the tracked
   // root is frame 0's root carried by it: a translation, then a turn about
