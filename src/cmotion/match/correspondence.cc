@@ -336,10 +336,14 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     turn_b = TurningAngles(dense, u, kTurnScales);
   }
   auto turning = [&](int i, int k) {
+    const double* ta = turn_a.data() + static_cast<std::ptrdiff_t>(i) * kTurnScales;
+    const double* tb = turn_b.data() + static_cast<std::ptrdiff_t>(k) * kTurnScales;
     double sum = 0;
     for (int s = 0; s < kTurnScales; ++s) {
-      // Turns of ±π (a cusp) are the same turn.
-      const double d = std::remainder(turn_a(i, s) - turn_b(k, s), 2 * std::numbers::pi);
+      // Turns of ±π (a cusp) are the same turn: differences wrap to ±π.
+      double d = ta[s] - tb[s];
+      d = d > std::numbers::pi ? d - 2 * std::numbers::pi : d;
+      d = d < -std::numbers::pi ? d + 2 * std::numbers::pi : d;
       sum += d * d;
     }
     return options.turning_weight * sum;
@@ -466,15 +470,19 @@ TurningMatrix TurningAngles(const Contour& points, int unit, int scales) {
     // noise at the chords' ends does not turn them.
     const double sigma = 0.5 * span;
     const int radius = static_cast<int>(std::ceil(3 * sigma));
+    std::vector<double> weight(2 * radius + 1);
+    double total = 0;
+    for (int r = -radius; r <= radius; ++r) {
+      weight[r + radius] = std::exp(-0.5 * r * r / (sigma * sigma));
+      total += weight[r + radius];
+    }
+    for (double& w : weight) w /= total;
     for (int i = 0; i < n; ++i) {
       Eigen::Vector2d acc = Eigen::Vector2d::Zero();
-      double weights = 0;
       for (int r = -radius; r <= radius; ++r) {
-        const double w = std::exp(-0.5 * r * r / (sigma * sigma));
-        acc += w * points.col(CyclicIndex(i + r, n));
-        weights += w;
+        acc += weight[r + radius] * points.col(CyclicIndex(i + r, n));
       }
-      q.col(i) = acc / weights;
+      q.col(i) = acc;
     }
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d in = q.col(i) - q.col(CyclicIndex(i - span, n));
