@@ -62,6 +62,10 @@ int RunMeasure(int argc, char** argv) {
   bool use_manifold = false;
   app.add_flag("--manifold", use_manifold,
                "synthesis: the trajectories denoised on the contour manifold");
+  double width_turn = ShapeSynthesisOptions().width_turn;
+  app.add_option("--width-turn", width_turn, "synthesis: lever's width turn")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--synthesis", synthesis, "synthesis: displacement, lever or segments")
       ->check(CLI::IsMember(SynthesisNames()))
       ->capture_default_str();
@@ -111,6 +115,7 @@ int RunMeasure(int argc, char** argv) {
     so.use_manifold = use_manifold;
     so.jitter = study.boundary_jitter;
     so.synthesis.method = SynthesisByName(synthesis);
+    so.synthesis.width_turn = width_turn;
     const auto rows = RunSynthesisStudy(so);
     nlohmann::json out = nlohmann::json::array();
     if (!json) {
