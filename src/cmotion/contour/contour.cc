@@ -11,8 +11,6 @@
 #include "cmotion/core/error.h"
 
 namespace cmotion {
-namespace {
-
 Contour SmoothClosed(const Contour& raw, double sigma) {
   const int n = static_cast<int>(raw.cols());
   if (sigma <= 0 || n < 5) return raw;
@@ -31,8 +29,6 @@ Contour SmoothClosed(const Contour& raw, double sigma) {
   }
   return out;
 }
-
-}  // namespace
 
 void ContourOptions::Check() const {
   CMOTION_CHECK(points >= 8 && points <= 100000) << "ContourOptions.points = " << points;

@@ -41,6 +41,11 @@ Contour ExtractContour(const cv::Mat& mask, const ContourOptions& options = {},
 /// points, the first at polygon's first point.
 Contour ResampleClosed(const Contour& polygon, int n);
 
+/// The closed polygon's points averaged along it with a Gaussian of `sigma`
+/// points (radius 3 sigma, at most n / 2 - 1); unchanged for sigma <= 0 or
+/// fewer than 5 points.
+Contour SmoothClosed(const Contour& raw, double sigma);
+
 /// Perimeter of the closed polygon.
 double Perimeter(const Contour& polygon);
 

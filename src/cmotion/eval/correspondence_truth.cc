@@ -88,9 +88,8 @@ double MatchAccuracy(const Eigen::VectorXd& predicted_arc, const CorrespondenceT
     if (!truth.valid[i]) continue;
     ++valid;
     if (!std::isfinite(predicted_arc(i))) continue;
-    double d = std::fmod(std::abs(predicted_arc(i) - truth.arc(i)), perimeter);
-    d = std::min(d, perimeter - d);
-    if (d <= tolerance * truth.spacing + 1e-9) ++hits;
+    if (ArcDistance(predicted_arc(i), truth.arc(i), perimeter) <= tolerance * truth.spacing + 1e-9)
+      ++hits;
   }
   return valid > 0 ? static_cast<double>(hits) / valid : 1.0;
 }

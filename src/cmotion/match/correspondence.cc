@@ -463,27 +463,11 @@ TurningMatrix TurningAngles(const Contour& points, int unit, int scales) {
   CMOTION_CHECK(unit >= 1 && scales >= 1);
   const int n = static_cast<int>(points.cols());
   TurningMatrix turn(n, scales);
-  Contour q(2, n);
   for (int s = 0; s < scales; ++s) {
     const int span = unit << s;
     // The chords join points smoothed over half the span, so that boundary
     // noise at the chords' ends does not turn them.
-    const double sigma = 0.5 * span;
-    const int radius = static_cast<int>(std::ceil(3 * sigma));
-    std::vector<double> weight(2 * radius + 1);
-    double total = 0;
-    for (int r = -radius; r <= radius; ++r) {
-      weight[r + radius] = std::exp(-0.5 * r * r / (sigma * sigma));
-      total += weight[r + radius];
-    }
-    for (double& w : weight) w /= total;
-    for (int i = 0; i < n; ++i) {
-      Eigen::Vector2d acc = Eigen::Vector2d::Zero();
-      for (int r = -radius; r <= radius; ++r) {
-        acc += weight[r + radius] * points.col(CyclicIndex(i + r, n));
-      }
-      q.col(i) = acc;
-    }
+    const Contour q = SmoothClosed(points, 0.5 * span);
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d in = q.col(i) - q.col(CyclicIndex(i - span, n));
       const Eigen::Vector2d out = q.col(CyclicIndex(i + span, n)) - q.col(i);

@@ -144,6 +144,7 @@ ShapeSynthesizer::ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& 
   CMOTION_CHECK_GE(n, 3);
   CMOTION_CHECK_EQ(partner_.size(), n);
   CMOTION_CHECK_GE(n_ref_, 3);
+  photo_root_ = RestRoot(photo_, root_options_.hip_height);
   // Unit normals of S_1 from chords over ±3 points.
   normals_.resize(2, n);
   for (int i = 0; i < n; ++i) {
@@ -205,7 +206,8 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t,
   CMOTION_CHECK_EQ(ref_t.cols(), n_ref_);
   const int n = static_cast<int>(photo_.cols());
   // D_i: each partner's displacement from frame 0 to t.
-  const Points2 moved = PartnerPoints(ref_t) - PartnerPoints(ref0);
+  const Points2 partners0 = PartnerPoints(ref0);
+  const Points2 moved = PartnerPoints(ref_t) - partners0;
   Points2 target(2, n);
   if (options_.method == Synthesis::kLever) {
     // d_i = ratio Δroot + s_i (D_i − Δroot).
@@ -218,12 +220,10 @@ Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t,
       // puts its partner (relative to each figure's rest root) turns with
       // the partner's window: a limb thinner or thicker than the
       // reference's keeps its own width as it swings.
-      const Eigen::Vector2d photo_root = RestRoot(photo_, root_options_.hip_height);
       const Eigen::Vector2d ref_root = RestRoot(ref0, root_options_.hip_height);
-      const Points2 partners0 = PartnerPoints(ref0);
       for (int i = 0; i < n; ++i) {
         const Eigen::Vector2d offset =
-            (photo_.col(i) - photo_root) - scale(i) * (partners0.col(i) - ref_root);
+            (photo_.col(i) - photo_root_) - scale(i) * (partners0.col(i) - ref_root);
         const Eigen::Vector2d normal = normals_.col(i);
         const double across = normal.dot(offset);
         const int centre = static_cast<int>(std::lround(partner_(i)));

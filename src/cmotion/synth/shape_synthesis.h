@@ -118,7 +118,8 @@ class ShapeSynthesizer {
   double ratio_;
   ShapeSynthesisOptions options_;
   RootTrackOptions root_options_;
-  Points2 normals_;  // unit normals of S_1
+  Eigen::Vector2d photo_root_;  // RestRoot of S_1
+  Points2 normals_;             // unit normals of S_1
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
 };
 
