@@ -14,13 +14,13 @@ namespace {
 
 // Two consecutive walk frames of the adult figure, as masks.
 struct WalkPair {
-  cv::Mat mask_a, mask_b;
+  cv::Mat image_a, mask_a, image_b, mask_b;
   WalkPair() {
     puppet::SequenceOptions o;
     o.frames = 6;
     const puppet::Sequence seq = puppet::GenerateSequence(o);
-    puppet::RenderPose(seq.poses[4], o.render, nullptr, &mask_a);
-    puppet::RenderPose(seq.poses[5], o.render, nullptr, &mask_b);
+    puppet::RenderPose(seq.poses[4], o.render, &image_a, &mask_a);
+    puppet::RenderPose(seq.poses[5], o.render, &image_b, &mask_b);
   }
 };
 
@@ -89,6 +89,20 @@ BENCHMARK(BM_CorrespondFramePair)
     ->Args({200, 1})
     ->ArgNames({"n", "final"})
     ->Unit(benchmark::kMillisecond);
+
+// Two frames of one video with their colours (CorrespondenceOptions::
+// appearance_weight): describing both, colours included, and matching.
+void BM_CorrespondFramePairColours(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Contour a = ContourOf(Pair().mask_a, n), b = ContourOf(Pair().mask_b, n);
+  for (auto _ : state) {
+    DescribedContour da = Describe(a), db = Describe(b);
+    da.appearance = ContourAppearance(a, Pair().image_a);
+    db.appearance = ContourAppearance(b, Pair().image_b);
+    benchmark::DoNotOptimize(Correspond(da, db));
+  }
+}
+BENCHMARK(BM_CorrespondFramePairColours)->Arg(200)->ArgName("n")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cmotion

@@ -17,20 +17,26 @@ namespace {
 struct Frame {
   puppet::Pose pose;
   Contour contour;
+  DescribedContour described;  // with the appearance when the study asks for it
 };
 
 Frame MakeFrame(const puppet::Sequence& seq, const puppet::SequenceOptions& o, int t,
                 const CorrespondenceStudyOptions& study, unsigned salt) {
-  cv::Mat mask;
-  puppet::RenderPose(seq.poses[t], o.render, nullptr, &mask);
+  cv::Mat image, mask;
+  puppet::RenderPose(seq.poses[t], o.render, study.appearance ? &image : nullptr, &mask);
   mask = JitterMaskBoundary(mask, study.boundary_jitter, study.seed * 7919u + salt);
-  return {seq.poses[t], ExtractContour(mask, study.contour)};
+  Frame f{seq.poses[t], ExtractContour(mask, study.contour), {}};
+  f.described = Describe(f.contour, study.correspondence);
+  if (study.appearance) f.described.appearance = ContourAppearance(f.contour, image);
+  return f;
 }
 
-void Score(const Frame& a, const Frame& b, const CorrespondenceOptions& options,
+void Score(const Frame& a, const Frame& b, const CorrespondenceOptions& options, bool same_sequence,
            StageAccuracy* acc) {
   const CorrespondenceTruth truth = TrueCorrespondence(a.pose, a.contour, b.pose, b.contour);
-  const Correspondence c = Correspond(a.contour, b.contour, options);
+  DescribedContour da = a.described, db = b.described;
+  if (!same_sequence) da.appearance.resize(0, 0), db.appearance.resize(0, 0);
+  const Correspondence c = Correspond(da, db, options);
   const int scored = static_cast<int>(std::count(truth.valid.begin(), truth.valid.end(), true));
   acc->assignment +=
       scored * MatchAccuracy(ArcOfIndices(c.assignment, b.contour), truth, b.contour);
@@ -94,11 +100,11 @@ std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
         const Frame f0 = MakeFrame(sequences[k], options[k], t, study, salt);
         const Frame f1 = MakeFrame(sequences[k], options[k], t + 1, study, salt + 1);
         const Frame f5 = MakeFrame(sequences[k], options[k], t + 5, study, salt + 5);
-        Score(f0, f1, study.correspondence, &consecutive);
-        Score(f0, f5, study.correspondence, &five);
+        Score(f0, f1, study.correspondence, true, &consecutive);
+        Score(f0, f5, study.correspondence, true, &five);
         if (static_cast<int>(k) != reference) {
           const Frame ref = MakeFrame(sequences[reference], options[reference], t, study, salt + 7);
-          Score(f0, ref, study.correspondence, &cross);
+          Score(f0, ref, study.correspondence, false, &cross);
         }
       }
     }
@@ -126,12 +132,12 @@ std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOpti
       o.timing.travel = 0.5;
       const puppet::Sequence seq = puppet::GenerateSequence(o);
       std::vector<Frame> f;
-      std::vector<Contour> contours;
+      std::vector<DescribedContour> described;
       for (int t = 0; t < frames; ++t) {
         f.push_back(MakeFrame(seq, o, t, study, static_cast<unsigned>(t)));
-        contours.push_back(f.back().contour);
+        described.push_back(f.back().described);
       }
-      const std::vector<Points2> traj = ChainTrajectories(contours, study.correspondence, mode);
+      const std::vector<Points2> traj = ChainTrajectories(described, study.correspondence, mode);
       for (int t = 0; t < frames; ++t) {
         // Truth: frame 0's points followed by their material.
         const CorrespondenceTruth truth =

@@ -44,6 +44,11 @@ struct CorrespondenceStudyOptions {
   /// noise-robustness measurement; applied to both masks.
   double boundary_jitter = 0;
   unsigned seed = 1;
+  /// The frames' colours just inside the outline join the matching of two
+  /// frames of one sequence (consecutive, 5 apart, trajectories; not the
+  /// cross-body pairs: two people do not share their clothes), with
+  /// correspondence.appearance_weight.
+  bool appearance = false;
 };
 
 /// Runs the study; rows per motion and pair kind, accuracy averaged over

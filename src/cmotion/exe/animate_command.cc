@@ -103,6 +103,11 @@ int RunAnimate(int argc, char** argv) {
                  "lever: fraction of a limb's turn applied to the photo's own width across it")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--reference-colours", options.reference_colour_weight,
+                 "weight of the reference frames' colours (frame_NNNN beside mask_NNNN) in "
+                 "matching its frames to one another (0: masks alone)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   app.add_flag("--mesh-overlay", options.mesh_overlay, "draw the deformed mesh on the frames");
   bool no_carve = false;
   app.add_flag("--no-carve", no_carve,
@@ -162,11 +167,19 @@ int RunAnimate(int argc, char** argv) {
   const cv::Mat image = ReadImage(image_path);
   const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox);
   const MaskSequence ref = ReadMaskFolder(reference);
+  std::vector<cv::Mat> ref_images;
+  if (options.reference_colour_weight > 0) ref_images = ReadFrameImages(reference);
+  for (const cv::Mat& im : ref_images) {
+    if (im.size() != ref.masks[0].size()) {
+      throw InputError(reference, "has frames of another size than its masks");
+    }
+  }
+  const double colours = ref_images.empty() ? 0.0 : options.reference_colour_weight;
 
   Progress bar("animate", static_cast<int>(ref.masks.size()), quiet);
   const auto start = std::chrono::steady_clock::now();
-  const AnimateResult result =
-      Animate(image, mask, ref.masks, options, [&bar](int done, int) { bar.Update(done); });
+  const AnimateResult result = Animate(image, mask, ref.masks, ref_images, options,
+                                       [&bar](int done, int) { bar.Update(done); });
   bar.Finish();
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -203,6 +216,7 @@ int RunAnimate(int argc, char** argv) {
                             {"trajectories", chain},
                             {"trajectory_smoothing", options.trajectory_smoothing},
                             {"width_turn", options.synthesis.width_turn},
+                            {"reference_colours", colours},
                             {"start", result.start}}},
                           {"seconds",
                            {{"contours", tm.contours},

@@ -54,6 +54,10 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--turning-weight", study.correspondence.turning_weight,
                  "final stage: weight of the local turning angles")
       ->capture_default_str();
+  app.add_option("--appearance-weight", study.correspondence.appearance_weight,
+                 "weight of the colours inside the outline in the matching of two frames of "
+                 "one sequence (0: masks alone)")
+      ->capture_default_str();
   app.add_option("--band", study.correspondence.band, "alignment band, samples (0: whole contour)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
@@ -232,6 +236,7 @@ int RunMeasure(int argc, char** argv) {
       const char* mode = chain == ChainMode::kOwnSamples ? "own-samples"
                          : chain == ChainMode::kTracked  ? "tracked"
                                                          : "anchored";
+      study.appearance = study.correspondence.appearance_weight > 0;
       const auto rows = RunTrajectoryStudy(study, frames, chain);
       double total = 0;
       for (const auto& r : rows) {
@@ -252,6 +257,7 @@ int RunMeasure(int argc, char** argv) {
     if (json) std::cout << out.dump(1) << "\n";
     return 0;
   }
+  study.appearance = study.correspondence.appearance_weight > 0;
   const auto rows = RunCorrespondenceStudy(study);
   const PairKind kinds[] = {PairKind::kConsecutive, PairKind::kFiveApart, PairKind::kCrossBody};
   if (json) {

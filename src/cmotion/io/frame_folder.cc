@@ -123,4 +123,15 @@ MaskSequence ReadMaskFolder(const fs::path& folder) {
   return seq;
 }
 
+std::vector<cv::Mat> ReadFrameImages(const fs::path& folder) {
+  std::vector<cv::Mat> images;
+  for (const FrameEntry& e : ListFrameFolder(folder)) {
+    if (e.image.empty()) return {};
+    cv::Mat image = ReadImage(e.image);
+    if (e.mask.empty() && image.channels() != 4) return {};  // the image is a mask
+    images.push_back(std::move(image));
+  }
+  return images;
+}
+
 }  // namespace cmotion

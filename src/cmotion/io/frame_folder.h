@@ -42,4 +42,11 @@ struct MaskSequence {
 };
 MaskSequence ReadMaskFolder(const std::filesystem::path& folder);
 
+/// The colour frames beside those masks, in the same order (CV_8UC3 or
+/// CV_8UC4): every frame's frame_NNNN image when it has a mask of its own,
+/// or its image with alpha when that is the mask. Empty when a frame has no
+/// colours (a folder of masks alone, or grey images taken as masks). Throws
+/// InputError on an unreadable file.
+std::vector<cv::Mat> ReadFrameImages(const std::filesystem::path& folder);
+
 }  // namespace cmotion

@@ -91,5 +91,26 @@ TEST(FrameFolder, MaskFromAlphaWhenNoMaskFile) {
   fs::remove_all(dir);
 }
 
+TEST(FrameFolder, FrameImagesBesideTheMasks) {
+  const fs::path dir = FreshDir("colours");
+  for (int t = 0; t < 2; ++t) {
+    cv::imwrite((dir / MaskName(t)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
+    cv::imwrite((dir / FrameName(t)).string(), cv::Mat(4, 4, CV_8UC3, cv::Scalar(10 * t, 20, 30)));
+  }
+  const std::vector<cv::Mat> images = ReadFrameImages(dir);
+  ASSERT_EQ(images.size(), 2u);
+  EXPECT_EQ(images[1].type(), CV_8UC3);
+  EXPECT_EQ(images[1].at<cv::Vec3b>(0, 0), cv::Vec3b(10, 20, 30));
+  // A frame with a mask and no image: no colours for the sequence.
+  cv::imwrite((dir / MaskName(2)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
+  EXPECT_TRUE(ReadFrameImages(dir).empty());
+  fs::remove_all(dir);
+  // Masks alone: none.
+  const fs::path masks = FreshDir("masks_only");
+  cv::imwrite((masks / MaskName(0)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
+  EXPECT_TRUE(ReadFrameImages(masks).empty());
+  fs::remove_all(masks);
+}
+
 }  // namespace
 }  // namespace cmotion

@@ -170,6 +170,7 @@ void CorrespondenceOptions::Check() const {
   CMOTION_CHECK(tps_lambda >= 0) << "CorrespondenceOptions.tps_lambda";
   CMOTION_CHECK(stretch_penalty >= 0) << "CorrespondenceOptions.stretch_penalty";
   CMOTION_CHECK(turning_weight >= 0) << "CorrespondenceOptions.turning_weight";
+  CMOTION_CHECK(appearance_weight >= 0) << "CorrespondenceOptions.appearance_weight";
   CMOTION_CHECK(density >= 1 && density <= 16) << "CorrespondenceOptions.density";
   CMOTION_CHECK(band >= 0) << "CorrespondenceOptions.band";
   CMOTION_CHECK(smoothing >= 0) << "CorrespondenceOptions.smoothing";
@@ -229,6 +230,13 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
       << "contours described with other shape-context options";
   Correspondence result;
 
+  const bool use_appearance =
+      options.appearance_weight > 0 && da.appearance.size() > 0 && db.appearance.size() > 0;
+  if (use_appearance) {
+    CMOTION_CHECK(da.appearance.rows() == na && db.appearance.rows() == nb &&
+                  da.appearance.cols() == db.appearance.cols())
+        << "contours described with other appearance sizes";
+  }
   // Eq. 1–2.
   const Eigen::MatrixXd cost = ChiSquaredCosts(ha, hb);
   if (prior != nullptr) {
@@ -359,8 +367,32 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     const double w = static_cast<double>(f) / u;
     return (1 - w) * cost(i, j) + w * cost(i, (j + 1) % nb);
   };
+  // Colours at the dense positions, linear between b's samples (rows of a
+  // row-major matrix, so that each cost reads two contiguous rows).
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMatrix colour_a, colour_b;
+  if (use_appearance) {
+    colour_a = da.appearance;
+    colour_b.resize(m, db.appearance.cols());
+    for (int k = 0; k < m; ++k) {
+      const int j = k / u;
+      const double w = static_cast<double>(k - j * u) / u;
+      colour_b.row(k) =
+          (1 - w) * db.appearance.row(j) + w * db.appearance.row(CyclicIndex(j + 1, nb));
+    }
+  }
+  const int features = static_cast<int>(colour_b.cols());
+  auto appearance = [&](int i, int k) {
+    const double* fa = colour_a.data() + static_cast<std::ptrdiff_t>(i) * features;
+    const double* fb = colour_b.data() + static_cast<std::ptrdiff_t>(k) * features;
+    double sum = 0;
+    for (int f = 0; f < features; ++f) sum += (fa[f] - fb[f]) * (fa[f] - fb[f]);
+    return options.appearance_weight * sum;
+  };
   auto sc_cost = [&](int i, int k) {
-    return options.turning_weight > 0 ? sc_only(i, k) + turning(i, k) : sc_only(i, k);
+    double c = options.turning_weight > 0 ? sc_only(i, k) + turning(i, k) : sc_only(i, k);
+    if (use_appearance) c += appearance(i, k);
+    return c;
   };
   // Dense position of a's point i, from the corrected match of the nearest
   // consistent point.
@@ -406,7 +438,26 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
       pos[i] = near_first_start ? second[i] : first[i];
     }
   };
-  align(sc_cost, anchor(0), anchor(half));
+  // Each pass's start: the position within the band of its anchor where a's
+  // points around the start, stepped evenly, cost least, so that the fixed
+  // start of the alignment need not be eq. 4's match.
+  auto settle = [&](int i, int k0) {
+    const int reach = (options.band > 0 ? options.band : 10) * u, w = 3;
+    double best = std::numeric_limits<double>::infinity();
+    int arg = k0;
+    for (int dk = -reach; dk <= reach; ++dk) {
+      double c = 0;
+      for (int r = -w; r <= w; ++r) {
+        c += sc_cost(
+            CyclicIndex(i + r, na),
+            CyclicIndex(k0 + dk + static_cast<int>(std::lround(static_cast<double>(r) * m / na)),
+                        m));
+      }
+      if (c < best) best = c, arg = CyclicIndex(k0 + dk, m);
+    }
+    return arg;
+  };
+  align(sc_cost, settle(0, anchor(0)), settle(half, anchor(half)));
   const double spacing = perimeter / nb;
   for (int round = 0; round < options.refine_iterations; ++round) {
     std::vector<int> all(na);
@@ -478,7 +529,40 @@ TurningMatrix TurningAngles(const Contour& points, int unit, int scales) {
 }
 
 DescribedContour Describe(const Contour& points, const CorrespondenceOptions& options) {
-  return {points, ShapeContexts(points, options.shape_context)};
+  return {points, ShapeContexts(points, options.shape_context), {}};
+}
+
+Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
+                                  const std::vector<double>& depths) {
+  CMOTION_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC4) << "appearance image type";
+  const int n = static_cast<int>(points.cols());
+  const int channels = image.channels();
+  CMOTION_CHECK_GE(n, 3);
+  // Inward: (−t_y, t_x) for a polygon of positive signed area.
+  const double sign = SignedArea2(points) > 0 ? 1.0 : -1.0;
+  Eigen::MatrixXd out(n, 3 * static_cast<Eigen::Index>(depths.size()));
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector2d t = points.col(CyclicIndex(i + 2, n)) - points.col(CyclicIndex(i - 2, n));
+    const double len = t.norm();
+    t = len > 0 ? Eigen::Vector2d(t / len) : Eigen::Vector2d(1, 0);
+    const Eigen::Vector2d inward = sign * Eigen::Vector2d(-t.y(), t.x());
+    for (std::size_t d = 0; d < depths.size(); ++d) {
+      const Eigen::Vector2d p = points.col(i) + depths[d] * inward;
+      const double x = std::clamp(p.x(), 0.0, image.cols - 1.001),
+                   y = std::clamp(p.y(), 0.0, image.rows - 1.001);
+      const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+      const double fx = x - x0, fy = y - y0;
+      for (int c = 0; c < 3; ++c) {
+        auto at = [&](int yy, int xx) {
+          return static_cast<double>(image.ptr<uchar>(yy)[xx * channels + c]);
+        };
+        const double v = (1 - fy) * ((1 - fx) * at(y0, x0) + fx * at(y0, x0 + 1)) +
+                         fy * ((1 - fx) * at(y0 + 1, x0) + fx * at(y0 + 1, x0 + 1));
+        out(i, 3 * static_cast<Eigen::Index>(d) + c) = v / 255.0;
+      }
+    }
+  }
+  return out;
 }
 
 Correspondence Correspond(const DescribedContour& a, const DescribedContour& b,

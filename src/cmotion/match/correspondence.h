@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include "cmotion/core/types.h"
 #include "cmotion/match/shape_context.h"
@@ -42,6 +43,12 @@ struct CorrespondenceOptions {
   /// knees, heels and armpits along the outline, which the coarse inner
   /// bins of the shape contexts do not (docs/paper-map.md). 0: none.
   double turning_weight = 0.2;
+  /// Weight of the colours in the alignment cost: the squared difference
+  /// of the colours just inside the outline (DescribedContour::appearance,
+  /// in [0, 1] per channel and depth), for two frames of one video. Used
+  /// only when both contours carry colours; with masks alone the cost is
+  /// the shapes' (docs/paper-map.md).
+  double appearance_weight = 3;
   /// Weight of the squared relative stretch of each alignment step.
   double stretch_penalty = 0.2;
   /// Gaussian smoothing of the final match positions along the source, in
@@ -84,8 +91,17 @@ Correspondence Correspond(const Contour& a, const Contour& b,
 struct DescribedContour {
   Contour points;
   Eigen::MatrixXd histograms;  // ShapeContexts(points, options.shape_context)
+  /// Optional (empty: none): n by 3 × depths colours in [0, 1] of the image
+  /// just inside the outline at each point (ContourAppearance).
+  Eigen::MatrixXd appearance;
 };
 DescribedContour Describe(const Contour& points, const CorrespondenceOptions& options = {});
+
+/// The colours of `image` (CV_8UC3 or CV_8UC4, BGR) at each point of the
+/// closed contour `points` moved inwards along its normal by each of
+/// `depths` pixels (bilinear), in [0, 1]: n by 3 × depths.
+Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
+                                  const std::vector<double>& depths = {1.5, 3.0, 5.0});
 
 /// Correspond on described contours (described with the same options):
 /// the same result as Correspond(a.points, b.points, options).

@@ -216,6 +216,121 @@ TEST(TurningAngles, TermRaisesAccuracyFiveFramesApart) {
       << "with " << with / pairs << " without " << without / pairs;
 }
 
+// Colours are sampled inside the outline: a disc of one colour on another
+// background reads the disc's colour at every point and depth (the
+// shallowest, 1.5 px in, may take a little of the pixels the outline
+// crosses); a disc whose left half is another colour reads it on the left.
+TEST(Appearance, SamplesInsideTheOutline) {
+  cv::Mat mask = cv::Mat::zeros(120, 120, CV_8UC1);
+  cv::circle(mask, cv::Point(60, 60), 40, cv::Scalar(255), -1);
+  cv::Mat image(120, 120, CV_8UC3, cv::Scalar(255, 255, 255));  // white background
+  image.setTo(cv::Scalar(200, 0, 0), mask);                     // blue disc
+  const cv::Mat left = mask.clone();
+  left.colRange(60, 120).setTo(0);
+  image.setTo(cv::Scalar(0, 0, 200), left);  // red left half
+  const Contour c = ExtractContour(mask, {.points = 120});
+  const Eigen::MatrixXd f = ContourAppearance(c, image);
+  ASSERT_EQ(f.rows(), 120);
+  ASSERT_EQ(f.cols(), 9);
+  for (int i = 0; i < 120; ++i) {
+    const double x = c(0, i);
+    if (std::abs(x - 60) < 8) continue;  // the seam
+    for (int d = 0; d < 3; ++d) {
+      const Eigen::Vector3d bgr = f.row(i).segment<3>(3 * d).transpose();
+      const Eigen::Vector3d want =
+          x < 60 ? Eigen::Vector3d(0, 0, 200.0 / 255) : Eigen::Vector3d(200.0 / 255, 0, 0);
+      EXPECT_LT((bgr - want).norm(), d == 0 ? 0.15 : 0.05) << "point " << i << " depth " << d;
+    }
+  }
+}
+
+// A disc whose colours turn by 6 samples between two frames: the shapes are
+// the same, so the masks alone match every point to itself; the colours
+// find the turn.
+TEST(Appearance, RecoversATurnTheShapesCannotSee) {
+  cv::Mat mask = cv::Mat::zeros(160, 160, CV_8UC1);
+  cv::circle(mask, cv::Point(80, 80), 60, cv::Scalar(255), -1);
+  const int n = 100;
+  const Contour c = ExtractContour(mask, {.points = n});
+  auto paint = [&](double turn) {
+    cv::Mat image(160, 160, CV_8UC3, cv::Scalar(0, 0, 0));
+    for (int y = 0; y < 160; ++y) {
+      for (int x = 0; x < 160; ++x) {
+        if (!mask.at<uchar>(y, x)) continue;
+        const double a = std::atan2(y - 80.0, x - 80.0) - turn;
+        image.at<cv::Vec3b>(y, x) =
+            cv::Vec3b(cv::saturate_cast<uchar>(127 + 120 * std::cos(a)),
+                      cv::saturate_cast<uchar>(127 + 120 * std::sin(a)),
+                      cv::saturate_cast<uchar>(127 + 120 * std::cos(2 * a)));
+      }
+    }
+    return image;
+  };
+  const double spacing_angle = 2 * std::numbers::pi / n;
+  DescribedContour a = Describe(c), b = Describe(c);
+  a.appearance = ContourAppearance(c, paint(0));
+  b.appearance = ContourAppearance(c, paint(6 * spacing_angle));
+  // Where does point i's material go: the contour's orientation decides the
+  // sign of the turn in sample indices.
+  const double angle0 = std::atan2(c(1, 0) - 80, c(0, 0) - 80),
+               angle1 = std::atan2(c(1, 1) - 80, c(0, 1) - 80);
+  const int step = std::remainder(angle1 - angle0, 2 * std::numbers::pi) > 0 ? 6 : -6;
+  // Each point's match, in samples past the point itself.
+  auto offsets = [&](const Correspondence& r) {
+    const Eigen::VectorXd arc = ArcLengths(c);
+    const double perimeter = Perimeter(c), spacing = perimeter / n;
+    Eigen::VectorXd out(n);
+    for (int i = 0; i < n; ++i) {
+      out(i) = std::remainder(r.target_arc(i) - arc(i), perimeter) / spacing;
+    }
+    return out;
+  };
+  CorrespondenceOptions masks_alone, heavy;
+  masks_alone.appearance_weight = 0;
+  heavy.appearance_weight = 30;
+  // Masks alone: every point on itself.
+  EXPECT_LT(offsets(Correspond(a, b, masks_alone)).cwiseAbs().maxCoeff(), 0.5);
+  // The shape contexts (angles in the image frame) resist a turn: at the
+  // default weight the colours bring the matches 5 of the 6 samples, a
+  // heavier weight all 6.
+  const Eigen::VectorXd by_default = offsets(Correspond(a, b)),
+                        by_heavy = offsets(Correspond(a, b, heavy));
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(by_default(i), step * 5.0 / 6.0, 0.6) << "point " << i;
+    EXPECT_NEAR(by_heavy(i), step, 0.5) << "point " << i;
+  }
+}
+
+// On the figure's frames the colours pin what the outline does not show:
+// an arm swinging along the torso, legs passing each other
+// (docs/paper-map.md). Consecutive frames of the walk and the kick.
+TEST(Appearance, ColoursRaiseAccuracyOnConsecutiveFrames) {
+  double with = 0, without = 0;
+  int pairs = 0;
+  for (const char* motion : {"walk", "kick"}) {
+    puppet::SequenceOptions o;
+    o.motion = motion;
+    o.frames = 16;
+    o.timing.travel = 0.5;
+    const puppet::Sequence seq = puppet::GenerateSequence(o);
+    for (int t : {2, 7, 12}) {
+      cv::Mat ia, ma, ib, mb;
+      puppet::RenderPose(seq.poses[t], o.render, &ia, &ma);
+      puppet::RenderPose(seq.poses[t + 1], o.render, &ib, &mb);
+      DescribedContour a = Describe(ExtractContour(ma)), b = Describe(ExtractContour(mb));
+      const CorrespondenceTruth truth =
+          TrueCorrespondence(seq.poses[t], a.points, seq.poses[t + 1], b.points);
+      without += MatchAccuracy(Correspond(a, b).target_arc, truth, b.points);
+      a.appearance = ContourAppearance(a.points, ia);
+      b.appearance = ContourAppearance(b.points, ib);
+      with += MatchAccuracy(Correspond(a, b).target_arc, truth, b.points);
+      ++pairs;
+    }
+  }
+  EXPECT_GE(with / pairs, without / pairs + 0.02)
+      << "with " << with / pairs << " without " << without / pairs;
+}
+
 struct PairCase {
   const char* motion;
   const char* body_a;

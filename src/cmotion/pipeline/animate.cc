@@ -102,6 +102,7 @@ void AnimateOptions::Check() const {
   CMOTION_CHECK(points >= 8 && points <= 5000) << "AnimateOptions.points";
   CMOTION_CHECK_GE(start, -1) << "AnimateOptions.start";
   CMOTION_CHECK(supersample >= 1 && supersample <= 8) << "AnimateOptions.supersample";
+  CMOTION_CHECK_GE(reference_colour_weight, 0) << "AnimateOptions.reference_colour_weight";
 }
 
 cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask) {
@@ -112,12 +113,20 @@ cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask) {
 }
 
 AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
-                      const std::vector<cv::Mat>& reference, const AnimateOptions& options,
+                      const std::vector<cv::Mat>& reference,
+                      const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                       const std::function<void(int, int)>& progress) {
   options.Check();
   CMOTION_CHECK(photo.type() == CV_8UC3 || photo.type() == CV_8UC4);
   CMOTION_CHECK(photo_mask.type() == CV_8UC1 && photo_mask.size() == photo.size());
   if (reference.size() < 2) throw InputError("--reference", "needs at least two frames");
+  CMOTION_CHECK(reference_images.empty() || reference_images.size() == reference.size())
+      << "one reference image per mask";
+  for (const cv::Mat& im : reference_images) {
+    CMOTION_CHECK(im.size() == reference[0].size() &&
+                  (im.type() == CV_8UC3 || im.type() == CV_8UC4))
+        << "reference images: the masks' size, 8-bit colour";
+  }
   AnimateResult result;
   ContourOptions co;
   co.points = options.points;
@@ -135,7 +144,11 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   const CorrespondenceOptions correspondence;
   const DescribedContour photo_contour = Describe(s1, correspondence);
   std::vector<DescribedContour> described;
-  for (const Contour& c : m) described.push_back(Describe(c, correspondence));
+  const bool colours = options.reference_colour_weight > 0 && !reference_images.empty();
+  for (std::size_t t = 0; t < m.size(); ++t) {
+    described.push_back(Describe(m[t], correspondence));
+    if (colours) described.back().appearance = ContourAppearance(m[t], reference_images[t]);
+  }
   // The start: given, or the reference frame nearest the photo (eq. 16).
   int start = options.start;
   if (start < 0) {
@@ -158,8 +171,9 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
 
   // Reference trajectories from M_0's samples, and the photo's contour
   // matched onto M_0 (eq. 1-4 and the final alignment).
-  std::vector<Points2> traj =
-      ChainTrajectories(described, TrajectoryCorrespondenceOptions(), options.chain);
+  CorrespondenceOptions chaining = TrajectoryCorrespondenceOptions();
+  chaining.appearance_weight = options.reference_colour_weight;
+  std::vector<Points2> traj = ChainTrajectories(described, chaining, options.chain);
   const Correspondence photo_to_ref = Correspond(photo_contour, described[0], correspondence);
   described.clear();
   result.timings.correspondence = Since(t0);

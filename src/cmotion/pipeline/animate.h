@@ -47,6 +47,9 @@ struct AnimateOptions {
   /// it to the last frame. -1: the frame most like the photo by the shape
   /// distance of eq. 16.
   int start = 0;
+  /// Weight of the reference frames' colours in the matching of one frame
+  /// to another (0: their masks alone; docs/paper-map.md).
+  double reference_colour_weight = CorrespondenceOptions{}.appearance_weight;
   void Check() const;
 };
 
@@ -71,10 +74,13 @@ struct AnimateResult {
 /// photo; frame t moves the photo's contour with the reference from its
 /// start frame to start + t (shape synthesis, synth/shape_synthesis.h), the
 /// mesh follows by ARAP and the texture by barycentric transfer from the
-/// photo. `progress` (may be
-/// empty) is called after each frame with (done, total).
+/// photo. `reference_images` (empty, or one CV_8UC3/4 frame per mask, of
+/// the masks' size): the reference's colours, which join the matching of
+/// its frames to one another (CorrespondenceOptions::appearance_weight).
+/// `progress` (may be empty) is called after each frame with (done, total).
 AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
-                      const std::vector<cv::Mat>& reference, const AnimateOptions& options,
+                      const std::vector<cv::Mat>& reference,
+                      const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                       const std::function<void(int, int)>& progress = {});
 
 /// The photo with the person removed: OpenCV inpainting over the mask
