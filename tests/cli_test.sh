@@ -120,6 +120,11 @@ open(sys.argv[1] + '/blank.png', 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR
 PY
 expect_bad_input "correspond empty mask" "$work/c1.png" -- "$bin" correspond "$work/blank.png" "$work/a/mask_0004.png" --output "$work/c1.png"
 expect_bad_input "correspond missing file" "$work/c2.png" -- "$bin" correspond "$work/nope.png" "$work/a/mask_0004.png" --output "$work/c2.png"
+# With the two frames' colours (frames of one video).
+"$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --colours "$work/a/frame_0003.png" "$work/a/frame_0004.png" \
+  --output "$work/corr_colours.png" --json >"$work/corr_colours.json" && [ -s "$work/corr_colours.png" ] && pass || fail "correspond --colours"
+python3 -c 'import json,sys; assert len(json.load(open(sys.argv[1]))["pairs"]) == 200' "$work/corr_colours.json" && pass || fail "correspond --colours JSON"
+expect_bad_input "correspond colours size" "$work/c3.png" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --colours "$work/blank.png" "$work/a/frame_0004.png" --output "$work/c3.png"
 expect_bad_input "correspond onto input" "" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/a/mask_0003.png"
 
 # --- manifold ------------------------------------------------------------------
@@ -159,8 +164,14 @@ expect_bad_input "silhouettes bad range" "$work/sil5" -- "$bin" silhouettes --in
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim" -q && pass || fail "animate"
 n=$(ls "$work/anim" | grep -c '^frame_'); [ "$n" -eq 8 ] && pass || fail "animate wrote $n frames"
-python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever"' \
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever" and j["parameters"]["reference_colours"] == 3' \
   "$work/anim/run.json" && pass || fail "animate run.json"
+# A reference of masks alone: matched by shape, and run.json says so.
+mkdir -p "$work/refmasks" && cp "$work"/refw/mask_*.png "$work/refmasks/"
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refmasks" --output "$work/anim_masks" -q && pass || fail "animate masks alone"
+python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["reference_colours"] == 0' \
+  "$work/anim_masks/run.json" && pass || fail "animate masks alone run.json"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim.gif" -q && [ -s "$work/anim.gif" ] && pass || fail "animate gif"
 expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"

@@ -45,19 +45,34 @@ int RunCorrespond(int argc, char** argv) {
   app.add_option("B", path_b, "second mask")->required();
   app.add_option("--output", output, "picture to write (.png)")->required();
   app.add_option("--points", points, "contour points")->capture_default_str();
+  std::vector<std::string> colour_paths;
+  app.add_option("--colours", colour_paths,
+                 "FRAME_A FRAME_B: the two masks' colour frames, when A and B are frames of one "
+                 "video: the colours just inside the outline join the matching")
+      ->expected(2);
   app.add_flag("--json", json,
                "print {\"pairs\": [[ax, ay, bx, by], ...], \"error_matches\": [i, ...]} on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   if (points < 8 || points > 5000) throw InputError("--points", "must be 8..5000");
-  CheckOutputTarget(output, {path_a, path_b});
+  std::vector<std::filesystem::path> inputs = {path_a, path_b};
+  for (const std::string& p : colour_paths) inputs.push_back(p);
+  CheckOutputTarget(output, inputs);
 
   ContourOptions contour_options;
   contour_options.points = points;
   const cv::Mat mask_a = ReadMask(path_a), mask_b = ReadMask(path_b);
   const Contour a = ExtractContour(mask_a, contour_options, path_a);
   const Contour b = ExtractContour(mask_b, contour_options, path_b);
-  const Correspondence c = Correspond(a, b);
+  DescribedContour da = Describe(a), db = Describe(b);
+  if (!colour_paths.empty()) {
+    const cv::Mat frame_a = ReadImage(colour_paths[0]), frame_b = ReadImage(colour_paths[1]);
+    CheckSameSize(mask_a, frame_a.size(), path_a);
+    CheckSameSize(mask_b, frame_b.size(), path_b);
+    da.appearance = ContourAppearance(a, frame_a);
+    db.appearance = ContourAppearance(b, frame_b);
+  }
+  const Correspondence c = Correspond(da, db);
 
   const double scale = 2.0;
   const cv::Size size(std::max(mask_a.cols, mask_b.cols), std::max(mask_a.rows, mask_b.rows));
