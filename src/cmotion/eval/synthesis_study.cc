@@ -14,10 +14,13 @@
 namespace cmotion {
 namespace {
 
-std::vector<cv::Mat> Masks(const puppet::Sequence& seq, const puppet::SequenceOptions& o) {
+std::vector<cv::Mat> Masks(const puppet::Sequence& seq, const puppet::SequenceOptions& o,
+                           std::vector<cv::Mat>* images = nullptr) {
   std::vector<cv::Mat> masks(seq.poses.size());
+  if (images != nullptr) images->resize(seq.poses.size());
   for (std::size_t t = 0; t < seq.poses.size(); ++t) {
-    puppet::RenderPose(seq.poses[t], o.render, nullptr, &masks[t]);
+    puppet::RenderPose(seq.poses[t], o.render, images != nullptr ? &(*images)[t] : nullptr,
+                       &masks[t]);
   }
   return masks;
 }
@@ -35,16 +38,25 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
     ro.motion = motion;
     ro.frames = options.frames;
     ro.timing.travel = 0.5;
+    ro.render.background = puppet::Background::kPlain;
     const puppet::Sequence ref = puppet::GenerateSequence(ro);
-    const std::vector<cv::Mat> ref_masks = Masks(ref, ro);
+    std::vector<cv::Mat> ref_images;
+    const std::vector<cv::Mat> ref_masks = Masks(ref, ro, &ref_images);
     std::vector<Contour> m;
+    std::vector<DescribedContour> described;
+    CorrespondenceOptions chaining = TrajectoryCorrespondenceOptions();
+    chaining.appearance_weight = options.reference_colour_weight;
     for (std::size_t t = 0; t < ref_masks.size(); ++t) {
       m.push_back(ExtractContour(
           JitterMaskBoundary(ref_masks[t], options.jitter, static_cast<unsigned>(7 * t + 1)), co));
+      described.push_back(Describe(m.back(), chaining));
+      if (chaining.appearance_weight > 0) {
+        described.back().appearance = ContourAppearance(m.back(), ref_images[t]);
+      }
     }
-    std::vector<Points2> estimated =
-        ChainTrajectories(m, TrajectoryCorrespondenceOptions(), ChainMode::kAnchored);
+    std::vector<Points2> estimated = ChainTrajectories(described, chaining, ChainMode::kAnchored);
     if (options.use_manifold) estimated = ContourManifold(estimated, {}).back_projected();
+    SmoothAlongContours(&estimated, m, options.trajectory_smoothing);
     const int n_ref = static_cast<int>(m[0].cols());
     std::vector<Points2> true_paths(options.frames, Points2(2, n_ref));
     for (int i = 0; i < n_ref; ++i) {

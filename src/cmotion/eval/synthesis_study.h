@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cmotion/match/correspondence.h"
 #include "cmotion/synth/shape_synthesis.h"
 
 namespace cmotion {
@@ -25,6 +26,11 @@ struct SynthesisStudyOptions {
   bool use_manifold = false;
   /// Boundary jitter of the reference masks (±pixels; the truth stays clean).
   double jitter = 0;
+  /// As animate: the reference frames' colours in the chaining of its
+  /// trajectories (AnimateOptions::reference_colour_weight; 0: masks alone)
+  /// and their sliding smoothed over this many frames (SmoothAlongContours).
+  double reference_colour_weight = CorrespondenceOptions{}.appearance_weight;
+  double trajectory_smoothing = 1.0;
 };
 
 struct SynthesisStudyRow {

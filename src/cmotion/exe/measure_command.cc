@@ -70,6 +70,11 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--width-turn", width_turn, "synthesis: lever's width turn")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  double trajectory_smoothing = SynthesisStudyOptions().trajectory_smoothing;
+  app.add_option("--trajectory-smoothing", trajectory_smoothing,
+                 "synthesis: frames over which the reference points' sliding is smoothed")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--synthesis", synthesis, "synthesis: displacement, lever or segments")
       ->check(CLI::IsMember(SynthesisNames()))
       ->capture_default_str();
@@ -120,14 +125,18 @@ int RunMeasure(int argc, char** argv) {
     so.jitter = study.boundary_jitter;
     so.synthesis.method = SynthesisByName(synthesis);
     so.synthesis.width_turn = width_turn;
+    so.reference_colour_weight = study.correspondence.appearance_weight;
+    so.trajectory_smoothing = trajectory_smoothing;
     const auto rows = RunSynthesisStudy(so);
     nlohmann::json out = nlohmann::json::array();
     if (!json) {
       std::printf(
           "shape synthesis (%s): IoU of the filled synthesized contour against the object "
           "body's true mask, frames 1-%d, n = %d; estimated = animate's trajectories and "
-          "partners; then true partners; then the reference's true material trajectories\n",
-          synthesis.c_str(), so.frames - 1, so.points);
+          "partners (reference colours %g, smoothing %g); then true partners; then the "
+          "reference's true material trajectories\n",
+          synthesis.c_str(), so.frames - 1, so.points, so.reference_colour_weight,
+          so.trajectory_smoothing);
       std::printf("%-12s %-12s %9s %9s %9s %9s\n", "motion", "body", "estimated", "worst",
                   "true-part", "true-path");
     }
