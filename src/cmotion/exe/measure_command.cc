@@ -286,8 +286,10 @@ int RunMeasure(int argc, char** argv) {
     std::cout << out.dump(1) << "\n";
     return 0;
   }
-  std::printf("correspondence accuracy (match within one sample spacing of the truth), n = %d\n",
-              study.contour.points);
+  std::printf(
+      "correspondence accuracy (match within one sample spacing of the truth), n = %d; "
+      "(c) with the frames' colours on pairs of one sequence at weight %g (0: masks alone)\n",
+      study.contour.points, study.correspondence.appearance_weight);
   std::printf("%-12s %-12s %6s %11s %10s %7s %7s %6s %8s %6s\n", "motion", "pairs", "count",
               "(a)assign", "(b)corr", "(c)final", "swapped", "points", "junction", "hidden");
   auto print = [](const std::string& motion, const char* kind, const StageAccuracy& a) {
