@@ -64,7 +64,10 @@ int RunAnimate(int argc, char** argv) {
   app.add_option("--image", image_path, "the photo")->required();
   app.add_option("--mask", mask_path, "the person's mask in the photo");
   app.add_option("--bbox", bbox, "X,Y,W,H around the person (GrabCut finds the mask)");
-  app.add_option("--reference", reference, "folder of the reference motion's masks")->required();
+  app.add_option("--reference", reference,
+                 "folder of the reference motion's masks (and its frames, whose colours help "
+                 "match them)")
+      ->required();
   app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
   app.add_option("--background", background, "inpaint, transparent, original, or #RRGGBB")
       ->capture_default_str();
