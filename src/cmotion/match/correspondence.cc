@@ -540,9 +540,10 @@ Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
   CMOTION_CHECK_GE(n, 3);
   // Inward: (−t_y, t_x) for a polygon of positive signed area.
   const double sign = SignedArea2(points) > 0 ? 1.0 : -1.0;
+  const Points2 chords = ChordTangents(points, 2);
   Eigen::MatrixXd out(n, 3 * static_cast<Eigen::Index>(depths.size()));
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector2d t = points.col(CyclicIndex(i + 2, n)) - points.col(CyclicIndex(i - 2, n));
+    Eigen::Vector2d t = chords.col(i);
     const double len = t.norm();
     t = len > 0 ? Eigen::Vector2d(t / len) : Eigen::Vector2d(1, 0);
     const Eigen::Vector2d inward = sign * Eigen::Vector2d(-t.y(), t.x());
@@ -552,12 +553,11 @@ Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
                    y = std::clamp(p.y(), 0.0, image.rows - 1.001);
       const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
       const double fx = x - x0, fy = y - y0;
+      const uchar* row0 = image.ptr<uchar>(y0) + x0 * channels;
+      const uchar* row1 = image.ptr<uchar>(y0 + 1) + x0 * channels;
       for (int c = 0; c < 3; ++c) {
-        auto at = [&](int yy, int xx) {
-          return static_cast<double>(image.ptr<uchar>(yy)[xx * channels + c]);
-        };
-        const double v = (1 - fy) * ((1 - fx) * at(y0, x0) + fx * at(y0, x0 + 1)) +
-                         fy * ((1 - fx) * at(y0 + 1, x0) + fx * at(y0 + 1, x0 + 1));
+        const double v = (1 - fy) * ((1 - fx) * row0[c] + fx * row0[channels + c]) +
+                         fy * ((1 - fx) * row1[c] + fx * row1[channels + c]);
         out(i, 3 * static_cast<Eigen::Index>(d) + c) = v / 255.0;
       }
     }
