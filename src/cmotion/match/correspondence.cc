@@ -438,26 +438,7 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
       pos[i] = near_first_start ? second[i] : first[i];
     }
   };
-  // Each pass's start: the position within the band of its anchor where a's
-  // points around the start, stepped evenly, cost least, so that the fixed
-  // start of the alignment need not be eq. 4's match.
-  auto settle = [&](int i, int k0) {
-    const int reach = (options.band > 0 ? options.band : 10) * u, w = 3;
-    double best = std::numeric_limits<double>::infinity();
-    int arg = k0;
-    for (int dk = -reach; dk <= reach; ++dk) {
-      double c = 0;
-      for (int r = -w; r <= w; ++r) {
-        c += sc_cost(
-            CyclicIndex(i + r, na),
-            CyclicIndex(k0 + dk + static_cast<int>(std::lround(static_cast<double>(r) * m / na)),
-                        m));
-      }
-      if (c < best) best = c, arg = CyclicIndex(k0 + dk, m);
-    }
-    return arg;
-  };
-  align(sc_cost, settle(0, anchor(0)), settle(half, anchor(half)));
+  align(sc_cost, anchor(0), anchor(half));
   const double spacing = perimeter / nb;
   for (int round = 0; round < options.refine_iterations; ++round) {
     std::vector<int> all(na);
