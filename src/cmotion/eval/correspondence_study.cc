@@ -17,26 +17,25 @@ namespace {
 struct Frame {
   puppet::Pose pose;
   Contour contour;
-  DescribedContour described;  // with the appearance when the study asks for it
+  DescribedContour described;  // with the frame's colours when the study weighs them
 };
 
 Frame MakeFrame(const puppet::Sequence& seq, const puppet::SequenceOptions& o, int t,
                 const CorrespondenceStudyOptions& study, unsigned salt) {
+  const bool colours = study.correspondence.appearance_weight > 0;
   cv::Mat image, mask;
-  puppet::RenderPose(seq.poses[t], o.render, study.appearance ? &image : nullptr, &mask);
+  puppet::RenderPose(seq.poses[t], o.render, colours ? &image : nullptr, &mask);
   mask = JitterMaskBoundary(mask, study.boundary_jitter, study.seed * 7919u + salt);
   Frame f{seq.poses[t], ExtractContour(mask, study.contour), {}};
   f.described = Describe(f.contour, study.correspondence);
-  if (study.appearance) f.described.appearance = ContourAppearance(f.contour, image);
+  if (colours) f.described.appearance = ContourAppearance(f.contour, image);
   return f;
 }
 
-void Score(const Frame& a, const Frame& b, const CorrespondenceOptions& options, bool same_sequence,
+void Score(const Frame& a, const Frame& b, const CorrespondenceOptions& options,
            StageAccuracy* acc) {
   const CorrespondenceTruth truth = TrueCorrespondence(a.pose, a.contour, b.pose, b.contour);
-  DescribedContour da = a.described, db = b.described;
-  if (!same_sequence) da.appearance.resize(0, 0), db.appearance.resize(0, 0);
-  const Correspondence c = Correspond(da, db, options);
+  const Correspondence c = Correspond(a.described, b.described, options);
   const int scored = static_cast<int>(std::count(truth.valid.begin(), truth.valid.end(), true));
   acc->assignment +=
       scored * MatchAccuracy(ArcOfIndices(c.assignment, b.contour), truth, b.contour);
@@ -74,6 +73,9 @@ const char* PairKindName(PairKind kind) {
 std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
     const CorrespondenceStudyOptions& study) {
   std::vector<CorrespondenceStudyRow> rows;
+  // Two bodies are two people: their pairs are matched without colours.
+  CorrespondenceOptions cross_options = study.correspondence;
+  cross_options.appearance_weight = 0;
   int max_start = 0;
   for (int t : study.start_frames) max_start = std::max(max_start, t);
   for (const std::string& motion : puppet::MotionNames()) {
@@ -100,11 +102,11 @@ std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
         const Frame f0 = MakeFrame(sequences[k], options[k], t, study, salt);
         const Frame f1 = MakeFrame(sequences[k], options[k], t + 1, study, salt + 1);
         const Frame f5 = MakeFrame(sequences[k], options[k], t + 5, study, salt + 5);
-        Score(f0, f1, study.correspondence, true, &consecutive);
-        Score(f0, f5, study.correspondence, true, &five);
+        Score(f0, f1, study.correspondence, &consecutive);
+        Score(f0, f5, study.correspondence, &five);
         if (static_cast<int>(k) != reference) {
           const Frame ref = MakeFrame(sequences[reference], options[reference], t, study, salt + 7);
-          Score(f0, ref, study.correspondence, false, &cross);
+          Score(f0, ref, cross_options, &cross);
         }
       }
     }

@@ -44,11 +44,10 @@ struct CorrespondenceStudyOptions {
   /// noise-robustness measurement; applied to both masks.
   double boundary_jitter = 0;
   unsigned seed = 1;
-  /// The frames' colours just inside the outline join the matching of two
-  /// frames of one sequence (consecutive, 5 apart, trajectories; not the
-  /// cross-body pairs: two people do not share their clothes), with
-  /// correspondence.appearance_weight.
-  bool appearance = false;
+  // With correspondence.appearance_weight > 0 the frames' colours just
+  // inside the outline join the matching of two frames of one sequence
+  // (consecutive, 5 apart, trajectories; not the cross-body pairs: two
+  // people do not share their clothes).
 };
 
 /// Runs the study; rows per motion and pair kind, accuracy averaged over

@@ -245,7 +245,6 @@ int RunMeasure(int argc, char** argv) {
       const char* mode = chain == ChainMode::kOwnSamples ? "own-samples"
                          : chain == ChainMode::kTracked  ? "tracked"
                                                          : "anchored";
-      study.appearance = study.correspondence.appearance_weight > 0;
       const auto rows = RunTrajectoryStudy(study, frames, chain);
       double total = 0;
       for (const auto& r : rows) {
@@ -266,7 +265,6 @@ int RunMeasure(int argc, char** argv) {
     if (json) std::cout << out.dump(1) << "\n";
     return 0;
   }
-  study.appearance = study.correspondence.appearance_weight > 0;
   const auto rows = RunCorrespondenceStudy(study);
   const PairKind kinds[] = {PairKind::kConsecutive, PairKind::kFiveApart, PairKind::kCrossBody};
   if (json) {

@@ -5,6 +5,7 @@
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
+#include "cmotion/match/shape_context.h"
 
 namespace cmotion {
 
@@ -105,12 +106,13 @@ void SmoothAlongContours(std::vector<Points2>* trajectories, const std::vector<C
     const int m = static_cast<int>(contour.cols());
     CMOTION_CHECK_GE(m, 2 * kReach + 1);
     const Eigen::VectorXd arc = ArcLengths(contour);
+    const Points2 chords = ChordTangents(contour, 2);
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d p = traj[t].col(i);
       Eigen::Index nearest = 0;
       (contour.colwise() - p).colwise().squaredNorm().minCoeff(&nearest);
       const int k = static_cast<int>(nearest);
-      Eigen::Vector2d along = contour.col((k + 2) % m) - contour.col(CyclicIndex(k - 2, m));
+      Eigen::Vector2d along = chords.col(k);
       if (along.norm() == 0) continue;
       along.normalize();
       const Eigen::Vector2d moved = p + along * along.dot(mean.col(i) - p);
