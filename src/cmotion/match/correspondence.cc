@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -100,9 +101,16 @@ std::vector<int> MonotoneChoice(const std::vector<int>& outliers,
 // `half_width` dense samples of centre[(start + r) % na] (a dense index),
 // all of [0, m] when half_width >= m. Returns each point's unrolled dense
 // position, or an empty vector when the band holds no path.
+//
+// With gap_open finite, a step may also skip any longer stretch of b (b's
+// material that a does not show, such as the inner sides of two legs that
+// have parted) at gap_open + gap_extend per skipped sample of b, found in
+// O(1) per cell from a running minimum over the previous row.
 template <class CostFn>
 std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, int d_start, int u,
-                                double mu, const std::vector<int>& centre, int half_width) {
+                                double mu, const std::vector<int>& centre, int half_width,
+                                double gap_open = std::numeric_limits<double>::infinity(),
+                                double gap_extend = 0) {
   CMOTION_CHECK(na > 0 && m > 0);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const int max_step = 2 * u;
@@ -128,11 +136,33 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
   int width = 1;
   for (int r = 0; r < na; ++r) width = std::max(width, hi[r] - lo[r] + 1);
   std::vector<double> d(static_cast<std::size_t>(na) * width, kInf);
-  std::vector<signed char> back(static_cast<std::size_t>(na) * width, 0);
+  std::vector<std::int16_t> back(static_cast<std::size_t>(na) * width, 0);
   auto at = [&](int r, int k) { return static_cast<std::size_t>(r) * width + (k - lo[r]); };
+  const bool gaps = std::isfinite(gap_open);
+  const double extend = gap_extend / u;  // per dense position
+  // prefix[k - lo]: min over k' <= k of d(r - 1, k') - extend k', and its k'.
+  std::vector<double> prefix(width);
+  std::vector<int> prefix_arg(width);
+  auto build_prefix = [&](int r) {
+    double run = kInf;
+    int arg = -1;
+    for (int k = lo[r]; k <= hi[r]; ++k) {
+      const double v = d[at(r, k)] - extend * k;
+      if (v < run) run = v, arg = k;
+      prefix[k - lo[r]] = run, prefix_arg[k - lo[r]] = arg;
+    }
+  };
+  // The cheapest gap from row r (prefix built) into position k, or kInf.
+  auto gap_into = [&](int r, int k, int* from) {
+    const int last = std::min(hi[r], k - max_step - 1);
+    if (last < lo[r] || prefix_arg[last - lo[r]] < 0) return kInf;
+    *from = prefix_arg[last - lo[r]];
+    return prefix[last - lo[r]] + gap_open + extend * k;
+  };
   d[at(0, 0)] = cost(start, d_start);
   for (int r = 1; r < na; ++r) {
     const int i = (start + r) % na;
+    if (gaps) build_prefix(r - 1);
     for (int k = lo[r]; k <= hi[r]; ++k) {
       double best = kInf;
       int arg = -1;
@@ -141,9 +171,14 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
         const double v = d[at(r - 1, k - st)] + step_cost[st];
         if (v < best) best = v, arg = st;
       }
+      if (gaps) {
+        int from = -1;
+        const double v = gap_into(r - 1, k, &from);
+        if (v < best) best = v, arg = k - from;
+      }
       if (arg < 0 || best == kInf) continue;
       d[at(r, k)] = best + cost(i, (d_start + k) % m);
-      back[at(r, k)] = static_cast<signed char>(arg);
+      back[at(r, k)] = static_cast<std::int16_t>(arg);
     }
   }
   double best = kInf;
@@ -153,6 +188,12 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
     if (kk < lo[na - 1] || kk > hi[na - 1]) continue;
     const double v = d[at(na - 1, kk)] + step_cost[st];
     if (v < best) best = v, k = kk;
+  }
+  if (gaps) {
+    build_prefix(na - 1);
+    int from = -1;
+    const double v = gap_into(na - 1, m, &from);
+    if (v < best) best = v, k = from;
   }
   if (k < 0) return {};
   std::vector<double> out(na);
@@ -419,18 +460,23 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
             : anchor(i);
   }
   const int half_width = options.band > 0 ? options.band * u : m;
+  const double gap_open =
+      options.gap_open > 0 ? options.gap_open : std::numeric_limits<double>::infinity();
   const int half = na / 2;
   std::vector<double> pos(na);
   auto align = [&](const auto& c, int anchor0, int anchor_half) {
-    std::vector<double> first =
-        AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty, centre, half_width);
+    std::vector<double> first = AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty,
+                                            centre, half_width, gap_open, options.gap_extend);
     if (first.empty()) {
-      first = AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty, centre, m);
+      first = AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty, centre, m, gap_open,
+                          options.gap_extend);
     }
     std::vector<double> second =
-        AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, half_width);
+        AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, half_width,
+                    gap_open, options.gap_extend);
     if (second.empty()) {
-      second = AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, m);
+      second = AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, m,
+                           gap_open, options.gap_extend);
     }
     CMOTION_CHECK(!first.empty() && !second.empty()) << "alignment found no path";
     for (int i = 0; i < na; ++i) {

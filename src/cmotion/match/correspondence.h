@@ -51,6 +51,11 @@ struct CorrespondenceOptions {
   double appearance_weight = 3;
   /// Weight of the squared relative stretch of each alignment step.
   double stretch_penalty = 0.2;
+  /// Gaps in the alignment: a step may skip a stretch of b longer than two
+  /// samples (material of b that a does not show) at gap_open plus
+  /// gap_extend per skipped sample. gap_open 0: no gaps.
+  double gap_open = 1;
+  double gap_extend = 0.05;
   /// Gaussian smoothing of the final match positions along the source, in
   /// samples; 0: none.
   double smoothing = 1.0;

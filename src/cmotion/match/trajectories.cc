@@ -61,6 +61,7 @@ std::vector<Points2> Chain(int count, const DescribeFn& describe,
 CorrespondenceOptions TrajectoryCorrespondenceOptions() {
   CorrespondenceOptions options;
   options.turning_weight = 0;
+  options.gap_open = 0;
   return options;
 }
 

@@ -25,10 +25,12 @@ enum class ChainMode {
 };
 
 /// The correspondence options reference trajectories are chained with: the
-/// defaults without the local turning term. Anchoring re-aligns frames far
-/// from frame 0 against it, where the turn at a bending joint has changed;
-/// with the term, animate's texture error rose from 20.30 to 20.70
-/// (docs/paper-map.md).
+/// defaults without the local turning term and without gaps. Anchoring
+/// re-aligns frames far from frame 0 against it, where the turn at a bending
+/// joint has changed; with the term, animate's texture error rose from 20.30
+/// to 20.70. The synthesized outline is made of the reference's points, which
+/// must spread over the inner sides of legs that part; with gaps animate's
+/// mean IoU fell from 0.876 to 0.863 (docs/paper-map.md).
 CorrespondenceOptions TrajectoryCorrespondenceOptions();
 
 /// Trajectories of the points of contours[0] through every contour (each
