@@ -140,29 +140,25 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
   auto at = [&](int r, int k) { return static_cast<std::size_t>(r) * width + (k - lo[r]); };
   const bool gaps = std::isfinite(gap_open);
   const double extend = gap_extend / u;  // per dense position
-  // prefix[k - lo]: min over k' <= k of d(r - 1, k') - extend k', and its k'.
-  std::vector<double> prefix(width);
-  std::vector<int> prefix_arg(width);
-  auto build_prefix = [&](int r) {
+  // The cheapest gap from row r into positions k taken in increasing order:
+  // a running minimum of d(r, k') − extend k' over k' <= k − max_step − 1,
+  // folded in as k advances.
+  struct GapFrom {
     double run = kInf;
-    int arg = -1;
-    for (int k = lo[r]; k <= hi[r]; ++k) {
-      const double v = d[at(r, k)] - extend * k;
-      if (v < run) run = v, arg = k;
-      prefix[k - lo[r]] = run, prefix_arg[k - lo[r]] = arg;
-    }
+    int arg = -1, next = 0;
   };
-  // The cheapest gap from row r (prefix built) into position k, or kInf.
-  auto gap_into = [&](int r, int k, int* from) {
+  auto gap_into = [&](int r, int k, GapFrom* g) {
     const int last = std::min(hi[r], k - max_step - 1);
-    if (last < lo[r] || prefix_arg[last - lo[r]] < 0) return kInf;
-    *from = prefix_arg[last - lo[r]];
-    return prefix[last - lo[r]] + gap_open + extend * k;
+    for (; g->next <= last; ++g->next) {
+      const double v = d[at(r, g->next)] - extend * g->next;
+      if (v < g->run) g->run = v, g->arg = g->next;
+    }
+    return g->arg < 0 ? kInf : g->run + gap_open + extend * k;
   };
   d[at(0, 0)] = cost(start, d_start);
   for (int r = 1; r < na; ++r) {
     const int i = (start + r) % na;
-    if (gaps) build_prefix(r - 1);
+    GapFrom from_previous{kInf, -1, lo[r - 1]};
     for (int k = lo[r]; k <= hi[r]; ++k) {
       double best = kInf;
       int arg = -1;
@@ -172,9 +168,8 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
         if (v < best) best = v, arg = st;
       }
       if (gaps) {
-        int from = -1;
-        const double v = gap_into(r - 1, k, &from);
-        if (v < best) best = v, arg = k - from;
+        const double v = gap_into(r - 1, k, &from_previous);
+        if (v < best) best = v, arg = k - from_previous.arg;
       }
       if (arg < 0 || best == kInf) continue;
       d[at(r, k)] = best + cost(i, (d_start + k) % m);
@@ -190,10 +185,9 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
     if (v < best) best = v, k = kk;
   }
   if (gaps) {
-    build_prefix(na - 1);
-    int from = -1;
-    const double v = gap_into(na - 1, m, &from);
-    if (v < best) best = v, k = from;
+    GapFrom from_last{kInf, -1, lo[na - 1]};
+    const double v = gap_into(na - 1, m, &from_last);
+    if (v < best) best = v, k = from_last.arg;
   }
   if (k < 0) return {};
   std::vector<double> out(na);
