@@ -177,6 +177,11 @@ python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["
 expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"
 expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"
 expect_bad_input "animate empty mask" "$work/an3" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/blank.png" --reference "$work/refw" --output "$work/an3"
+# A reference frame of another size than its mask: named, exit 2.
+mkdir -p "$work/refsize" && cp "$work"/refw/*.png "$work/refsize/"
+cp "$work/pt/mask_0000.png" "$work/refsize/frame_0003.png"
+expect_bad_input "animate reference frame size" "$work/an8" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refsize" --output "$work/an8"
+grep -q 'frame_0003.png' "$work/stderr" && pass || fail "animate reference frame size names the file"
 expect_bad_input "animate bad synthesis" "$work/an7" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an7" --synthesis rigid
 expect_bad_input "animate bad background" "$work/an4" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an4" --background purple
 # --start auto finds the reference frame the photo was posed at (photo =

@@ -169,14 +169,8 @@ int RunAnimate(int argc, char** argv) {
 
   const cv::Mat image = ReadImage(image_path);
   const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox);
-  const MaskSequence ref = ReadMaskFolder(reference);
-  std::vector<cv::Mat> ref_images;
-  if (options.reference_colour_weight > 0) ref_images = ReadFrameImages(reference);
-  for (const cv::Mat& im : ref_images) {
-    if (im.size() != ref.masks[0].size()) {
-      throw InputError(reference, "has frames of another size than its masks");
-    }
-  }
+  const MaskSequence ref = ReadMaskFolder(reference, options.reference_colour_weight > 0);
+  const std::vector<cv::Mat>& ref_images = ref.images;
   const double colours = ref_images.empty() ? 0.0 : options.reference_colour_weight;
 
   Progress bar("animate", static_cast<int>(ref.masks.size()), quiet);

@@ -103,12 +103,18 @@ std::vector<FrameEntry> ListFrameFolder(const fs::path& folder) {
   return frames;
 }
 
-MaskSequence ReadMaskFolder(const fs::path& folder) {
+MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
   MaskSequence seq;
+  bool colours = with_images;
   cv::Size size;
   for (const FrameEntry& e : ListFrameFolder(folder)) {
-    const fs::path& source = !e.mask.empty() ? e.mask : e.image;
-    cv::Mat mask = ReadMask(source);
+    const bool from_image = e.mask.empty();
+    // The image is decoded once, for its colours and, without a mask of
+    // its own, for the mask it carries.
+    cv::Mat image;
+    if ((colours || from_image) && !e.image.empty()) image = ReadImage(e.image);
+    cv::Mat mask = from_image ? MaskFromImage(image) : ReadMask(e.mask);
+    const fs::path& source = from_image ? e.image : e.mask;
     if (seq.masks.empty()) {
       size = mask.size();
     } else if (mask.size() != size) {
@@ -117,21 +123,25 @@ MaskSequence ReadMaskFolder(const fs::path& folder) {
                            " but the folder's first mask is " + std::to_string(size.width) + "x" +
                            std::to_string(size.height));
     }
+    if (colours) {
+      // No colours for the sequence when a frame has none: a mask without
+      // its image, or an image without alpha taken as the mask itself.
+      if (image.empty() || (from_image && image.channels() != 4)) {
+        colours = false;
+        seq.images.clear();
+      } else if (image.size() != mask.size()) {
+        throw InputError(e.image.string(), "is " + std::to_string(image.cols) + "x" +
+                                               std::to_string(image.rows) + " but its mask is " +
+                                               std::to_string(mask.cols) + "x" +
+                                               std::to_string(mask.rows));
+      } else {
+        seq.images.push_back(std::move(image));
+      }
+    }
     seq.indices.push_back(e.index);
     seq.masks.push_back(std::move(mask));
   }
   return seq;
-}
-
-std::vector<cv::Mat> ReadFrameImages(const fs::path& folder) {
-  std::vector<cv::Mat> images;
-  for (const FrameEntry& e : ListFrameFolder(folder)) {
-    if (e.image.empty()) return {};
-    cv::Mat image = ReadImage(e.image);
-    if (e.mask.empty() && image.channels() != 4) return {};  // the image is a mask
-    images.push_back(std::move(image));
-  }
-  return images;
 }
 
 }  // namespace cmotion

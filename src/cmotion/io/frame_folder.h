@@ -34,19 +34,18 @@ bool HasImageExtension(const std::filesystem::path& path);
 
 /// A frame folder's masks in index order: mask_NNNN where present, else the
 /// alpha (or grey level) of the frame image, else the other-named images
-/// themselves taken as masks. Throws InputError on an unreadable file or
-/// masks of different sizes.
+/// themselves taken as masks. With `with_images`, also the colour frames
+/// beside them (CV_8UC3 or CV_8UC4), each file decoded once: every frame's
+/// frame_NNNN image when it has a mask of its own, or its image with alpha
+/// when that is the mask; none at all when a frame has no colours (a folder
+/// of masks alone, or grey images taken as masks). Throws InputError on an
+/// unreadable file, masks of different sizes, or an image of another size
+/// than its mask.
 struct MaskSequence {
   std::vector<int> indices;
-  std::vector<cv::Mat> masks;  // CV_8UC1, 0/255
+  std::vector<cv::Mat> masks;   // CV_8UC1, 0/255
+  std::vector<cv::Mat> images;  // with_images: one per mask, or none
 };
-MaskSequence ReadMaskFolder(const std::filesystem::path& folder);
-
-/// The colour frames beside those masks, in the same order (CV_8UC3 or
-/// CV_8UC4): every frame's frame_NNNN image when it has a mask of its own,
-/// or its image with alpha when that is the mask. Empty when a frame has no
-/// colours (a folder of masks alone, or grey images taken as masks). Throws
-/// InputError on an unreadable file.
-std::vector<cv::Mat> ReadFrameImages(const std::filesystem::path& folder);
+MaskSequence ReadMaskFolder(const std::filesystem::path& folder, bool with_images = false);
 
 }  // namespace cmotion

@@ -97,19 +97,36 @@ TEST(FrameFolder, FrameImagesBesideTheMasks) {
     cv::imwrite((dir / MaskName(t)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
     cv::imwrite((dir / FrameName(t)).string(), cv::Mat(4, 4, CV_8UC3, cv::Scalar(10 * t, 20, 30)));
   }
-  const std::vector<cv::Mat> images = ReadFrameImages(dir);
+  const std::vector<cv::Mat> images = ReadMaskFolder(dir, true).images;
   ASSERT_EQ(images.size(), 2u);
   EXPECT_EQ(images[1].type(), CV_8UC3);
   EXPECT_EQ(images[1].at<cv::Vec3b>(0, 0), cv::Vec3b(10, 20, 30));
   // A frame with a mask and no image: no colours for the sequence.
   cv::imwrite((dir / MaskName(2)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
-  EXPECT_TRUE(ReadFrameImages(dir).empty());
+  EXPECT_TRUE(ReadMaskFolder(dir, true).images.empty());
   fs::remove_all(dir);
   // Masks alone: none.
   const fs::path masks = FreshDir("masks_only");
   cv::imwrite((masks / MaskName(0)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
-  EXPECT_TRUE(ReadFrameImages(masks).empty());
+  EXPECT_TRUE(ReadMaskFolder(masks, true).images.empty());
   fs::remove_all(masks);
+  // Frames with alpha and no masks: the images are the colours, their alpha
+  // the masks.
+  const fs::path rgba = FreshDir("rgba_only");
+  cv::Mat frame(4, 4, CV_8UC4, cv::Scalar(10, 20, 30, 0));
+  frame.at<cv::Vec4b>(1, 2) = {40, 50, 60, 255};
+  cv::imwrite((rgba / FrameName(0)).string(), frame);
+  const MaskSequence seq = ReadMaskFolder(rgba, true);
+  ASSERT_EQ(seq.images.size(), 1u);
+  EXPECT_EQ(seq.images[0].type(), CV_8UC4);
+  EXPECT_EQ(seq.images[0].at<cv::Vec4b>(1, 2), cv::Vec4b(40, 50, 60, 255));
+  EXPECT_EQ(cv::countNonZero(seq.masks[0]), 1);
+  // An image of another size than its mask is an input error.
+  cv::imwrite((rgba / MaskName(1)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
+  cv::imwrite((rgba / FrameName(1)).string(), cv::Mat(5, 4, CV_8UC3, cv::Scalar(1, 2, 3)));
+  EXPECT_THROW(ReadMaskFolder(rgba, true), InputError);
+  EXPECT_NO_THROW(ReadMaskFolder(rgba));  // the masks alone agree
+  fs::remove_all(rgba);
 }
 
 }  // namespace
