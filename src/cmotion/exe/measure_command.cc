@@ -46,10 +46,12 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--stretch-penalty", study.correspondence.stretch_penalty)->capture_default_str();
   app.add_option("--gap-open", study.correspondence.gap_open,
                  "final stage: cost of skipping a stretch of the target (0: no gaps)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--gap-extend", study.correspondence.gap_extend,
                  "final stage: cost per skipped target sample")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--refine", study.correspondence.refine_iterations)->capture_default_str();
   app.add_option("--geometric-weight", study.correspondence.geometric_weight)
       ->capture_default_str();

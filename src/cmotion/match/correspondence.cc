@@ -136,7 +136,7 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
   int width = 1;
   for (int r = 0; r < na; ++r) width = std::max(width, hi[r] - lo[r] + 1);
   std::vector<double> d(static_cast<std::size_t>(na) * width, kInf);
-  std::vector<std::int16_t> back(static_cast<std::size_t>(na) * width, 0);
+  std::vector<std::int32_t> back(static_cast<std::size_t>(na) * width, 0);
   auto at = [&](int r, int k) { return static_cast<std::size_t>(r) * width + (k - lo[r]); };
   const bool gaps = std::isfinite(gap_open);
   const double extend = gap_extend / u;  // per dense position
@@ -173,7 +173,7 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
       }
       if (arg < 0 || best == kInf) continue;
       d[at(r, k)] = best + cost(i, (d_start + k) % m);
-      back[at(r, k)] = static_cast<std::int16_t>(arg);
+      back[at(r, k)] = arg;
     }
   }
   double best = kInf;
@@ -204,6 +204,7 @@ void CorrespondenceOptions::Check() const {
   shape_context.Check();
   CMOTION_CHECK(tps_lambda >= 0) << "CorrespondenceOptions.tps_lambda";
   CMOTION_CHECK(stretch_penalty >= 0) << "CorrespondenceOptions.stretch_penalty";
+  CMOTION_CHECK(gap_open >= 0 && gap_extend >= 0) << "CorrespondenceOptions.gap_open / gap_extend";
   CMOTION_CHECK(turning_weight >= 0) << "CorrespondenceOptions.turning_weight";
   CMOTION_CHECK(appearance_weight >= 0) << "CorrespondenceOptions.appearance_weight";
   CMOTION_CHECK(density >= 1 && density <= 16) << "CorrespondenceOptions.density";
