@@ -508,14 +508,22 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   if (options.smoothing > 0) {
     const int radius = std::max(1, static_cast<int>(std::ceil(3 * options.smoothing)));
     std::vector<double> smooth(na);
+    // The unrolled position of point q (any integer), and whether the step
+    // from q to q + 1 is a gap, which the smoothing does not cross.
+    auto unrolled = [&](int q) {
+      return pos[CyclicIndex(q, na)] + std::floor(static_cast<double>(q) / na) * m;
+    };
+    auto gap_after = [&](int q) { return unrolled(q + 1) - unrolled(q) > 2 * u + 0.5; };
     for (int i = 0; i < na; ++i) {
       double acc = 0, wsum = 0;
-      for (int r = -radius; r <= radius; ++r) {
-        const int q = i + r;
-        const double turns = std::floor(static_cast<double>(q) / na);
-        const double w = std::exp(-0.5 * r * r / (options.smoothing * options.smoothing));
-        acc += w * (pos[CyclicIndex(q, na)] + turns * m);
-        wsum += w;
+      for (int dir : {-1, 1}) {
+        for (int r = dir > 0 ? 1 : 0; r <= radius; ++r) {
+          const int q = i + dir * r;
+          if (r > 0 && gap_after(dir > 0 ? q - 1 : q)) break;
+          const double w = std::exp(-0.5 * r * r / (options.smoothing * options.smoothing));
+          acc += w * unrolled(q);
+          wsum += w;
+        }
       }
       smooth[i] = acc / wsum;
     }
