@@ -21,10 +21,16 @@ Contour SmoothClosed(const Contour& raw, double sigma) {
     w[k + radius] = std::exp(-0.5 * k * k / (sigma * sigma));
     total += w[k + radius];
   }
+  // The contour with `radius` points of each end wrapped onto the other, so
+  // that the taps need no index arithmetic.
+  Contour padded(2, n + 2 * radius);
+  padded.middleCols(radius, n) = raw;
+  padded.leftCols(radius) = raw.rightCols(radius);
+  padded.rightCols(radius) = raw.leftCols(radius);
   Contour out(2, n);
   for (int i = 0; i < n; ++i) {
     Eigen::Vector2d acc = Eigen::Vector2d::Zero();
-    for (int k = -radius; k <= radius; ++k) acc += w[k + radius] * raw.col(((i + k) % n + n) % n);
+    for (int k = 0; k <= 2 * radius; ++k) acc += w[k] * padded.col(i + k);
     out.col(i) = acc / total;
   }
   return out;
