@@ -102,15 +102,14 @@ std::vector<int> MonotoneChoice(const std::vector<int>& outliers,
 // all of [0, m] when half_width >= m. Returns each point's unrolled dense
 // position, or an empty vector when the band holds no path.
 //
-// With gap_open finite, a step may also skip any longer stretch of b (b's
+// With gap_open > 0, a step may also skip any longer stretch of b (b's
 // material that a does not show, such as the inner sides of two legs that
 // have parted) at gap_open + gap_extend per skipped sample of b, found in
 // O(1) per cell from a running minimum over the previous row.
 template <class CostFn>
 std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, int d_start, int u,
                                 double mu, const std::vector<int>& centre, int half_width,
-                                double gap_open = std::numeric_limits<double>::infinity(),
-                                double gap_extend = 0) {
+                                double gap_open = 0, double gap_extend = 0) {
   CMOTION_CHECK(na > 0 && m > 0);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const int max_step = 2 * u;
@@ -138,7 +137,7 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
   std::vector<double> d(static_cast<std::size_t>(na) * width, kInf);
   std::vector<std::int32_t> back(static_cast<std::size_t>(na) * width, 0);
   auto at = [&](int r, int k) { return static_cast<std::size_t>(r) * width + (k - lo[r]); };
-  const bool gaps = std::isfinite(gap_open);
+  const bool gaps = gap_open > 0;
   const double extend = gap_extend / u;  // per dense position
   // The cheapest gap from row r into positions k taken in increasing order:
   // a running minimum of d(r, k') − extend k' over k' <= k − max_step − 1,
@@ -455,24 +454,21 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
             : anchor(i);
   }
   const int half_width = options.band > 0 ? options.band * u : m;
-  const double gap_open =
-      options.gap_open > 0 ? options.gap_open : std::numeric_limits<double>::infinity();
   const int half = na / 2;
   std::vector<double> pos(na);
   auto align = [&](const auto& c, int anchor0, int anchor_half) {
-    std::vector<double> first = AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty,
-                                            centre, half_width, gap_open, options.gap_extend);
-    if (first.empty()) {
-      first = AlignCycles(na, m, c, 0, anchor0, u, options.stretch_penalty, centre, m, gap_open,
-                          options.gap_extend);
-    }
-    std::vector<double> second =
-        AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, half_width,
-                    gap_open, options.gap_extend);
-    if (second.empty()) {
-      second = AlignCycles(na, m, c, half, anchor_half, u, options.stretch_penalty, centre, m,
-                           gap_open, options.gap_extend);
-    }
+    // One pass from a's point `start`, within the band or, when the band
+    // holds no path, over the whole contour.
+    auto pass = [&](int start, int anchor_pos) {
+      std::vector<double> p = AlignCycles(na, m, c, start, anchor_pos, u, options.stretch_penalty,
+                                          centre, half_width, options.gap_open, options.gap_extend);
+      if (p.empty()) {
+        p = AlignCycles(na, m, c, start, anchor_pos, u, options.stretch_penalty, centre, m,
+                        options.gap_open, options.gap_extend);
+      }
+      return p;
+    };
+    const std::vector<double> first = pass(0, anchor0), second = pass(half, anchor_half);
     CMOTION_CHECK(!first.empty() && !second.empty()) << "alignment found no path";
     for (int i = 0; i < na; ++i) {
       const bool near_first_start = i < na / 4 || i >= na - na / 4;
@@ -515,15 +511,18 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
       return pos[CyclicIndex(q, na)] + std::floor(static_cast<double>(q) / na) * m;
     };
     auto gap_after = [&](int q) { return unrolled(q + 1) - unrolled(q) > 2 * u + 0.5; };
+    std::vector<double> weight(radius + 1);
+    for (int r = 0; r <= radius; ++r) {
+      weight[r] = std::exp(-0.5 * r * r / (options.smoothing * options.smoothing));
+    }
     for (int i = 0; i < na; ++i) {
       double acc = 0, wsum = 0;
       for (int dir : {-1, 1}) {
         for (int r = dir > 0 ? 1 : 0; r <= radius; ++r) {
           const int q = i + dir * r;
           if (r > 0 && gap_after(dir > 0 ? q - 1 : q)) break;
-          const double w = std::exp(-0.5 * r * r / (options.smoothing * options.smoothing));
-          acc += w * unrolled(q);
-          wsum += w;
+          acc += weight[r] * unrolled(q);
+          wsum += weight[r];
         }
       }
       smooth[i] = acc / wsum;
