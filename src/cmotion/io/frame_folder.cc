@@ -115,26 +115,16 @@ MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
     if ((colours || from_image) && !e.image.empty()) image = ReadImage(e.image);
     cv::Mat mask = from_image ? MaskFromImage(image) : ReadMask(e.mask);
     const fs::path& source = from_image ? e.image : e.mask;
-    if (seq.masks.empty()) {
-      size = mask.size();
-    } else if (mask.size() != size) {
-      throw InputError(source.string(),
-                       "is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) +
-                           " but the folder's first mask is " + std::to_string(size.width) + "x" +
-                           std::to_string(size.height));
-    }
+    if (seq.masks.empty()) size = mask.size();
+    CheckSameSize(mask, size, source, "the folder's first mask");
     if (colours) {
       // No colours for the sequence when a frame has none: a mask without
       // its image, or an image without alpha taken as the mask itself.
       if (image.empty() || (from_image && image.channels() != 4)) {
         colours = false;
         seq.images.clear();
-      } else if (image.size() != mask.size()) {
-        throw InputError(e.image.string(), "is " + std::to_string(image.cols) + "x" +
-                                               std::to_string(image.rows) + " but its mask is " +
-                                               std::to_string(mask.cols) + "x" +
-                                               std::to_string(mask.rows));
       } else {
+        CheckSameSize(image, mask.size(), e.image, "its mask");
         seq.images.push_back(std::move(image));
       }
     }

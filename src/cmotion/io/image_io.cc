@@ -123,10 +123,11 @@ cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background) {
   return out;
 }
 
-void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path) {
+void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path,
+                   const std::string& against) {
   if (mask.size() != size) {
     throw InputError(path.string(), "is " + std::to_string(mask.cols) + "x" +
-                                        std::to_string(mask.rows) + " but its image is " +
+                                        std::to_string(mask.rows) + " but " + against + " is " +
                                         std::to_string(size.width) + "x" +
                                         std::to_string(size.height));
   }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -25,8 +26,10 @@ cv::Mat MaskFromImage(const cv::Mat& image);
 /// size): CV_8UC3, rounded to nearest.
 cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background);
 
-/// Throws InputError naming `path` unless `mask` has the size `size`.
-void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path);
+/// Throws InputError naming `path` unless `mask` has the size `size`, that
+/// of `against` ("<path>: is WxH but <against> is WxH").
+void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path,
+                   const std::string& against = "its image");
 
 /// Encodes `image` to PNG and writes it to `path` through a temporary file
 /// renamed into place, so a failure never leaves a partial file.
