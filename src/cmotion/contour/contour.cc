@@ -189,6 +189,35 @@ Contour ExtractContour(const cv::Mat& mask, const ContourOptions& options,
   return ResampleClosed(ExtractBoundary(mask, options, source), options.points);
 }
 
+Eigen::VectorXd InwardWidths(const Contour& polygon, const cv::Mat& mask, int span) {
+  CMOTION_CHECK(mask.type() == CV_8UC1) << "InwardWidths: an 8-bit mask";
+  CMOTION_CHECK_GE(span, 1) << "InwardWidths: span";
+  const int n = static_cast<int>(polygon.cols());
+  // Pixel (x, y) covers [x, x + 1) x [y, y + 1).
+  auto inside = [&](const Eigen::Vector2d& p) {
+    const double x = std::floor(p.x()), y = std::floor(p.y());
+    return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows &&
+           mask.at<uchar>(static_cast<int>(y), static_cast<int>(x)) != 0;
+  };
+  const double longest = std::hypot(mask.cols, mask.rows);
+  Eigen::VectorXd width = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n && n > 2; ++i) {
+    const Eigen::Vector2d chord =
+        polygon.col((i + span) % n) - polygon.col(((i - span) % n + n) % n);
+    if (chord.norm() < 1e-9) continue;
+    Eigen::Vector2d normal = Eigen::Vector2d(-chord.y(), chord.x()).normalized();
+    const Eigen::Vector2d p = polygon.col(i);
+    if (!inside(p + 1.5 * normal)) {
+      normal = -normal;
+      if (!inside(p + 1.5 * normal)) continue;
+    }
+    double d = 1.5;
+    while (d < longest && inside(p + (d + 0.5) * normal)) d += 0.5;
+    width(i) = d + 0.25;  // the ray left between d and d + 0.5
+  }
+  return width;
+}
+
 cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size) {
   cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
   // fillPoly works in pixel-index coordinates (pixel centres at integers),

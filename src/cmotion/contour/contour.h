@@ -69,6 +69,12 @@ Eigen::Vector2d PointAtArc(const Contour& polygon, const Eigen::VectorXd& arc, d
 double ProjectToPolygon(const Contour& polygon, const Eigen::VectorXd& arc,
                         const Eigen::Vector2d& q, int first, int count, double* distance = nullptr);
 
+/// Each vertex's width: how far the ray from it along the inward normal (the
+/// chord over +-span vertices turned a quarter, towards the side where
+/// `mask`, CV_8UC1, is set 1.5 px in) runs before it leaves the mask, in
+/// pixels, to within 0.5. 0 where neither side is inside.
+Eigen::VectorXd InwardWidths(const Contour& polygon, const cv::Mat& mask, int span = 3);
+
 /// Fills the closed polygon into a CV_8UC1 0/255 mask of `size` (pixel
 /// centres inside the polygon).
 cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size);

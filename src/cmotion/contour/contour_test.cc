@@ -106,5 +106,36 @@ TEST(Contour, ArcHelpersAgree) {
   }
 }
 
+// The vertex of `c` nearest to (x, y).
+int NearestVertex(const Contour& c, double x, double y) {
+  Eigen::Index best = 0;
+  (c.colwise() - Eigen::Vector2d(x, y)).colwise().squaredNorm().minCoeff(&best);
+  return static_cast<int>(best);
+}
+
+TEST(Contour, InwardWidthsRunToTheFirstExit) {
+  // A U: two bars 10 px wide, 30 px apart, joined by a 12 px base.
+  cv::Mat u(100, 120, CV_8UC1, cv::Scalar(0));
+  u(cv::Rect(20, 10, 10, 70)).setTo(255);
+  u(cv::Rect(60, 10, 10, 70)).setTo(255);
+  u(cv::Rect(20, 68, 50, 12)).setTo(255);
+  const Contour c = ExtractContour(u, {});
+  const Eigen::VectorXd w = InwardWidths(c, u);
+  // The bars' outer and inner sides: across one bar, not the gap.
+  for (double x : {20.0, 30.0, 60.0, 70.0}) EXPECT_NEAR(w(NearestVertex(c, x, 40)), 10, 0.5) << x;
+  // The base's underside and the gap's floor: the base's thickness.
+  EXPECT_NEAR(w(NearestVertex(c, 45, 80)), 12, 0.5);
+  EXPECT_NEAR(w(NearestVertex(c, 45, 68)), 12, 0.5);
+  // A bar's top, 10 px wide: with chords short enough to stay on it, its
+  // length down to the base's underside.
+  EXPECT_NEAR(InwardWidths(c, u, 1)(NearestVertex(c, 25, 10)), 70, 0.5);
+  // A disc: the diameter, wherever the normal is radial.
+  cv::Mat disc(100, 100, CV_8UC1, cv::Scalar(0));
+  cv::circle(disc, cv::Point(50, 50), 30, cv::Scalar(255), cv::FILLED);
+  const Eigen::VectorXd d = InwardWidths(ExtractContour(disc, {}), disc);
+  EXPECT_GT(d.minCoeff(), 58);
+  EXPECT_LT(d.maxCoeff(), 63);
+}
+
 }  // namespace
 }  // namespace cmotion

@@ -115,6 +115,11 @@ int RunAnimate(int argc, char** argv) {
   bool no_carve = false;
   app.add_flag("--no-carve", no_carve,
                "keep the whole moved photo where the reference shows background inside it");
+  app.add_option("--carve-width-gain", options.carve_width_gain,
+                 "carving: how much of the photo's width difference to the reference widens or "
+                 "narrows the gaps cut between its parts (0: the reference's gaps)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   std::string start_frame = "0";
   app.add_option("--start", start_frame,
                  "reference frame the photo's pose matches (the motion plays from it): a "
@@ -209,6 +214,7 @@ int RunAnimate(int argc, char** argv) {
                             {"anchor_weight", options.synthesis.anchor_weight},
                             {"carve", options.carve},
                             {"carve_margin", options.carve_margin},
+                            {"carve_width_gain", options.carve_width_gain},
                             {"mesh_overlay", options.mesh_overlay},
                             {"trajectories", chain},
                             {"trajectory_smoothing", options.trajectory_smoothing},
@@ -223,6 +229,7 @@ int RunAnimate(int argc, char** argv) {
                             {"frames", tm.frames},
                             {"total", total}}}};
     if (!result.start_distances.empty()) run["start_distances"] = result.start_distances;
+    if (options.carve) run["carve_inner_margin"] = result.carve_inner_margin;
     const std::string text = run.dump(1) + "\n";
     WriteFileAtomically(out / "run.json", text.data(), text.size());
     out.Commit();

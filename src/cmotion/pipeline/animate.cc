@@ -24,6 +24,10 @@ namespace cmotion {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Within this many pixels of the render's own edge the carving keeps
+// `carve_margin` around the carried silhouette (docs/paper-map.md).
+constexpr int kCarveEdgeBand = 3;
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -75,6 +79,53 @@ cv::Mat CarryReferenceMask(const cv::Mat& ref_mask, const Points2& synthesized,
   return out;
 }
 
+// How much farther each side of the photo's limbs reaches from their axes
+// than its partners' on the reference at rest, scaled to the photo (< 0:
+// the photo is slimmer): the median of (w_photo - ratio w_reference) / 2
+// over the photo's points narrower than a sixth of its height (the limbs,
+// whose edges the carving's gaps run along), w the widths along the inward
+// normals.
+double SideWidthDifference(const Contour& photo, const cv::Mat& photo_mask,
+                           const Contour& reference, const cv::Mat& reference_mask,
+                           const Eigen::VectorXd& partner, double ratio) {
+  const Eigen::VectorXd wp = InwardWidths(photo, photo_mask);
+  const Eigen::VectorXd wr = InwardWidths(reference, reference_mask);
+  const double limb = ContourHeight(photo) / 6;
+  const int n_ref = static_cast<int>(reference.cols());
+  std::vector<double> side;
+  for (Eigen::Index i = 0; i < photo.cols(); ++i) {
+    const int j = static_cast<int>(std::lround(partner(i))) % n_ref;
+    if (wp(i) > 0 && wp(i) < limb && wr(j) > 0) side.push_back((wp(i) - ratio * wr(j)) / 2);
+  }
+  if (side.empty()) return 0;
+  std::nth_element(side.begin(), side.begin() + side.size() / 2, side.end());
+  return side[side.size() / 2];
+}
+
+// What the carving keeps of the render with coverage `alpha` (CV_8UC1), from
+// the reference silhouette carried into the frame (`carried`, 0/255), both
+// only read inside `roi`: within `band` px of the render's own edge, the
+// carried silhouette grown by `outer` px; elsewhere grown by `inner` px
+// (< 0: shrunk), so that the gaps it cuts between parts are as wide as the
+// photo's slimmer or stouter parts leave them.
+cv::Mat CarveKeep(const cv::Mat& carried, const cv::Mat& alpha, const cv::Rect& roi, double outer,
+                  double inner, int band) {
+  const cv::Mat c = carried(roi);
+  cv::Mat to_carried, to_background;
+  cv::distanceTransform(~c, to_carried, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::distanceTransform(c, to_background, cv::DIST_L2, cv::DIST_MASK_5);
+  const cv::Mat near_carried = to_carried <= outer;
+  const cv::Mat interior =
+      inner >= 0 ? cv::Mat(to_carried <= inner) : cv::Mat(to_background > -inner);
+  const cv::Mat covered = alpha(roi) > 127;
+  cv::Mat core;
+  cv::erode(covered, core,
+            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * band + 1, 2 * band + 1)));
+  cv::Mat keep = cv::Mat::zeros(carried.size(), CV_8UC1);
+  keep(roi).setTo(255, interior | (near_carried & covered & ~core));
+  return keep;
+}
+
 // The mesh's edges, drawn anti-aliased on `frame` (CV_8UC4) with the
 // contour edges (the handles) in their own colour (Figs. 8 and 10).
 void DrawMesh(const TriangleMesh& mesh, const Points2& vertices, cv::Mat* frame) {
@@ -103,6 +154,9 @@ void AnimateOptions::Check() const {
   CMOTION_CHECK_GE(start, -1) << "AnimateOptions.start";
   CMOTION_CHECK(supersample >= 1 && supersample <= 8) << "AnimateOptions.supersample";
   CMOTION_CHECK_GE(reference_colour_weight, 0) << "AnimateOptions.reference_colour_weight";
+  CMOTION_CHECK_GE(carve_margin, 0) << "AnimateOptions.carve_margin";
+  CMOTION_CHECK(carve_width_gain >= 0 && carve_width_gain <= 10)
+      << "AnimateOptions.carve_width_gain";
 }
 
 cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask) {
@@ -192,6 +246,14 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   const double ratio = ContourHeight(s1) / std::max(1.0, ContourHeight(m[0]));
   const ShapeSynthesizer synthesizer(s1, partner, n_ref, ratio, options.synthesis);
   const std::vector<Eigen::Vector2d> root = TrackRoot(traj);
+  // The carving's margin inside the render, from the two bodies' widths
+  // (at most 5% of the photo's height either way).
+  const double height_limit = 0.05 * ContourHeight(s1);
+  result.carve_inner_margin =
+      options.carve_margin +
+      std::clamp(options.carve_width_gain *
+                     SideWidthDifference(s1, photo_mask, m[0], reference[start], partner, ratio),
+                 -height_limit, height_limit);
 
   t0 = Clock::now();
   const TriangleMesh mesh = TriangulateContour(s1);
@@ -239,11 +301,19 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
         // Where the reference shows background inside the moved photo
         // (legs that touch in the photo and part in the motion, holes), the
         // photo is cut.
-        keep = CarryReferenceMask(reference[start + t], targets, synthesizer.PartnerPoints(traj[t]),
-                                  box, alpha.size(), 4);
-        const int r = options.carve_margin;
-        cv::dilate(keep, keep,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+        const int pad =
+            static_cast<int>(std::ceil(std::max({static_cast<double>(options.carve_margin),
+                                                 std::abs(result.carve_inner_margin),
+                                                 static_cast<double>(kCarveEdgeBand)}))) +
+            2;
+        const cv::Rect roi =
+            cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
+            cv::Rect(0, 0, alpha.cols, alpha.rows);
+        const cv::Mat carried =
+            CarryReferenceMask(reference[start + t], targets, synthesizer.PartnerPoints(traj[t]),
+                               roi, alpha.size(), 4);
+        keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin,
+                         kCarveEdgeBand);
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
       }
       if (!keep.empty()) {

@@ -38,8 +38,13 @@ struct AnimateOptions {
   /// Cut the moved photo where the reference silhouette, carried into the
   /// frame by a TPS on the contour partners, shows background farther than
   /// `carve_margin` pixels from it (the photo's touching legs parting).
+  /// Away from the render's own edge the margin is carve_margin plus
+  /// carve_width_gain times how much wider each side of the photo's parts
+  /// is than the reference's (negative where the photo is slimmer: the gaps
+  /// between its parts are wider than the reference's).
   bool carve = true;
   int carve_margin = 2;
+  double carve_width_gain = 1.5;
   /// Draw the deformed mesh on the frames (white; the contour in red). The
   /// masks are not affected.
   bool mesh_overlay = false;
@@ -65,6 +70,9 @@ struct AnimateResult {
   /// Eq. 16 distance of the photo's shape to each reference frame (filled
   /// when the start was chosen automatically).
   std::vector<double> start_distances;
+  /// The carving's margin away from the render's edge, pixels (< 0: inside
+  /// the carried silhouette; AnimateOptions::carve_width_gain).
+  double carve_inner_margin = 0;
   AnimateTimings timings;
 };
 
