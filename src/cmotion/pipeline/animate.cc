@@ -104,25 +104,31 @@ double SideWidthDifference(const Contour& photo, const cv::Mat& photo_mask,
 
 // What the carving keeps of the render with coverage `alpha` (CV_8UC1), from
 // the reference silhouette carried into the frame (`carried`, 0/255), both
-// only read inside `roi`: within `band` px of the render's own edge, the
-// carried silhouette grown by `outer` px; elsewhere grown by `inner` px
-// (< 0: shrunk), so that the gaps it cuts between parts are as wide as the
-// photo's slimmer or stouter parts leave them.
+// only read inside `roi`: the carried silhouette grown by `outer` px; where
+// `inner` is larger, by `inner` px (gaps narrowed), and where it is smaller,
+// the cuts that reach farther than `band` px into the render are widened by
+// outer - inner px, so that the gaps between parts are as wide as the
+// photo's slimmer or stouter parts leave them. Only gaps are widened: where
+// the carried silhouette merely falls short of the render's own edge, the
+// edge is cut to outer px from it as before, not hollowed out.
 cv::Mat CarveKeep(const cv::Mat& carried, const cv::Mat& alpha, const cv::Rect& roi, double outer,
                   double inner, int band) {
-  const cv::Mat c = carried(roi);
-  cv::Mat to_carried, to_background;
-  cv::distanceTransform(~c, to_carried, cv::DIST_L2, cv::DIST_MASK_5);
-  cv::distanceTransform(c, to_background, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::Mat to_carried;
+  cv::distanceTransform(~carried(roi), to_carried, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::Mat keep = cv::Mat::zeros(carried.size(), CV_8UC1);
+  if (inner >= outer) {
+    keep(roi).setTo(255, to_carried <= inner);
+    return keep;
+  }
   const cv::Mat near_carried = to_carried <= outer;
-  const cv::Mat interior =
-      inner >= 0 ? cv::Mat(to_carried <= inner) : cv::Mat(to_background > -inner);
   const cv::Mat covered = alpha(roi) > 127;
   cv::Mat core;
   cv::erode(covered, core,
             cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * band + 1, 2 * band + 1)));
-  cv::Mat keep = cv::Mat::zeros(carried.size(), CV_8UC1);
-  keep(roi).setTo(255, interior | (near_carried & covered & ~core));
+  const cv::Mat deep_cut = covered & ~near_carried & core;
+  cv::Mat to_cut;
+  cv::distanceTransform(~deep_cut, to_cut, cv::DIST_L2, cv::DIST_MASK_5);
+  keep(roi).setTo(255, near_carried & ~(to_cut <= outer - inner));
   return keep;
 }
 
