@@ -17,10 +17,16 @@ namespace {
 
 std::atomic<int> temp_counter{0};
 
+// `out/` names the folder out: its trailing separators are dropped.
+fs::path WithoutTrailingSeparators(fs::path p) {
+  while (p.has_relative_path() && p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
 fs::path Absolute(const fs::path& p) {
   std::error_code ec;
   fs::path abs = fs::weakly_canonical(fs::absolute(p, ec), ec);
-  return ec ? fs::absolute(p) : abs;
+  return WithoutTrailingSeparators(ec ? fs::absolute(p) : abs);
 }
 
 bool IsWithin(const fs::path& inner, const fs::path& outer) {
@@ -109,7 +115,7 @@ void CheckOutputTarget(const fs::path& output, const std::vector<fs::path>& inpu
 }
 
 OutputFolder::OutputFolder(fs::path target, const std::vector<fs::path>& inputs)
-    : target_(std::move(target)) {
+    : target_(WithoutTrailingSeparators(std::move(target))) {
   CheckOutputTarget(target_, inputs);
   std::error_code ec;
   if (fs::exists(target_, ec)) {

@@ -142,6 +142,14 @@ TEST_F(ImageIoTest, OutputFolderAppearsOnlyOnCommit) {
   EXPECT_TRUE(fs::exists(target / "thesis.docx"));
 }
 
+TEST_F(ImageIoTest, OutputFolderWithATrailingSeparator) {
+  OutputFolder folder(dir_.string() + "/out/");
+  WritePng(folder / "frame_0000.png", cv::Mat(2, 2, CV_8UC1, cv::Scalar(9)));
+  folder.Commit();
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "frame_0000.png"));
+  EXPECT_EQ(CountEntries(dir_), 1);
+}
+
 TEST_F(ImageIoTest, OutputMayNotOverwriteOrContainAnInput) {
   fs::create_directories(dir_ / "in");
   EXPECT_THROW(CheckOutputTarget(dir_ / "in", {dir_ / "in"}), InputError);
