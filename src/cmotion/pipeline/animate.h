@@ -38,10 +38,10 @@ struct AnimateOptions {
   /// Cut the moved photo where the reference silhouette, carried into the
   /// frame by a TPS on the contour partners, shows background farther than
   /// `carve_margin` pixels from it (the photo's touching legs parting).
-  /// Away from the render's own edge the margin is carve_margin plus
-  /// carve_width_gain times how much wider each side of the photo's parts
-  /// is than the reference's (negative where the photo is slimmer: the gaps
-  /// between its parts are wider than the reference's).
+  /// The gaps cut between parts follow the two bodies' widths: each side of
+  /// a gap moves by carve_width_gain times how much wider each side of the
+  /// photo's limbs is than the reference's (SideWidthDifference, CarveKeep
+  /// in pipeline/carve.h): a slimmer photo gets wider gaps.
   bool carve = true;
   int carve_margin = 2;
   double carve_width_gain = 1.5;
@@ -70,8 +70,8 @@ struct AnimateResult {
   /// Eq. 16 distance of the photo's shape to each reference frame (filled
   /// when the start was chosen automatically).
   std::vector<double> start_distances;
-  /// The carving's margin away from the render's edge, pixels (< 0: inside
-  /// the carried silhouette; AnimateOptions::carve_width_gain).
+  /// Where the sides of the carved gaps lie, pixels beyond the carried
+  /// reference silhouette (< 0: inside it; AnimateOptions::carve_width_gain).
   double carve_inner_margin = 0;
   AnimateTimings timings;
 };

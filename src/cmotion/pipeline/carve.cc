@@ -1,0 +1,93 @@
+#include "cmotion/pipeline/carve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/match/tps.h"
+
+namespace cmotion {
+
+cv::Mat CarryReferenceMask(const cv::Mat& ref_mask, const Points2& synthesized,
+                           const Points2& partners, const cv::Rect& box, cv::Size size, int step) {
+  const int count = std::min<int>(100, static_cast<int>(synthesized.cols()));
+  Points2 src(2, count), dst(2, count);
+  for (int k = 0; k < count; ++k) {
+    const int i = static_cast<int>(static_cast<long>(k) * synthesized.cols() / count);
+    src.col(k) = synthesized.col(i);
+    dst.col(k) = partners.col(i);
+  }
+  const ThinPlateSpline tps(src, dst, 0.1);
+  const int gw = box.width / step + 2, gh = box.height / step + 2;
+  Points2 grid(2, gw * gh);
+  for (int gy = 0; gy < gh; ++gy) {
+    for (int gx = 0; gx < gw; ++gx) {
+      grid.col(gy * gw + gx) << box.x + gx * step, box.y + gy * step;
+    }
+  }
+  const Points2 mapped = tps.Apply(grid);
+  cv::Mat out = cv::Mat::zeros(size, CV_8UC1);
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    const double fy = static_cast<double>(y - box.y) / step;
+    const int gy = std::min(gh - 2, static_cast<int>(fy));
+    const double wy = fy - gy;
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      const double fx = static_cast<double>(x - box.x) / step;
+      const int gx = std::min(gw - 2, static_cast<int>(fx));
+      const double wx = fx - gx;
+      const Eigen::Vector2d p =
+          (1 - wy) * ((1 - wx) * mapped.col(gy * gw + gx) + wx * mapped.col(gy * gw + gx + 1)) +
+          wy *
+              ((1 - wx) * mapped.col((gy + 1) * gw + gx) + wx * mapped.col((gy + 1) * gw + gx + 1));
+      const int rx = static_cast<int>(std::lround(p.x())),
+                ry = static_cast<int>(std::lround(p.y()));
+      if (rx >= 0 && ry >= 0 && rx < ref_mask.cols && ry < ref_mask.rows &&
+          ref_mask.at<uchar>(ry, rx)) {
+        out.at<uchar>(y, x) = 255;
+      }
+    }
+  }
+  return out;
+}
+
+double SideWidthDifference(const Contour& photo, const cv::Mat& photo_mask,
+                           const Contour& reference, const cv::Mat& reference_mask,
+                           const Eigen::VectorXd& partner, double ratio) {
+  const Eigen::VectorXd wp = InwardWidths(photo, photo_mask);
+  const Eigen::VectorXd wr = InwardWidths(reference, reference_mask);
+  const double limb = ContourHeight(photo) / 6;
+  const int n_ref = static_cast<int>(reference.cols());
+  std::vector<double> side;
+  for (Eigen::Index i = 0; i < photo.cols(); ++i) {
+    const int j = static_cast<int>(std::lround(partner(i))) % n_ref;
+    if (wp(i) > 0 && wp(i) < limb && wr(j) > 0) side.push_back((wp(i) - ratio * wr(j)) / 2);
+  }
+  if (side.empty()) return 0;
+  std::nth_element(side.begin(), side.begin() + side.size() / 2, side.end());
+  return side[side.size() / 2];
+}
+
+cv::Mat CarveKeep(const cv::Mat& carried, const cv::Mat& alpha, const cv::Rect& roi, double outer,
+                  double inner, int band) {
+  cv::Mat to_carried;
+  cv::distanceTransform(~carried(roi), to_carried, cv::DIST_L2, cv::DIST_MASK_5);
+  cv::Mat keep = cv::Mat::zeros(carried.size(), CV_8UC1);
+  if (inner >= outer) {
+    keep(roi).setTo(255, to_carried <= inner);
+    return keep;
+  }
+  const cv::Mat near_carried = to_carried <= outer;
+  const cv::Mat covered = alpha(roi) > 127;
+  cv::Mat core;
+  cv::erode(covered, core,
+            cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * band + 1, 2 * band + 1)));
+  const cv::Mat deep_cut = covered & ~near_carried & core;
+  cv::Mat to_cut;
+  cv::distanceTransform(~deep_cut, to_cut, cv::DIST_L2, cv::DIST_MASK_5);
+  keep(roi).setTo(255, near_carried & ~(to_cut <= outer - inner));
+  return keep;
+}
+
+}  // namespace cmotion
