@@ -149,14 +149,16 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   const double ratio = ContourHeight(s1) / std::max(1.0, ContourHeight(m[0]));
   const ShapeSynthesizer synthesizer(s1, partner, n_ref, ratio, options.synthesis);
   const std::vector<Eigen::Vector2d> root = TrackRoot(traj);
-  // The carving's margin inside the render, from the two bodies' widths
-  // (at most 5% of the photo's height either way).
+  // Where the sides of the carved gaps lie, from the two bodies' widths: a
+  // slimmer photo's gaps are widened (by at most 5% of its height); a
+  // stouter one's are not narrowed, which closes the narrow gaps between a
+  // stout photo's legs mid-stride that its truth still shows.
   const double height_limit = 0.05 * ContourHeight(s1);
   result.carve_inner_margin =
       options.carve_margin +
       std::clamp(options.carve_width_gain *
                      SideWidthDifference(s1, photo_mask, m[0], reference[start], partner, ratio),
-                 -height_limit, height_limit);
+                 -height_limit, 0.0);
 
   t0 = Clock::now();
   const TriangleMesh mesh = TriangulateContour(s1);

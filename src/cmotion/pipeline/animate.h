@@ -41,7 +41,8 @@ struct AnimateOptions {
   /// The gaps cut between parts follow the two bodies' widths: each side of
   /// a gap moves by carve_width_gain times how much wider each side of the
   /// photo's limbs is than the reference's (SideWidthDifference, CarveKeep
-  /// in pipeline/carve.h): a slimmer photo gets wider gaps.
+  /// in pipeline/carve.h): a slimmer photo gets wider gaps (a stouter one
+  /// the reference's, not narrower: that closes narrow gaps).
   bool carve = true;
   int carve_margin = 2;
   double carve_width_gain = 1.5;

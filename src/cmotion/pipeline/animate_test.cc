@@ -27,12 +27,13 @@ double InnerMargin(int photo_leg, double gain) {
 
 TEST(Animate, CarvingMarginFollowsTheLimbWidthDifference) {
   // Legs 12 px wide on the reference: a photo with 6 px legs leaves gaps 3 px
-  // wider on each side, one with 18 px legs 3 px narrower. (Parts wider than
-  // a sixth of the photo's height, 20 px here, are not limbs.)
+  // wider on each side; one with 18 px legs would leave them 3 px narrower,
+  // but gaps are not narrowed. (Parts wider than a sixth of the photo's
+  // height, 20 px here, are not limbs.)
   const double margin = AnimateOptions{}.carve_margin, gain = AnimateOptions{}.carve_width_gain;
   EXPECT_NEAR(InnerMargin(12, gain), margin, 0.4);
   EXPECT_NEAR(InnerMargin(6, gain), margin - gain * 3, 0.75);
-  EXPECT_NEAR(InnerMargin(18, gain), margin + gain * 3, 0.75);
+  EXPECT_DOUBLE_EQ(InnerMargin(18, gain), margin);
   EXPECT_DOUBLE_EQ(InnerMargin(6, 0), margin);
 }
 
