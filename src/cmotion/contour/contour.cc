@@ -189,6 +189,16 @@ Contour ExtractContour(const cv::Mat& mask, const ContourOptions& options,
   return ResampleClosed(ExtractBoundary(mask, options, source), options.points);
 }
 
+Points2 ChordTangents(const Contour& points, int span) {
+  const int n = static_cast<int>(points.cols());
+  CMOTION_CHECK(n >= 1 && span >= 1);
+  span %= n;
+  Points2 tangents(2, n);
+  for (int i = 0; i < n; ++i)
+    tangents.col(i) = points.col((i + span) % n) - points.col((i + n - span) % n);
+  return tangents;
+}
+
 Eigen::VectorXd InwardWidths(const Contour& polygon, const cv::Mat& mask, int span) {
   CMOTION_CHECK(mask.type() == CV_8UC1) << "InwardWidths: an 8-bit mask";
   CMOTION_CHECK_GE(span, 1) << "InwardWidths: span";
@@ -201,9 +211,10 @@ Eigen::VectorXd InwardWidths(const Contour& polygon, const cv::Mat& mask, int sp
   };
   const double longest = std::hypot(mask.cols, mask.rows);
   Eigen::VectorXd width = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n && n > 2; ++i) {
-    const Eigen::Vector2d chord =
-        polygon.col((i + span) % n) - polygon.col(((i - span) % n + n) % n);
+  if (n <= 2) return width;
+  const Points2 chords = ChordTangents(polygon, span);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d chord = chords.col(i);
     if (chord.norm() < 1e-9) continue;
     Eigen::Vector2d normal = Eigen::Vector2d(-chord.y(), chord.x()).normalized();
     const Eigen::Vector2d p = polygon.col(i);

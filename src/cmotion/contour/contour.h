@@ -69,6 +69,10 @@ Eigen::Vector2d PointAtArc(const Contour& polygon, const Eigen::VectorXd& arc, d
 double ProjectToPolygon(const Contour& polygon, const Eigen::VectorXd& arc,
                         const Eigen::Vector2d& q, int first, int count, double* distance = nullptr);
 
+/// The tangent of every point of the closed contour `points` as the chord
+/// from point i − span to point i + span (2 by n, not normalized).
+Points2 ChordTangents(const Contour& points, int span);
+
 /// Each vertex's width: how far the ray from it along the inward normal (the
 /// chord over +-span vertices turned a quarter, towards the side where
 /// `mask`, CV_8UC1, is set 1.5 px in) runs before it leaves the mask, in

@@ -194,16 +194,6 @@ void Coordinates(const Points2& points, std::vector<double>* px, std::vector<dou
 
 }  // namespace
 
-Points2 ChordTangents(const Contour& points, int span) {
-  const int n = static_cast<int>(points.cols());
-  CMOTION_CHECK(n >= 1 && span >= 1);
-  span %= n;
-  Points2 tangents(2, n);
-  for (int i = 0; i < n; ++i)
-    tangents.col(i) = points.col((i + span) % n) - points.col((i + n - span) % n);
-  return tangents;
-}
-
 Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tangents,
                                 const Contour& points, const ShapeContextOptions& options) {
   options.Check();

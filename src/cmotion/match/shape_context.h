@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "cmotion/contour/contour.h"  // ChordTangents
 #include "cmotion/core/types.h"
 
 namespace cmotion {
@@ -28,10 +29,6 @@ struct ShapeContextOptions {
   void Check() const;
   int bins() const { return radial_bins * angular_bins * (angles == Angles::kBoth ? 2 : 1); }
 };
-
-/// The tangent of every point of the closed contour `points` as the chord
-/// from point i − span to point i + span (2 by n, not normalized).
-Points2 ChordTangents(const Contour& points, int span);
 
 /// One normalized log-polar histogram per point of the closed contour
 /// `points` (2 by n): returns n by bins(), rows summing to 1. Bin index is

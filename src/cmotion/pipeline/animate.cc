@@ -153,12 +153,14 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   // slimmer photo's gaps are widened (by at most 5% of its height); a
   // stouter one's are not narrowed, which closes the narrow gaps between a
   // stout photo's legs mid-stride that its truth still shows.
-  const double height_limit = 0.05 * ContourHeight(s1);
-  result.carve_inner_margin =
-      options.carve_margin +
-      std::clamp(options.carve_width_gain *
-                     SideWidthDifference(s1, photo_mask, m[0], reference[start], partner, ratio),
-                 -height_limit, 0.0);
+  if (options.carve) {
+    const double height_limit = 0.05 * ContourHeight(s1);
+    result.carve_inner_margin =
+        options.carve_margin +
+        std::clamp(options.carve_width_gain *
+                       SideWidthDifference(s1, photo_mask, m[0], reference[start], partner, ratio),
+                   -height_limit, 0.0);
+  }
 
   t0 = Clock::now();
   const TriangleMesh mesh = TriangulateContour(s1);
@@ -217,8 +219,7 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
         const cv::Mat carried =
             CarryReferenceMask(reference[start + t], targets, synthesizer.PartnerPoints(traj[t]),
                                roi, alpha.size(), 4);
-        keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin,
-                         kCarveEdgeBand);
+        keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
       }
       if (!keep.empty()) {
