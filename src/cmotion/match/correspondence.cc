@@ -352,10 +352,9 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   Contour dense(2, m);
   for (int k = 0; k < m; ++k) dense.col(k) = PointAtArc(b, arc_b, perimeter * k / m);
   // Between-sample costs, na by (u - 1) nb (dense k = u j + f is column
-  // j (u - 1) + f - 1), computed when the alignment first asks for them:
-  // its band needs a tenth of them.
+  // j (u - 1) + f - 1), computed when the alignment asks for them (its band
+  // needs a tenth of them; see cell_cost below).
   std::optional<ChiSquaredPairs> between_chi;
-  Eigen::MatrixXd between_cost;
   if (!options.interpolate_costs && u > 1) {
     // Tangents over the same arc length as at b's samples.
     const Points2 dense_tangent = ChordTangents(dense, options.shape_context.tangent_span * u);
@@ -368,7 +367,6 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
       }
     }
     between_chi.emplace(ha, ShapeContextsAt(between, between_tangent, b, options.shape_context));
-    between_cost = Eigen::MatrixXd::Constant(na, (u - 1) * nb, kNotComputed);
   }
   // Local turning angles of a's points and of the dense positions, at the
   // same arc spans.
@@ -394,11 +392,7 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   auto sc_only = [&](int i, int k) {
     const int j = k / u, f = k - j * u;
     if (f == 0) return cost(i, j);
-    if (!options.interpolate_costs) {
-      double& c = between_cost(i, j * (u - 1) + f - 1);
-      if (c == kNotComputed) c = (*between_chi)(i, j * (u - 1) + f - 1);
-      return c;
-    }
+    if (!options.interpolate_costs) return (*between_chi)(i, j * (u - 1) + f - 1);
     const double w = static_cast<double>(f) / u;
     return (1 - w) * cost(i, j) + w * cost(i, (j + 1) % nb);
   };
@@ -424,9 +418,23 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     for (int f = 0; f < features; ++f) sum += (fa[f] - fb[f]) * (fa[f] - fb[f]);
     return options.appearance_weight * sum;
   };
-  auto sc_cost = [&](int i, int k) {
+  // Each cell's cost is computed once: the two passes of a round, and the
+  // refinement round after them, read mostly the same cells. Kept for the
+  // first round's band (row i: the cache_width dense positions from
+  // cache_lo[i], cyclic); cells outside it are computed each time.
+  auto cell = [&](int i, int k) {
     double c = options.turning_weight > 0 ? sc_only(i, k) + turning(i, k) : sc_only(i, k);
     if (use_appearance) c += appearance(i, k);
+    return c;
+  };
+  std::vector<double> cell_cost;
+  std::vector<int> cache_lo;
+  int cache_width = 0;
+  auto sc_cost = [&](int i, int k) {
+    const int offset = CyclicIndex(k - cache_lo[i], m);
+    if (offset >= cache_width) return cell(i, k);
+    double& c = cell_cost[static_cast<std::size_t>(i) * cache_width + offset];
+    if (c == kNotComputed) c = cell(i, k);
     return c;
   };
   // Dense position of a's point i, from the corrected match of the nearest
@@ -454,6 +462,10 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
             : anchor(i);
   }
   const int half_width = options.band > 0 ? options.band * u : m;
+  cache_width = std::min(m, 2 * half_width + 1);
+  cache_lo.resize(na);
+  for (int i = 0; i < na; ++i) cache_lo[i] = cache_width == m ? 0 : centre[i] - half_width;
+  cell_cost.assign(static_cast<std::size_t>(na) * cache_width, kNotComputed);
   const int half = na / 2;
   std::vector<double> pos(na);
   auto align = [&](const auto& c, int anchor0, int anchor_half) {
