@@ -146,10 +146,10 @@ ShapeSynthesizer::ShapeSynthesizer(const Contour& photo, const Eigen::VectorXd& 
   CMOTION_CHECK_GE(n_ref_, 3);
   photo_root_ = RestRoot(photo_, root_options_.hip_height);
   // Unit normals of S_1 from chords over ±3 points.
+  const Points2 chords = ChordTangents(photo_, 3);
   normals_.resize(2, n);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d chord =
-        photo_.col(CyclicIndex(i + 3, n)) - photo_.col(CyclicIndex(i - 3, n));
+    const Eigen::Vector2d chord = chords.col(i);
     const double length = chord.norm();
     normals_.col(i) = length > 0 ? Eigen::Vector2d(Eigen::Vector2d(-chord.y(), chord.x()) / length)
                                  : Eigen::Vector2d(Eigen::Vector2d::Zero());
