@@ -53,6 +53,8 @@ int RunMeasure(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--refine", study.correspondence.refine_iterations)->capture_default_str();
+  app.add_flag("--refine-with-colours", study.correspondence.refine_with_appearance,
+               "refinement rounds also for pairs matched with their colours");
   app.add_option("--geometric-weight", study.correspondence.geometric_weight)
       ->capture_default_str();
   app.add_option("--refine-lambda", study.correspondence.refine_lambda)->capture_default_str();

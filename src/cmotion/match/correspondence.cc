@@ -489,7 +489,9 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   };
   align(sc_cost, anchor(0), anchor(half));
   const double spacing = perimeter / nb;
-  for (int round = 0; round < options.refine_iterations; ++round) {
+  const int rounds =
+      use_appearance && !options.refine_with_appearance ? 0 : options.refine_iterations;
+  for (int round = 0; round < rounds; ++round) {
     std::vector<int> all(na);
     for (int i = 0; i < na; ++i) all[i] = i;
     const std::vector<int> control = EvenlySpread(all, kMaxControlPoints);

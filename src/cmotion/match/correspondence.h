@@ -67,6 +67,11 @@ struct CorrespondenceOptions {
   double geometric_weight = 0.02;
   /// TPS smoothing λ of the refinement warps.
   double refine_lambda = 5.0;
+  /// Refinement rounds also when both contours carry colours (two frames
+  /// of one video). Off: such pairs are held by their colours, and the
+  /// warp's pull, which helps one pose on two bodies, costs frames far
+  /// apart in time (docs/paper-map.md).
+  bool refine_with_appearance = false;
   void Check() const;
 };
 

@@ -333,6 +333,40 @@ TEST(Appearance, ColoursRaiseAccuracyOnConsecutiveFrames) {
       << "with " << with / pairs << " without " << without / pairs;
 }
 
+// Two frames of one video five apart are held by their colours; the
+// refinement round's TPS pull (made for one pose on two bodies) moves their
+// matches off, so with colours it is skipped unless asked for.
+TEST(Appearance, FramesApartMatchBetterWithoutTheRefinementRound) {
+  double skipped = 0, refined = 0;
+  int pairs = 0;
+  for (const char* motion : {"walk", "squat", "kick"}) {
+    puppet::SequenceOptions o;
+    o.motion = motion;
+    o.frames = 15;
+    o.timing.travel = 0.5;
+    const puppet::Sequence seq = puppet::GenerateSequence(o);
+    for (int t : {3, 9}) {
+      cv::Mat ia, ma, ib, mb;
+      puppet::RenderPose(seq.poses[t], o.render, &ia, &ma);
+      puppet::RenderPose(seq.poses[t + 5], o.render, &ib, &mb);
+      DescribedContour a = Describe(ExtractContour(ma)), b = Describe(ExtractContour(mb));
+      a.appearance = ContourAppearance(a.points, ia);
+      b.appearance = ContourAppearance(b.points, ib);
+      const CorrespondenceTruth truth =
+          TrueCorrespondence(seq.poses[t], a.points, seq.poses[t + 5], b.points);
+      CorrespondenceOptions refine;
+      refine.refine_with_appearance = true;
+      const Correspondence with_round = Correspond(a, b, refine);
+      skipped += MatchAccuracy(Correspond(a, b).target_arc, truth, b.points);
+      refined += MatchAccuracy(with_round.target_arc, truth, b.points);
+      ++pairs;
+    }
+  }
+  // Measured: 0.805 without the round, 0.777 with it.
+  EXPECT_GE(skipped / pairs, refined / pairs + 0.01)
+      << "without " << skipped / pairs << " with " << refined / pairs;
+}
+
 // A slit cut up into a block (two legs that have parted) adds its two sides
 // to b's outline; a does not show them. Every point of a lies on b's outline
 // where it was, and the alignment reaches it only by skipping the slit's
