@@ -36,6 +36,36 @@ int BruteForceCyclicOrder(const std::vector<int>& match) {
   return best;
 }
 
+// Frames t and t + gap of the adult figure performing `motion` (a sequence
+// of `frames`, travel halved), with colours, masks, contours and the truth.
+struct FigurePair {
+  cv::Mat image_a, image_b;
+  DescribedContour a, b;  // without colours
+  CorrespondenceTruth truth;
+};
+std::vector<FigurePair> FigurePairs(const std::vector<const char*>& motions,
+                                    const std::vector<int>& starts, int gap, int frames) {
+  std::vector<FigurePair> pairs;
+  for (const char* motion : motions) {
+    puppet::SequenceOptions o;
+    o.motion = motion;
+    o.frames = frames;
+    o.timing.travel = 0.5;
+    const puppet::Sequence seq = puppet::GenerateSequence(o);
+    for (int t : starts) {
+      FigurePair p;
+      cv::Mat ma, mb;
+      puppet::RenderPose(seq.poses[t], o.render, &p.image_a, &ma);
+      puppet::RenderPose(seq.poses[t + gap], o.render, &p.image_b, &mb);
+      p.a = Describe(ExtractContour(ma));
+      p.b = Describe(ExtractContour(mb));
+      p.truth = TrueCorrespondence(seq.poses[t], p.a.points, seq.poses[t + gap], p.b.points);
+      pairs.push_back(std::move(p));
+    }
+  }
+  return pairs;
+}
+
 TEST(CyclicOrder, MatchesBruteForce) {
   std::mt19937 rng(4);
   for (int trial = 0; trial < 200; ++trial) {
@@ -192,28 +222,16 @@ TEST(TurningAngles, CircleAndSquareMatchClosedForms) {
 // frames apart it raises the final accuracy (docs/paper-map.md).
 TEST(TurningAngles, TermRaisesAccuracyFiveFramesApart) {
   double with = 0, without = 0;
-  int pairs = 0;
-  for (const char* motion : {"jumpingjack", "squat", "bend", "kick"}) {
-    puppet::SequenceOptions o;
-    o.motion = motion;
-    o.frames = 15;
-    o.timing.travel = 0.5;
-    const puppet::Sequence seq = puppet::GenerateSequence(o);
-    for (int t : {3, 9}) {
-      cv::Mat ma, mb;
-      puppet::RenderPose(seq.poses[t], o.render, nullptr, &ma);
-      puppet::RenderPose(seq.poses[t + 5], o.render, nullptr, &mb);
-      const Contour a = ExtractContour(ma), b = ExtractContour(mb);
-      const CorrespondenceTruth truth = TrueCorrespondence(seq.poses[t], a, seq.poses[t + 5], b);
-      CorrespondenceOptions off;
-      off.turning_weight = 0;
-      with += MatchAccuracy(Correspond(a, b).target_arc, truth, b);
-      without += MatchAccuracy(Correspond(a, b, off).target_arc, truth, b);
-      ++pairs;
-    }
+  const std::vector<FigurePair> pairs =
+      FigurePairs({"jumpingjack", "squat", "bend", "kick"}, {3, 9}, 5, 15);
+  CorrespondenceOptions off;
+  off.turning_weight = 0;
+  for (const FigurePair& p : pairs) {
+    with += MatchAccuracy(Correspond(p.a, p.b).target_arc, p.truth, p.b.points);
+    without += MatchAccuracy(Correspond(p.a, p.b, off).target_arc, p.truth, p.b.points);
   }
-  EXPECT_GE(with / pairs, without / pairs + 0.02)
-      << "with " << with / pairs << " without " << without / pairs;
+  const double n = static_cast<double>(pairs.size());
+  EXPECT_GE(with / n, without / n + 0.02) << "with " << with / n << " without " << without / n;
 }
 
 // Colours are sampled inside the outline: a disc of one colour on another
@@ -304,33 +322,19 @@ TEST(Appearance, RecoversATurnTheShapesCannotSee) {
 // On the figure's frames the colours pin what the outline does not show:
 // arms swinging along the torso, thighs folding onto the calves
 // (docs/paper-map.md). Consecutive frames of the jumping jack and the squat
-// (0.989 against 0.958 with masks alone when set; on the walk and the kick
+// (0.991 against 0.958 with masks alone when set; on the walk and the kick
 // the alignment's gaps now take most of what the colours did).
 TEST(Appearance, ColoursRaiseAccuracyOnConsecutiveFrames) {
   double with = 0, without = 0;
-  int pairs = 0;
-  for (const char* motion : {"squat", "jumpingjack"}) {
-    puppet::SequenceOptions o;
-    o.motion = motion;
-    o.frames = 16;
-    o.timing.travel = 0.5;
-    const puppet::Sequence seq = puppet::GenerateSequence(o);
-    for (int t : {2, 7, 12}) {
-      cv::Mat ia, ma, ib, mb;
-      puppet::RenderPose(seq.poses[t], o.render, &ia, &ma);
-      puppet::RenderPose(seq.poses[t + 1], o.render, &ib, &mb);
-      DescribedContour a = Describe(ExtractContour(ma)), b = Describe(ExtractContour(mb));
-      const CorrespondenceTruth truth =
-          TrueCorrespondence(seq.poses[t], a.points, seq.poses[t + 1], b.points);
-      without += MatchAccuracy(Correspond(a, b).target_arc, truth, b.points);
-      a.appearance = ContourAppearance(a.points, ia);
-      b.appearance = ContourAppearance(b.points, ib);
-      with += MatchAccuracy(Correspond(a, b).target_arc, truth, b.points);
-      ++pairs;
-    }
+  std::vector<FigurePair> pairs = FigurePairs({"squat", "jumpingjack"}, {2, 7, 12}, 1, 16);
+  for (FigurePair& p : pairs) {
+    without += MatchAccuracy(Correspond(p.a, p.b).target_arc, p.truth, p.b.points);
+    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
+    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
+    with += MatchAccuracy(Correspond(p.a, p.b).target_arc, p.truth, p.b.points);
   }
-  EXPECT_GE(with / pairs, without / pairs + 0.02)
-      << "with " << with / pairs << " without " << without / pairs;
+  const double n = static_cast<double>(pairs.size());
+  EXPECT_GE(with / n, without / n + 0.02) << "with " << with / n << " without " << without / n;
 }
 
 // Two frames of one video five apart are held by their colours; the
@@ -338,33 +342,19 @@ TEST(Appearance, ColoursRaiseAccuracyOnConsecutiveFrames) {
 // matches off, so with colours it is skipped unless asked for.
 TEST(Appearance, FramesApartMatchBetterWithoutTheRefinementRound) {
   double skipped = 0, refined = 0;
-  int pairs = 0;
-  for (const char* motion : {"walk", "squat", "kick"}) {
-    puppet::SequenceOptions o;
-    o.motion = motion;
-    o.frames = 15;
-    o.timing.travel = 0.5;
-    const puppet::Sequence seq = puppet::GenerateSequence(o);
-    for (int t : {3, 9}) {
-      cv::Mat ia, ma, ib, mb;
-      puppet::RenderPose(seq.poses[t], o.render, &ia, &ma);
-      puppet::RenderPose(seq.poses[t + 5], o.render, &ib, &mb);
-      DescribedContour a = Describe(ExtractContour(ma)), b = Describe(ExtractContour(mb));
-      a.appearance = ContourAppearance(a.points, ia);
-      b.appearance = ContourAppearance(b.points, ib);
-      const CorrespondenceTruth truth =
-          TrueCorrespondence(seq.poses[t], a.points, seq.poses[t + 5], b.points);
-      CorrespondenceOptions refine;
-      refine.refine_with_appearance = true;
-      const Correspondence with_round = Correspond(a, b, refine);
-      skipped += MatchAccuracy(Correspond(a, b).target_arc, truth, b.points);
-      refined += MatchAccuracy(with_round.target_arc, truth, b.points);
-      ++pairs;
-    }
+  std::vector<FigurePair> pairs = FigurePairs({"walk", "squat", "kick"}, {3, 9}, 5, 15);
+  CorrespondenceOptions refine;
+  refine.refine_with_appearance = true;
+  for (FigurePair& p : pairs) {
+    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
+    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
+    skipped += MatchAccuracy(Correspond(p.a, p.b).target_arc, p.truth, p.b.points);
+    refined += MatchAccuracy(Correspond(p.a, p.b, refine).target_arc, p.truth, p.b.points);
   }
   // Measured: 0.805 without the round, 0.777 with it.
-  EXPECT_GE(skipped / pairs, refined / pairs + 0.01)
-      << "without " << skipped / pairs << " with " << refined / pairs;
+  const double n = static_cast<double>(pairs.size());
+  EXPECT_GE(skipped / n, refined / n + 0.01)
+      << "without " << skipped / n << " with " << refined / n;
 }
 
 // A slit cut up into a block (two legs that have parted) adds its two sides
