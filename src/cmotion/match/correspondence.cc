@@ -468,19 +468,19 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   cell_cost.assign(static_cast<std::size_t>(na) * cache_width, kNotComputed);
   const int half = na / 2;
   std::vector<double> pos(na);
+  // One pass from a's point `start`, within the band or, when the band
+  // holds no path, over the whole contour.
+  auto pass = [&](const auto& c, int start, int anchor_pos) {
+    std::vector<double> p = AlignCycles(na, m, c, start, anchor_pos, u, options.stretch_penalty,
+                                        centre, half_width, options.gap_open, options.gap_extend);
+    if (p.empty()) {
+      p = AlignCycles(na, m, c, start, anchor_pos, u, options.stretch_penalty, centre, m,
+                      options.gap_open, options.gap_extend);
+    }
+    return p;
+  };
   auto align = [&](const auto& c, int anchor0, int anchor_half) {
-    // One pass from a's point `start`, within the band or, when the band
-    // holds no path, over the whole contour.
-    auto pass = [&](int start, int anchor_pos) {
-      std::vector<double> p = AlignCycles(na, m, c, start, anchor_pos, u, options.stretch_penalty,
-                                          centre, half_width, options.gap_open, options.gap_extend);
-      if (p.empty()) {
-        p = AlignCycles(na, m, c, start, anchor_pos, u, options.stretch_penalty, centre, m,
-                        options.gap_open, options.gap_extend);
-      }
-      return p;
-    };
-    const std::vector<double> first = pass(0, anchor0), second = pass(half, anchor_half);
+    const std::vector<double> first = pass(c, 0, anchor0), second = pass(c, half, anchor_half);
     CMOTION_CHECK(!first.empty() && !second.empty()) << "alignment found no path";
     for (int i = 0; i < na; ++i) {
       const bool near_first_start = i < na / 4 || i >= na - na / 4;
@@ -507,8 +507,11 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
       return sc_cost(i, k) + g * (warped.col(i) - dense.col(k)).squaredNorm();
     };
     for (int i = 0; i < na; ++i) centre[i] = CyclicIndex(static_cast<int>(std::lround(pos[i])), m);
-    align(combined, CyclicIndex(static_cast<int>(std::lround(pos[0])), m),
-          CyclicIndex(static_cast<int>(std::lround(pos[half])), m));
+    // One pass, from a's point 0 anchored where the last round put it (the
+    // first round took point 0 from its pass started half a cycle away):
+    // a second pass measured the same to 0.2 points (docs/paper-map.md).
+    pos = pass(combined, 0, centre[0]);
+    CMOTION_CHECK(!pos.empty()) << "alignment found no path";
   }
   // Unwrap to a non-decreasing sequence, smooth cyclically, wrap back.
   for (int i = 1; i < na; ++i) {
