@@ -62,7 +62,8 @@ struct CorrespondenceOptions {
   /// Refinement rounds: warp the source by the TPS of the current matches
   /// and realign on shape-context cost plus `geometric_weight` times the
   /// squared distance (in target sample spacings) of the warped source
-  /// point to each target point.
+  /// point to each target point, in one alignment pass (skipped for pairs
+  /// with colours unless refine_with_appearance).
   int refine_iterations = 1;
   double geometric_weight = 0.02;
   /// TPS smoothing λ of the refinement warps.
