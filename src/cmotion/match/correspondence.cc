@@ -479,15 +479,17 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     }
     return p;
   };
-  auto align = [&](const auto& c, int anchor0, int anchor_half) {
-    const std::vector<double> first = pass(c, 0, anchor0), second = pass(c, half, anchor_half);
+  // The first round: two passes, each half of a taken from the pass that
+  // started farther from it.
+  {
+    const std::vector<double> first = pass(sc_cost, 0, anchor(0)),
+                              second = pass(sc_cost, half, anchor(half));
     CMOTION_CHECK(!first.empty() && !second.empty()) << "alignment found no path";
     for (int i = 0; i < na; ++i) {
       const bool near_first_start = i < na / 4 || i >= na - na / 4;
       pos[i] = near_first_start ? second[i] : first[i];
     }
-  };
-  align(sc_cost, anchor(0), anchor(half));
+  }
   const double spacing = perimeter / nb;
   const int rounds =
       use_appearance && !options.refine_with_appearance ? 0 : options.refine_iterations;

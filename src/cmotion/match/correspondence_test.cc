@@ -36,8 +36,9 @@ int BruteForceCyclicOrder(const std::vector<int>& match) {
   return best;
 }
 
-// Frames t and t + gap of the adult figure performing `motion` (a sequence
-// of `frames`, travel halved), with colours, masks, contours and the truth.
+// Frames t and t + gap of the adult figure performing each of `motions` (a
+// sequence of `frames`, travel halved): both frames' images, their contours
+// described without colours, and the true correspondence.
 struct FigurePair {
   cv::Mat image_a, image_b;
   DescribedContour a, b;  // without colours
