@@ -41,6 +41,11 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--frames", frames, "frames per sequence (trajectories, manifold, synthesis)")
       ->capture_default_str();
   app.add_option("--points", study.contour.points, "contour points")->capture_default_str();
+  app.add_option("--start-frames", study.start_frames,
+                 "correspondence: the frames each pair starts at, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(0, 990));
   app.add_option("--jitter", study.boundary_jitter, "boundary jitter of the masks, ±pixels")
       ->capture_default_str();
   app.add_option("--stretch-penalty", study.correspondence.stretch_penalty)->capture_default_str();
@@ -55,6 +60,22 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--refine", study.correspondence.refine_iterations)->capture_default_str();
   app.add_flag("--refine-with-colours", study.correspondence.refine_with_appearance,
                "refinement rounds also for pairs matched with their colours");
+  bool keep_limbs = false;
+  app.add_flag("--no-swap-limbs", keep_limbs,
+               "pairs with colours: no swapped alignment of crossed limbs");
+  LimbSwapOptions& limbs = study.correspondence.limbs;
+  app.add_option("--swap-margin", limbs.margin, "crossed limbs: margin per point moved")
+      ->capture_default_str();
+  app.add_option("--swap-context-weight", limbs.context_weight,
+                 "crossed limbs: weight of the shape contexts")
+      ->capture_default_str();
+  app.add_option("--swap-candidates", limbs.candidates, "crossed limbs: splits realigned")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--swap-split-reach", limbs.split_reach,
+                 "crossed limbs: points around a root of a where b's split is tried")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
   app.add_option("--geometric-weight", study.correspondence.geometric_weight)
       ->capture_default_str();
   app.add_option("--refine-lambda", study.correspondence.refine_lambda)->capture_default_str();
@@ -110,6 +131,7 @@ int RunMeasure(int argc, char** argv) {
   app.add_flag("--json", json, "print JSON on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  study.correspondence.swap_limbs = !keep_limbs;
   using Angles = ShapeContextOptions::Angles;
   study.correspondence.shape_context.angles = angles == "image"     ? Angles::kImage
                                               : angles == "tangent" ? Angles::kTangent

@@ -10,6 +10,7 @@
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
 #include "cmotion/match/assignment.h"
+#include "cmotion/match/crossed_limbs.h"
 #include "cmotion/match/tps.h"
 
 namespace cmotion {
@@ -209,6 +210,8 @@ void CorrespondenceOptions::Check() const {
   CMOTION_CHECK(density >= 1 && density <= 16) << "CorrespondenceOptions.density";
   CMOTION_CHECK(band >= 0) << "CorrespondenceOptions.band";
   CMOTION_CHECK(smoothing >= 0) << "CorrespondenceOptions.smoothing";
+  CMOTION_CHECK(limbs.candidates >= 0 && limbs.split_reach >= 0 && limbs.context_weight >= 0)
+      << "CorrespondenceOptions.limbs";
 }
 
 std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int target_size) {
@@ -398,8 +401,7 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   };
   // Colours at the dense positions, linear between b's samples (rows of a
   // row-major matrix, so that each cost reads two contiguous rows).
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMatrix colour_a, colour_b;
+  ColourRows colour_a, colour_b;
   if (use_appearance) {
     colour_a = da.appearance;
     colour_b.resize(m, db.appearance.cols());
@@ -490,6 +492,18 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
       pos[i] = near_first_start ? second[i] : first[i];
     }
   }
+  // Crossed limbs (frames of one video): two of a's limbs found the other
+  // way round on b, which the order-preserving alignment cannot follow.
+  if (use_appearance && options.swap_limbs) {
+    auto local = [&](int i, int k) {
+      double c = options.limbs.context_weight * sc_only(i, k) + appearance(i, k);
+      if (options.turning_weight > 0) c += turning(i, k);
+      return c;
+    };
+    const StretchCosts costs{options.stretch_penalty, options.gap_open, options.gap_extend,
+                             half_width};
+    SwapCrossedLimbs(a, b, u, colour_a, colour_b, local, options.limbs, costs, &pos);
+  }
   const double spacing = perimeter / nb;
   const int rounds =
       use_appearance && !options.refine_with_appearance ? 0 : options.refine_iterations;
@@ -529,7 +543,10 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     auto unrolled = [&](int q) {
       return pos[CyclicIndex(q, na)] + std::floor(static_cast<double>(q) / na) * m;
     };
-    auto gap_after = [&](int q) { return unrolled(q + 1) - unrolled(q) > 2 * u + 0.5; };
+    auto gap_after = [&](int q) {
+      const double step = unrolled(q + 1) - unrolled(q);
+      return step > 2 * u + 0.5 || step < -0.5;
+    };
     std::vector<double> weight(radius + 1);
     for (int r = 0; r <= radius; ++r) {
       weight[r] = std::exp(-0.5 * r * r / (options.smoothing * options.smoothing));

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "cmotion/core/types.h"
+#include "cmotion/match/crossed_limbs.h"
 #include "cmotion/match/shape_context.h"
 
 namespace cmotion {
@@ -73,6 +74,12 @@ struct CorrespondenceOptions {
   /// warp's pull, which helps one pose on two bodies, costs frames far
   /// apart in time (docs/paper-map.md).
   bool refine_with_appearance = false;
+  /// Crossed limbs, for pairs with colours: where two of a's limbs (two
+  /// legs at the crotch) are found the other way round on b, the back leg
+  /// become the front one, they are realigned swapped (match/crossed_limbs.h,
+  /// docs/paper-map.md).
+  bool swap_limbs = true;
+  LimbSwapOptions limbs;
   void Check() const;
 };
 

@@ -1,0 +1,341 @@
+#include "cmotion/match/crossed_limbs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/core/check.h"
+#include "cmotion/match/correspondence.h"
+
+namespace cmotion {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNotComputed = -1e30;
+// Stretches tried on either side of a split: kMinLimb, kMinLimb +
+// kLimbStep, … up to a quarter of the contour.
+constexpr int kMinLimb = 8, kLimbStep = 4;
+
+// The dynamic-programming table of an order-preserving alignment of `rows`
+// points with `width` positions: entry (t, c) is the least cost of points
+// 0..t with point t at position c, `back` the position of point t − 1 on
+// that path.
+struct Table {
+  int rows = 0, width = 0;
+  std::vector<double> cost;
+  std::vector<int> back;
+  const double* Row(int t) const { return cost.data() + static_cast<std::size_t>(t) * width; }
+};
+
+// The final stage's step and gap costs (AlignCycles in correspondence.cc):
+// steps of 0 to 2u positions at stretch_penalty ((step − u) / u)², longer
+// ones (gaps: material of b that a does not show) at gap_open + gap_extend
+// per skipped sample, also before the first point and after the last.
+class Stretch {
+ public:
+  Stretch(int u, const StretchCosts& o)
+      : max_step_(2 * u),
+        gap_open_(o.gap_open),
+        extend_(o.gap_extend / u),
+        step_cost_(2 * u + 1) {
+    for (int st = 0; st <= max_step_; ++st) {
+      const double x = static_cast<double>(st - u) / u;
+      step_cost_[st] = o.stretch_penalty * x * x;
+    }
+  }
+
+  double Skip(int length) const {
+    return length <= max_step_ ? 0.0 : gap_open_ + extend_ * length;
+  }
+
+  // Point t searched within [lo[t], hi[t]] when `lo` and `hi` are given.
+  template <class CostFn>
+  Table Fill(const CostFn& cost, int rows, int width, const std::vector<int>* lo = nullptr,
+             const std::vector<int>* hi = nullptr) const {
+    Table t;
+    t.rows = rows, t.width = width;
+    t.cost.assign(static_cast<std::size_t>(rows) * width, kInf);
+    t.back.assign(static_cast<std::size_t>(rows) * width, -1);
+    auto range = [&](int r, int* from, int* to) {
+      *from = lo != nullptr ? std::max(0, (*lo)[r]) : 0;
+      *to = hi != nullptr ? std::min(width - 1, (*hi)[r]) : width - 1;
+    };
+    int from = 0, to = 0;
+    range(0, &from, &to);
+    for (int c = from; c <= to; ++c) t.cost[c] = Skip(c) + cost(0, c);
+    for (int r = 1; r < rows; ++r) {
+      const double* prev = t.Row(r - 1);
+      double* row = t.cost.data() + static_cast<std::size_t>(r) * width;
+      int* back = t.back.data() + static_cast<std::size_t>(r) * width;
+      range(r, &from, &to);
+      // The cheapest gap into c: min over c' <= c − max_step − 1 of
+      // prev[c'] − extend c', folded in as c advances.
+      double run = kInf;
+      int run_arg = -1;
+      for (int c = 0; c <= to; ++c) {
+        if (const int g = c - max_step_ - 1; g >= 0 && prev[g] - extend_ * g < run) {
+          run = prev[g] - extend_ * g, run_arg = g;
+        }
+        if (c < from) continue;
+        double best = kInf;
+        int arg = -1;
+        if (gap_open_ > 0 && run_arg >= 0) best = run + gap_open_ + extend_ * c, arg = run_arg;
+        for (int st = 0; st <= std::min(max_step_, c); ++st) {
+          const double v = prev[c - st] + step_cost_[st];
+          if (v < best) best = v, arg = c - st;
+        }
+        if (arg < 0 || best == kInf) continue;
+        row[c] = best + cost(r, c);
+        back[c] = arg;
+      }
+    }
+    return t;
+  }
+
+  // The least cost of a path whose point `r` ends at or before `end`, the
+  // rest of [0, end] skipped; its position in *at.
+  double End(const Table& t, int r, int end, int* at = nullptr) const {
+    double best = kInf;
+    const double* row = t.Row(r);
+    for (int c = 0; c <= std::min(end, t.width - 1); ++c) {
+      const double v = row[c] + Skip(end - c);
+      if (v < best) {
+        best = v;
+        if (at != nullptr) *at = c;
+      }
+    }
+    return best;
+  }
+
+  // The positions of points 0..r on the path ending with point r at `at`.
+  static std::vector<int> Trace(const Table& t, int r, int at) {
+    std::vector<int> out(r + 1);
+    for (int q = r; q >= 0; --q) {
+      out[q] = at;
+      if (q > 0) at = t.back[static_cast<std::size_t>(q) * t.width + at];
+    }
+    return out;
+  }
+
+ private:
+  int max_step_;
+  double gap_open_, extend_;
+  std::vector<double> step_cost_;
+};
+
+}  // namespace
+
+std::vector<int> ConcaveRoots(const Contour& c, int span, double min_turn, int count) {
+  const int n = static_cast<int>(c.cols());
+  const TurningMatrix turn = TurningAngles(c, span, 1);
+  // TurningAngles is positive at convex corners of a positive-area contour.
+  const double sign = SignedArea2(c) > 0 ? 1.0 : -1.0;
+  std::vector<std::pair<double, int>> roots;
+  for (int i = 0; i < n; ++i) {
+    const double t = sign * turn(i, 0);
+    if (t > -min_turn) continue;
+    bool deepest = true;
+    for (int r = 1; r <= span && deepest; ++r) {
+      deepest = sign * turn(CyclicIndex(i - r, n), 0) >= t &&
+                sign * turn(CyclicIndex(i + r, n), 0) > t;
+    }
+    if (deepest) roots.push_back({t, i});
+  }
+  std::sort(roots.begin(), roots.end());
+  std::vector<int> out;
+  for (std::size_t k = 0; k < roots.size() && static_cast<int>(out.size()) < count; ++k) {
+    out.push_back(roots[k].second);
+  }
+  return out;
+}
+
+int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows& colour_a,
+                     const ColourRows& colour_b, const std::function<double(int, int)>& local,
+                     const LimbSwapOptions& options, const StretchCosts& costs,
+                     std::vector<double>* pos) {
+  const int na = static_cast<int>(a.cols()), m = u * static_cast<int>(b.cols());
+  CMOTION_CHECK(u >= 1 && static_cast<int>(pos->size()) == na && colour_a.rows() == na &&
+                colour_b.rows() == m && colour_a.cols() == colour_b.cols())
+      << "SwapCrossedLimbs: sizes";
+  std::vector<double>& p = *pos;
+  // A dense offset wrapped to (−m/2, m/2].
+  auto wrap = [m](double d) {
+    d = std::fmod(d, static_cast<double>(m));
+    if (d > 0.5 * m) d -= m;
+    if (d <= -0.5 * m) d += m;
+    return d;
+  };
+  constexpr int kSpan = 4, kRoots = 3;
+
+  // Splits: a point of a (the first of the stretch after the split) and a
+  // dense position of b (unrolled as `p` is).
+  struct Split {
+    int row;
+    double dense;
+    double evidence = 0;
+  };
+  std::vector<Split> splits;
+  for (int r : ConcaveRoots(a, kSpan, options.min_turn, kRoots)) {
+    for (int off = -options.split_reach; off <= options.split_reach; off += 4) {
+      splits.push_back({r, p[r] + wrap(p[CyclicIndex(r + off, na)] - p[r])});
+    }
+  }
+  for (int rb : ConcaveRoots(b, kSpan, options.min_turn, kRoots)) {
+    for (int i = 0; i < na; ++i) {
+      const double here = wrap(p[i] - u * rb), before = wrap(p[CyclicIndex(i - 1, na)] - u * rb);
+      if (here >= 0 && before < 0) {
+        splits.push_back({i, p[i] - here});
+        break;
+      }
+    }
+  }
+  if (splits.empty()) return 0;
+
+  // The stretches of b that the w points of a before a split and the w
+  // after it are aligned to: [back, split] and [split, front].
+  const int reach = na / 4;
+  std::vector<int> widths;
+  for (int w = kMinLimb; w <= reach; w += kLimbStep) widths.push_back(w);
+  const int nw = static_cast<int>(widths.size());
+  if (nw == 0) return 0;
+  struct Ends {
+    int back, split, front;
+    bool valid;
+  };
+  auto ends = [&](const Split& s, int w) {
+    const double kb = s.dense + wrap(p[CyclicIndex(s.row - w, na)] - s.dense);
+    const double kf = s.dense + wrap(p[CyclicIndex(s.row + w - 1, na)] - s.dense);
+    return Ends{static_cast<int>(std::floor(kb)), static_cast<int>(std::lround(s.dense)),
+                static_cast<int>(std::ceil(kf)),
+                kb < s.dense - u && kf > s.dense + u && kf - kb < 0.75 * m};
+  };
+
+  // Evidence from the mean colours: how much closer the two stretches of a
+  // are to b's two the other way round, weighted by their length (best
+  // over w). Means from cumulative sums over two turns.
+  const int channels = static_cast<int>(colour_a.cols());
+  ColourRows sum_a = ColourRows::Zero(2 * na + 1, channels),
+             sum_b = ColourRows::Zero(2 * m + 1, channels);
+  for (int i = 0; i < 2 * na; ++i) sum_a.row(i + 1) = sum_a.row(i) + colour_a.row(i % na);
+  for (int k = 0; k < 2 * m; ++k) sum_b.row(k + 1) = sum_b.row(k) + colour_b.row(k % m);
+  auto mean = [](const ColourRows& sum, int n, int from, int to) {
+    const int f = CyclicIndex(from, n), count = std::max(1, to - from);
+    return Eigen::VectorXd((sum.row(f + count) - sum.row(f)).transpose() / count);
+  };
+  for (Split& s : splits) {
+    for (int w : widths) {
+      const Ends e = ends(s, w);
+      if (!e.valid) continue;
+      const Eigen::VectorXd ax = mean(sum_a, na, s.row - w, s.row),
+                            ay = mean(sum_a, na, s.row, s.row + w),
+                            bb = mean(sum_b, m, e.back, e.split),
+                            bf = mean(sum_b, m, e.split, e.front);
+      const double evidence = w * ((ax - bb).squaredNorm() + (ay - bf).squaredNorm() -
+                                   (ax - bf).squaredNorm() - (ay - bb).squaredNorm());
+      s.evidence = std::max(s.evidence, evidence);
+    }
+  }
+  std::stable_sort(splits.begin(), splits.end(),
+                   [](const Split& x, const Split& y) { return x.evidence > y.evidence; });
+
+  // For each promising split and each pair (w1, w2): the kept alignment of
+  // a's points r − w1 .. r + w2 − 1 on [back(w1), front(w2)] against the
+  // swapped one, points r − w1 .. r − 1 on [split, front(w2)] and points
+  // r .. r + w2 − 1 on [back(w1), split]. One table per w1 or w2 serves
+  // every pair: the swapped stretch after the split is filled backwards
+  // from its last point at the split.
+  const Stretch stretch(u, costs);
+  struct Best {
+    double gain = 0;
+    int row = 0, w1 = 0, w2 = 0, back = 0, split = 0, front = 0;
+  } best;
+  for (int candidate = 0; candidate < std::min<int>(options.candidates, splits.size());
+       ++candidate) {
+    const Split& s = splits[candidate];
+    if (!(s.evidence > 0)) break;
+    const int r = s.row, split = static_cast<int>(std::lround(s.dense));
+    std::vector<int> kb(nw), kf(nw);
+    std::vector<bool> ok(nw);
+    int k_lo = split, k_hi = split;
+    for (int q = 0; q < nw; ++q) {
+      const Ends e = ends(s, widths[q]);
+      kb[q] = e.back, kf[q] = e.front, ok[q] = e.valid;
+      if (ok[q]) k_lo = std::min(k_lo, kb[q]), k_hi = std::max(k_hi, kf[q]);
+    }
+    if (k_hi - k_lo >= m || k_hi - split < 2 || split - k_lo < 2) continue;
+    // The region's costs, each computed once: a's points r − reach ..
+    // r + reach − 1 (unrolled) by b's dense positions k_lo .. k_hi.
+    const int cells_width = k_hi - k_lo + 1, first_row = r - reach;
+    std::vector<double> cache(static_cast<std::size_t>(2 * reach) * cells_width, kNotComputed);
+    auto cost = [&](int i, int k) {
+      double& v = cache[static_cast<std::size_t>(i - first_row) * cells_width + (k - k_lo)];
+      if (v == kNotComputed) v = local(CyclicIndex(i, na), CyclicIndex(k, m));
+      return v;
+    };
+    Eigen::MatrixXd before = Eigen::MatrixXd::Constant(nw, nw, kInf),
+                    after = Eigen::MatrixXd::Constant(nw, nw, kInf);
+    const int width_before = k_hi - split + 1, width_after = split - k_lo + 1;
+    for (int q1 = 0; q1 < nw; ++q1) {
+      if (!ok[q1]) continue;
+      const int w1 = widths[q1];
+      const Table t = stretch.Fill([&](int tt, int c) { return cost(r - w1 + tt, split + c); },
+                                   w1, width_before);
+      for (int q2 = 0; q2 < nw; ++q2) before(q1, q2) = stretch.End(t, w1 - 1, kf[q2] - split);
+    }
+    for (int q2 = 0; q2 < nw; ++q2) {
+      if (!ok[q2]) continue;
+      const int w2 = widths[q2];
+      const Table t = stretch.Fill(
+          [&](int tt, int c) { return cost(r + w2 - 1 - tt, split - c); }, w2, width_after);
+      for (int q1 = 0; q1 < nw; ++q1) after(q1, q2) = stretch.End(t, w2 - 1, split - kb[q1]);
+    }
+    for (int q1 = 0; q1 < nw; ++q1) {
+      if (!ok[q1]) continue;
+      const int w1 = widths[q1];
+      const int rows = w1 + reach, width = k_hi - kb[q1] + 1;
+      std::vector<int> lo(rows), hi(rows);
+      for (int tt = 0; tt < rows; ++tt) {
+        const double at = s.dense + wrap(p[CyclicIndex(r - w1 + tt, na)] - s.dense) - kb[q1];
+        lo[tt] = static_cast<int>(std::floor(at)) - costs.band;
+        hi[tt] = static_cast<int>(std::ceil(at)) + costs.band;
+      }
+      const Table kept = stretch.Fill(
+          [&](int tt, int c) { return cost(r - w1 + tt, kb[q1] + c); }, rows, width, &lo, &hi);
+      for (int q2 = 0; q2 < nw; ++q2) {
+        const int w2 = widths[q2];
+        if (!ok[q2] || kf[q2] - kb[q1] >= 0.75 * m) continue;
+        const double keep = stretch.End(kept, w1 + w2 - 1, kf[q2] - kb[q1]);
+        const double gain = keep - before(q1, q2) - after(q1, q2) - options.margin * (w1 + w2);
+        if (gain > best.gain) best = {gain, r, w1, w2, kb[q1], split, kf[q2]};
+      }
+    }
+  }
+  if (best.w1 == 0) return 0;
+
+  // The swapped alignment of the best pair, traced back.
+  const int r = best.row;
+  {
+    const int width = best.front - best.split + 1;
+    const Table t = stretch.Fill(
+        [&](int tt, int c) { return local(CyclicIndex(r - best.w1 + tt, na), CyclicIndex(best.split + c, m)); },
+        best.w1, width);
+    int at = 0;
+    stretch.End(t, best.w1 - 1, width - 1, &at);
+    const std::vector<int> c = Stretch::Trace(t, best.w1 - 1, at);
+    for (int q = 0; q < best.w1; ++q) p[CyclicIndex(r - best.w1 + q, na)] = best.split + c[q];
+  }
+  {
+    const int width = best.split - best.back + 1;
+    const Table t = stretch.Fill(
+        [&](int tt, int c) { return local(CyclicIndex(r + best.w2 - 1 - tt, na), CyclicIndex(best.split - c, m)); },
+        best.w2, width);
+    int at = 0;
+    stretch.End(t, best.w2 - 1, width - 1, &at);
+    const std::vector<int> c = Stretch::Trace(t, best.w2 - 1, at);
+    for (int q = 0; q < best.w2; ++q) p[CyclicIndex(r + best.w2 - 1 - q, na)] = best.split - c[q];
+  }
+  return best.w1 + best.w2;
+}
+
+}  // namespace cmotion
