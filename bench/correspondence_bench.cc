@@ -1,4 +1,5 @@
 // Speed of the correspondence stages (paper §II.A.1) on figure contours.
+#include <algorithm>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -12,20 +13,29 @@
 namespace cmotion {
 namespace {
 
-// Two consecutive walk frames of the adult figure, as masks.
+// Two walk frames of the adult figure, with their masks.
 struct WalkPair {
   cv::Mat image_a, mask_a, image_b, mask_b;
-  WalkPair() {
+  WalkPair(int ta, int tb) {
     puppet::SequenceOptions o;
-    o.frames = 6;
+    o.frames = std::max(ta, tb) + 1;
     const puppet::Sequence seq = puppet::GenerateSequence(o);
-    puppet::RenderPose(seq.poses[4], o.render, &image_a, &mask_a);
-    puppet::RenderPose(seq.poses[5], o.render, &image_b, &mask_b);
+    puppet::RenderPose(seq.poses[ta], o.render, &image_a, &mask_a);
+    puppet::RenderPose(seq.poses[tb], o.render, &image_b, &mask_b);
   }
 };
 
+// Two consecutive frames.
 const WalkPair& Pair() {
-  static const WalkPair pair;
+  static const WalkPair pair(4, 5);
+  return pair;
+}
+
+// Frames 1 and 6: the lower legs crossed inside one blob, then apart, the
+// leg that was behind now in front (a pair the crossed-limbs step
+// realigns; correspondence_test.cc checks that it does).
+const WalkPair& CrossingPair() {
+  static const WalkPair pair(1, 6);
   return pair;
 }
 
@@ -91,18 +101,24 @@ BENCHMARK(BM_CorrespondFramePair)
     ->Unit(benchmark::kMillisecond);
 
 // Two frames of one video with their colours (CorrespondenceOptions::
-// appearance_weight): describing both, colours included, and matching.
+// appearance_weight): describing both, colours included, and matching;
+// frames 1 apart, and 5 apart with crossed legs.
 void BM_CorrespondFramePairColours(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const Contour a = ContourOf(Pair().mask_a, n), b = ContourOf(Pair().mask_b, n);
+  const WalkPair& pair = state.range(1) == 1 ? Pair() : CrossingPair();
+  const Contour a = ContourOf(pair.mask_a, n), b = ContourOf(pair.mask_b, n);
   for (auto _ : state) {
     DescribedContour da = Describe(a), db = Describe(b);
-    da.appearance = ContourAppearance(a, Pair().image_a);
-    db.appearance = ContourAppearance(b, Pair().image_b);
+    da.appearance = ContourAppearance(a, pair.image_a);
+    db.appearance = ContourAppearance(b, pair.image_b);
     benchmark::DoNotOptimize(Correspond(da, db));
   }
 }
-BENCHMARK(BM_CorrespondFramePairColours)->Arg(200)->ArgName("n")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CorrespondFramePairColours)
+    ->Args({200, 1})
+    ->Args({200, 5})
+    ->ArgNames({"n", "apart"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cmotion

@@ -11,6 +11,7 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/contour/contour_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/shape_context_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/assignment_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/match/crossed_limbs_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/tps_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/correspondence_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/shape_distance_test.cc

@@ -338,6 +338,50 @@ TEST(Appearance, ColoursRaiseAccuracyOnConsecutiveFrames) {
   EXPECT_GE(with / n, without / n + 0.02) << "with " << with / n << " without " << without / n;
 }
 
+// Walking and running frames five apart, where the legs pass each other
+// (the back leg becomes the front one, or the lower legs cross inside one
+// blob): the crossed-limbs step realigns the legs swapped, and fewer points
+// land on the other leg's material (match/crossed_limbs.h): 0.641 against
+// 0.472, and 4.6% against 19.6% of the points on the other leg, when set.
+TEST(CrossedLimbs, WalkAndRunFramesApartMatchBetter) {
+  double with = 0, without = 0, swapped_with = 0, swapped_without = 0;
+  std::vector<FigurePair> pairs = FigurePairs({"walk", "run"}, {1, 9, 13}, 5, 19);
+  CorrespondenceOptions keep;
+  keep.swap_limbs = false;
+  for (FigurePair& p : pairs) {
+    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
+    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
+    const Eigen::VectorXd on = Correspond(p.a, p.b).target_arc,
+                          off = Correspond(p.a, p.b, keep).target_arc;
+    with += MatchAccuracy(on, p.truth, p.b.points);
+    without += MatchAccuracy(off, p.truth, p.b.points);
+    swapped_with += SwapFraction(on, p.truth, p.b.points);
+    swapped_without += SwapFraction(off, p.truth, p.b.points);
+  }
+  const double n = static_cast<double>(pairs.size());
+  EXPECT_GE(with / n, without / n + 0.10) << "with " << with / n << " without " << without / n;
+  EXPECT_LE(swapped_with, 0.5 * swapped_without)
+      << "on the other leg: " << swapped_with / n << " against " << swapped_without / n;
+}
+
+// Where no limbs cross (the squat, the wave, the bend five frames apart)
+// the step leaves the matches as they were, or nearly (0.931 both, when
+// set).
+TEST(CrossedLimbs, OtherMotionsKeepTheirAccuracy) {
+  double with = 0, without = 0;
+  std::vector<FigurePair> pairs = FigurePairs({"squat", "wave", "bend"}, {1, 9}, 5, 15);
+  CorrespondenceOptions keep;
+  keep.swap_limbs = false;
+  for (FigurePair& p : pairs) {
+    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
+    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
+    with += MatchAccuracy(Correspond(p.a, p.b).target_arc, p.truth, p.b.points);
+    without += MatchAccuracy(Correspond(p.a, p.b, keep).target_arc, p.truth, p.b.points);
+  }
+  const double n = static_cast<double>(pairs.size());
+  EXPECT_GE(with / n, without / n - 0.005) << "with " << with / n << " without " << without / n;
+}
+
 // Two frames of one video five apart are held by their colours; the
 // refinement round's TPS pull (made for one pose on two bodies) moves their
 // matches off, so with colours it is skipped unless asked for.

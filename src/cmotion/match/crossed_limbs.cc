@@ -35,19 +35,14 @@ struct Table {
 class Stretch {
  public:
   Stretch(int u, const StretchCosts& o)
-      : max_step_(2 * u),
-        gap_open_(o.gap_open),
-        extend_(o.gap_extend / u),
-        step_cost_(2 * u + 1) {
+      : max_step_(2 * u), gap_open_(o.gap_open), extend_(o.gap_extend / u), step_cost_(2 * u + 1) {
     for (int st = 0; st <= max_step_; ++st) {
       const double x = static_cast<double>(st - u) / u;
       step_cost_[st] = o.stretch_penalty * x * x;
     }
   }
 
-  double Skip(int length) const {
-    return length <= max_step_ ? 0.0 : gap_open_ + extend_ * length;
-  }
+  double Skip(int length) const { return length <= max_step_ ? 0.0 : gap_open_ + extend_ * length; }
 
   // Point t searched within [lo[t], hi[t]] when `lo` and `hi` are given.
   template <class CostFn>
@@ -137,8 +132,8 @@ std::vector<int> ConcaveRoots(const Contour& c, int span, double min_turn, int c
     if (t > -min_turn) continue;
     bool deepest = true;
     for (int r = 1; r <= span && deepest; ++r) {
-      deepest = sign * turn(CyclicIndex(i - r, n), 0) >= t &&
-                sign * turn(CyclicIndex(i + r, n), 0) > t;
+      deepest =
+          sign * turn(CyclicIndex(i - r, n), 0) >= t && sign * turn(CyclicIndex(i + r, n), 0) > t;
     }
     if (deepest) roots.push_back({t, i});
   }
@@ -211,9 +206,12 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
                 kb < s.dense - u && kf > s.dense + u && kf - kb < 0.75 * m};
   };
 
-  // Evidence from the mean colours: how much closer the two stretches of a
-  // are to b's two the other way round, weighted by their length (best
-  // over w). Means from cumulative sums over two turns.
+  // Evidence from the mean colours, over each w: how much closer the two
+  // stretches of a are to b's two stretches the other way round than to
+  // the stretches the alignment gave them (the pair is looked at further
+  // only if that is so somewhere), and, to rank the splits, than to b's two
+  // stretches as the split cuts them; weighted by the stretches' length.
+  // Means from cumulative sums over two turns.
   const int channels = static_cast<int>(colour_a.cols());
   ColourRows sum_a = ColourRows::Zero(2 * na + 1, channels),
              sum_b = ColourRows::Zero(2 * m + 1, channels);
@@ -223,7 +221,11 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
     const int f = CyclicIndex(from, n), count = std::max(1, to - from);
     return Eigen::VectorXd((sum.row(f + count) - sum.row(f)).transpose() / count);
   };
+  bool suspect = false;
   for (Split& s : splits) {
+    // Where the alignment put a's point s.row.
+    const int aligned =
+        static_cast<int>(std::lround(s.dense + wrap(p[CyclicIndex(s.row, na)] - s.dense)));
     for (int w : widths) {
       const Ends e = ends(s, w);
       if (!e.valid) continue;
@@ -231,11 +233,15 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
                             ay = mean(sum_a, na, s.row, s.row + w),
                             bb = mean(sum_b, m, e.back, e.split),
                             bf = mean(sum_b, m, e.split, e.front);
-      const double evidence = w * ((ax - bb).squaredNorm() + (ay - bf).squaredNorm() -
-                                   (ax - bf).squaredNorm() - (ay - bb).squaredNorm());
-      s.evidence = std::max(s.evidence, evidence);
+      const double swapped = (ax - bf).squaredNorm() + (ay - bb).squaredNorm();
+      const double kept = (ax - mean(sum_b, m, e.back, aligned)).squaredNorm() +
+                          (ay - mean(sum_b, m, aligned, e.front)).squaredNorm();
+      suspect = suspect || kept > swapped;
+      const double cut = (ax - bb).squaredNorm() + (ay - bf).squaredNorm();
+      s.evidence = std::max(s.evidence, w * (cut - swapped));
     }
   }
+  if (!suspect) return 0;
   std::stable_sort(splits.begin(), splits.end(),
                    [](const Split& x, const Split& y) { return x.evidence > y.evidence; });
 
@@ -246,6 +252,14 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   // every pair: the swapped stretch after the split is filled backwards
   // from its last point at the split.
   const Stretch stretch(u, costs);
+  // The costs, each computed once (the candidates' regions overlap).
+  std::vector<double> cache(static_cast<std::size_t>(na) * m, kNotComputed);
+  auto cost = [&](int i, int k) {
+    i = CyclicIndex(i, na), k = CyclicIndex(k, m);
+    double& v = cache[static_cast<std::size_t>(i) * m + k];
+    if (v == kNotComputed) v = local(i, k);
+    return v;
+  };
   struct Best {
     double gain = 0;
     int row = 0, w1 = 0, w2 = 0, back = 0, split = 0, front = 0;
@@ -264,30 +278,21 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
       if (ok[q]) k_lo = std::min(k_lo, kb[q]), k_hi = std::max(k_hi, kf[q]);
     }
     if (k_hi - k_lo >= m || k_hi - split < 2 || split - k_lo < 2) continue;
-    // The region's costs, each computed once: a's points r − reach ..
-    // r + reach − 1 (unrolled) by b's dense positions k_lo .. k_hi.
-    const int cells_width = k_hi - k_lo + 1, first_row = r - reach;
-    std::vector<double> cache(static_cast<std::size_t>(2 * reach) * cells_width, kNotComputed);
-    auto cost = [&](int i, int k) {
-      double& v = cache[static_cast<std::size_t>(i - first_row) * cells_width + (k - k_lo)];
-      if (v == kNotComputed) v = local(CyclicIndex(i, na), CyclicIndex(k, m));
-      return v;
-    };
     Eigen::MatrixXd before = Eigen::MatrixXd::Constant(nw, nw, kInf),
                     after = Eigen::MatrixXd::Constant(nw, nw, kInf);
     const int width_before = k_hi - split + 1, width_after = split - k_lo + 1;
     for (int q1 = 0; q1 < nw; ++q1) {
       if (!ok[q1]) continue;
       const int w1 = widths[q1];
-      const Table t = stretch.Fill([&](int tt, int c) { return cost(r - w1 + tt, split + c); },
-                                   w1, width_before);
+      const Table t = stretch.Fill([&](int tt, int c) { return cost(r - w1 + tt, split + c); }, w1,
+                                   width_before);
       for (int q2 = 0; q2 < nw; ++q2) before(q1, q2) = stretch.End(t, w1 - 1, kf[q2] - split);
     }
     for (int q2 = 0; q2 < nw; ++q2) {
       if (!ok[q2]) continue;
       const int w2 = widths[q2];
-      const Table t = stretch.Fill(
-          [&](int tt, int c) { return cost(r + w2 - 1 - tt, split - c); }, w2, width_after);
+      const Table t = stretch.Fill([&](int tt, int c) { return cost(r + w2 - 1 - tt, split - c); },
+                                   w2, width_after);
       for (int q1 = 0; q1 < nw; ++q1) after(q1, q2) = stretch.End(t, w2 - 1, split - kb[q1]);
     }
     for (int q1 = 0; q1 < nw; ++q1) {
@@ -300,8 +305,8 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
         lo[tt] = static_cast<int>(std::floor(at)) - costs.band;
         hi[tt] = static_cast<int>(std::ceil(at)) + costs.band;
       }
-      const Table kept = stretch.Fill(
-          [&](int tt, int c) { return cost(r - w1 + tt, kb[q1] + c); }, rows, width, &lo, &hi);
+      const Table kept = stretch.Fill([&](int tt, int c) { return cost(r - w1 + tt, kb[q1] + c); },
+                                      rows, width, &lo, &hi);
       for (int q2 = 0; q2 < nw; ++q2) {
         const int w2 = widths[q2];
         if (!ok[q2] || kf[q2] - kb[q1] >= 0.75 * m) continue;
@@ -318,7 +323,9 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   {
     const int width = best.front - best.split + 1;
     const Table t = stretch.Fill(
-        [&](int tt, int c) { return local(CyclicIndex(r - best.w1 + tt, na), CyclicIndex(best.split + c, m)); },
+        [&](int tt, int c) {
+          return local(CyclicIndex(r - best.w1 + tt, na), CyclicIndex(best.split + c, m));
+        },
         best.w1, width);
     int at = 0;
     stretch.End(t, best.w1 - 1, width - 1, &at);
@@ -328,7 +335,9 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   {
     const int width = best.split - best.back + 1;
     const Table t = stretch.Fill(
-        [&](int tt, int c) { return local(CyclicIndex(r + best.w2 - 1 - tt, na), CyclicIndex(best.split - c, m)); },
+        [&](int tt, int c) {
+          return local(CyclicIndex(r + best.w2 - 1 - tt, na), CyclicIndex(best.split - c, m));
+        },
         best.w2, width);
     int at = 0;
     stretch.End(t, best.w2 - 1, width - 1, &at);
