@@ -62,6 +62,7 @@ CorrespondenceOptions TrajectoryCorrespondenceOptions() {
   CorrespondenceOptions options;
   options.turning_weight = 0;
   options.gap_open = 0;
+  options.swap_limbs = false;
   return options;
 }
 

@@ -30,7 +30,10 @@ enum class ChainMode {
 /// joint has changed; with the term, animate's texture error rose from 20.30
 /// to 20.70. The synthesized outline is made of the reference's points, which
 /// must spread over the inner sides of legs that part; with gaps animate's
-/// mean IoU fell from 0.876 to 0.863 (docs/paper-map.md).
+/// mean IoU fell from 0.876 to 0.863. Nor are crossed limbs realigned
+/// swapped: the outline is synthesized in the photo's contour order, which
+/// legs followed onto each other's side make cross itself (mean IoU 0.881
+/// to 0.866; docs/paper-map.md).
 CorrespondenceOptions TrajectoryCorrespondenceOptions();
 
 /// Trajectories of the points of contours[0] through every contour (each
