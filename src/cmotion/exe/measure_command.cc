@@ -76,6 +76,10 @@ int RunMeasure(int argc, char** argv) {
                  "crossed limbs: points around a root of a where b's split is tried")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
+  app.add_option("--swap-row-reach", limbs.row_reach,
+                 "crossed limbs: points around a root of b's match where a's split is tried")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
   app.add_option("--geometric-weight", study.correspondence.geometric_weight)
       ->capture_default_str();
   app.add_option("--refine-lambda", study.correspondence.refine_lambda)->capture_default_str();

@@ -210,7 +210,8 @@ void CorrespondenceOptions::Check() const {
   CMOTION_CHECK(density >= 1 && density <= 16) << "CorrespondenceOptions.density";
   CMOTION_CHECK(band >= 0) << "CorrespondenceOptions.band";
   CMOTION_CHECK(smoothing >= 0) << "CorrespondenceOptions.smoothing";
-  CMOTION_CHECK(limbs.candidates >= 0 && limbs.split_reach >= 0 && limbs.context_weight >= 0)
+  CMOTION_CHECK(limbs.candidates >= 0 && limbs.split_reach >= 0 && limbs.row_reach >= 0 &&
+                limbs.context_weight >= 0)
       << "CorrespondenceOptions.limbs";
 }
 

@@ -341,8 +341,8 @@ TEST(Appearance, ColoursRaiseAccuracyOnConsecutiveFrames) {
 // Walking and running frames five apart, where the legs pass each other
 // (the back leg becomes the front one, or the lower legs cross inside one
 // blob): the crossed-limbs step realigns the legs swapped, and fewer points
-// land on the other leg's material (match/crossed_limbs.h): 0.641 against
-// 0.472, and 4.6% against 19.6% of the points on the other leg, when set.
+// land on the other leg's material (match/crossed_limbs.h): 0.675 against
+// 0.472, and 2.5% against 19.6% of the points on the other leg, when set.
 TEST(CrossedLimbs, WalkAndRunFramesApartMatchBetter) {
   double with = 0, without = 0, swapped_with = 0, swapped_without = 0;
   std::vector<FigurePair> pairs = FigurePairs({"walk", "run"}, {1, 9, 13}, 5, 19);

@@ -164,7 +164,10 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   constexpr int kSpan = 4, kRoots = 3;
 
   // Splits: a point of a (the first of the stretch after the split) and a
-  // dense position of b (unrolled as `p` is).
+  // dense position of b (unrolled as `p` is). Each root of a, with b's side
+  // where the points around it are aligned; each root of b, with a's side
+  // at the points around the one aligned to it (where one contour's legs
+  // overlap, the other's part elsewhere than the alignment says).
   struct Split {
     int row;
     double dense;
@@ -180,7 +183,9 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
     for (int i = 0; i < na; ++i) {
       const double here = wrap(p[i] - u * rb), before = wrap(p[CyclicIndex(i - 1, na)] - u * rb);
       if (here >= 0 && before < 0) {
-        splits.push_back({i, p[i] - here});
+        for (int off = -options.row_reach; off <= options.row_reach; off += 2) {
+          splits.push_back({CyclicIndex(i + off, na), p[i] - here});
+        }
         break;
       }
     }

@@ -27,8 +27,11 @@ struct LimbSwapOptions {
   /// each 4th point of a within ±split_reach of it (where the legs part on
   /// b need not be where a's root is aligned when b's legs overlap).
   int split_reach = 16;
+  /// For a root of b, a's side of the split is tried at every 2nd point
+  /// within ±row_reach of the point aligned to it.
+  int row_reach = 8;
   /// Splits realigned, the most promising by their mean colours first.
-  int candidates = 6;
+  int candidates = 10;
   /// Taken when the swapped alignment costs less than the kept one by more
   /// than `margin` per point moved (negative: the swap is preferred by that
   /// much, which makes up for the material each leg hides on the other
