@@ -338,68 +338,71 @@ TEST(Appearance, ColoursRaiseAccuracyOnConsecutiveFrames) {
   EXPECT_GE(with / n, without / n + 0.02) << "with " << with / n << " without " << without / n;
 }
 
+// Mean final accuracy, and fraction of points on the other side's limb,
+// over `pairs` matched with their frames' colours: with the default options
+// and with `other`.
+struct Compared {
+  double accuracy = 0, other_accuracy = 0, swapped = 0, other_swapped = 0;
+};
+Compared CompareWithColours(std::vector<FigurePair>* pairs, const CorrespondenceOptions& other) {
+  Compared c;
+  for (FigurePair& p : *pairs) {
+    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
+    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
+    const Eigen::VectorXd mine = Correspond(p.a, p.b).target_arc,
+                          theirs = Correspond(p.a, p.b, other).target_arc;
+    c.accuracy += MatchAccuracy(mine, p.truth, p.b.points);
+    c.other_accuracy += MatchAccuracy(theirs, p.truth, p.b.points);
+    c.swapped += SwapFraction(mine, p.truth, p.b.points);
+    c.other_swapped += SwapFraction(theirs, p.truth, p.b.points);
+  }
+  const double n = static_cast<double>(pairs->size());
+  c.accuracy /= n, c.other_accuracy /= n, c.swapped /= n, c.other_swapped /= n;
+  return c;
+}
+
+// The default options without the crossed-limbs step.
+CorrespondenceOptions KeepingLimbs() {
+  CorrespondenceOptions o;
+  o.swap_limbs = false;
+  return o;
+}
+
 // Walking and running frames five apart, where the legs pass each other
 // (the back leg becomes the front one, or the lower legs cross inside one
 // blob): the crossed-limbs step realigns the legs swapped, and fewer points
 // land on the other leg's material (match/crossed_limbs.h): 0.675 against
 // 0.472, and 2.5% against 19.6% of the points on the other leg, when set.
 TEST(CrossedLimbs, WalkAndRunFramesApartMatchBetter) {
-  double with = 0, without = 0, swapped_with = 0, swapped_without = 0;
   std::vector<FigurePair> pairs = FigurePairs({"walk", "run"}, {1, 9, 13}, 5, 19);
-  CorrespondenceOptions keep;
-  keep.swap_limbs = false;
-  for (FigurePair& p : pairs) {
-    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
-    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
-    const Eigen::VectorXd on = Correspond(p.a, p.b).target_arc,
-                          off = Correspond(p.a, p.b, keep).target_arc;
-    with += MatchAccuracy(on, p.truth, p.b.points);
-    without += MatchAccuracy(off, p.truth, p.b.points);
-    swapped_with += SwapFraction(on, p.truth, p.b.points);
-    swapped_without += SwapFraction(off, p.truth, p.b.points);
-  }
-  const double n = static_cast<double>(pairs.size());
-  EXPECT_GE(with / n, without / n + 0.10) << "with " << with / n << " without " << without / n;
-  EXPECT_LE(swapped_with, 0.5 * swapped_without)
-      << "on the other leg: " << swapped_with / n << " against " << swapped_without / n;
+  const Compared c = CompareWithColours(&pairs, KeepingLimbs());
+  EXPECT_GE(c.accuracy, c.other_accuracy + 0.10)
+      << "with " << c.accuracy << " without " << c.other_accuracy;
+  EXPECT_LE(c.swapped, 0.5 * c.other_swapped)
+      << "on the other leg: " << c.swapped << " against " << c.other_swapped;
 }
 
 // Where no limbs cross (the squat, the wave, the bend five frames apart)
 // the step leaves the matches as they were, or nearly (0.931 both, when
 // set).
 TEST(CrossedLimbs, OtherMotionsKeepTheirAccuracy) {
-  double with = 0, without = 0;
   std::vector<FigurePair> pairs = FigurePairs({"squat", "wave", "bend"}, {1, 9}, 5, 15);
-  CorrespondenceOptions keep;
-  keep.swap_limbs = false;
-  for (FigurePair& p : pairs) {
-    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
-    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
-    with += MatchAccuracy(Correspond(p.a, p.b).target_arc, p.truth, p.b.points);
-    without += MatchAccuracy(Correspond(p.a, p.b, keep).target_arc, p.truth, p.b.points);
-  }
-  const double n = static_cast<double>(pairs.size());
-  EXPECT_GE(with / n, without / n - 0.005) << "with " << with / n << " without " << without / n;
+  const Compared c = CompareWithColours(&pairs, KeepingLimbs());
+  EXPECT_GE(c.accuracy, c.other_accuracy - 0.005)
+      << "with " << c.accuracy << " without " << c.other_accuracy;
 }
 
 // Two frames of one video five apart are held by their colours; the
 // refinement round's TPS pull (made for one pose on two bodies) moves their
 // matches off, so with colours it is skipped unless asked for.
 TEST(Appearance, FramesApartMatchBetterWithoutTheRefinementRound) {
-  double skipped = 0, refined = 0;
   std::vector<FigurePair> pairs = FigurePairs({"walk", "squat", "kick"}, {3, 9}, 5, 15);
   CorrespondenceOptions refine;
   refine.refine_with_appearance = true;
-  for (FigurePair& p : pairs) {
-    p.a.appearance = ContourAppearance(p.a.points, p.image_a);
-    p.b.appearance = ContourAppearance(p.b.points, p.image_b);
-    skipped += MatchAccuracy(Correspond(p.a, p.b).target_arc, p.truth, p.b.points);
-    refined += MatchAccuracy(Correspond(p.a, p.b, refine).target_arc, p.truth, p.b.points);
-  }
   // Measured: 0.805 without the round, 0.777 with it.
-  const double n = static_cast<double>(pairs.size());
-  EXPECT_GE(skipped / n, refined / n + 0.01)
-      << "without " << skipped / n << " with " << refined / n;
+  const Compared c = CompareWithColours(&pairs, refine);
+  EXPECT_GE(c.accuracy, c.other_accuracy + 0.01)
+      << "without " << c.accuracy << " with " << c.other_accuracy;
 }
 
 // A slit cut up into a block (two legs that have parted) adds its two sides
