@@ -254,8 +254,8 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   // a's points r − w1 .. r + w2 − 1 on [back(w1), front(w2)] against the
   // swapped one, points r − w1 .. r − 1 on [split, front(w2)] and points
   // r .. r + w2 − 1 on [back(w1), split]. One table per w1 or w2 serves
-  // every pair: the swapped stretch after the split is filled backwards
-  // from its last point at the split.
+  // every pair: a's points after the split (swapped onto b's stretch before
+  // it) are filled backwards from their last point, at the split.
   const Stretch stretch(u, costs);
   // The costs, each computed once (the candidates' regions overlap).
   std::vector<double> cache(static_cast<std::size_t>(na) * m, kNotComputed);
@@ -323,15 +323,13 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   }
   if (best.w1 == 0) return 0;
 
-  // The swapped alignment of the best pair, traced back.
+  // The swapped alignment of the best pair, traced back (the tables again,
+  // now for one pair, their costs from the cache).
   const int r = best.row;
   {
     const int width = best.front - best.split + 1;
     const Table t = stretch.Fill(
-        [&](int tt, int c) {
-          return local(CyclicIndex(r - best.w1 + tt, na), CyclicIndex(best.split + c, m));
-        },
-        best.w1, width);
+        [&](int tt, int c) { return cost(r - best.w1 + tt, best.split + c); }, best.w1, width);
     int at = 0;
     stretch.End(t, best.w1 - 1, width - 1, &at);
     const std::vector<int> c = Stretch::Trace(t, best.w1 - 1, at);
@@ -340,10 +338,7 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   {
     const int width = best.split - best.back + 1;
     const Table t = stretch.Fill(
-        [&](int tt, int c) {
-          return local(CyclicIndex(r + best.w2 - 1 - tt, na), CyclicIndex(best.split - c, m));
-        },
-        best.w2, width);
+        [&](int tt, int c) { return cost(r + best.w2 - 1 - tt, best.split - c); }, best.w2, width);
     int at = 0;
     stretch.End(t, best.w2 - 1, width - 1, &at);
     const std::vector<int> c = Stretch::Trace(t, best.w2 - 1, at);
