@@ -124,6 +124,17 @@ expect_bad_input "correspond missing file" "$work/c2.png" -- "$bin" correspond "
 "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --colours "$work/a/frame_0003.png" "$work/a/frame_0004.png" \
   --output "$work/corr_colours.png" --json >"$work/corr_colours.json" && [ -s "$work/corr_colours.png" ] && pass || fail "correspond --colours"
 python3 -c 'import json,sys; assert len(json.load(open(sys.argv[1]))["pairs"]) == 200' "$work/corr_colours.json" && pass || fail "correspond --colours JSON"
+# Frames 1 and 6 of the walk: the legs have passed each other, and the JSON
+# lists the points matched swapped (none between frames 3 and 4).
+"$bin" correspond "$work/a/mask_0001.png" "$work/a/mask_0006.png" --colours "$work/a/frame_0001.png" "$work/a/frame_0006.png" \
+  --output "$work/corr_crossed.png" --json >"$work/corr_crossed.json" && pass || fail "correspond crossed legs"
+python3 - "$work/corr_crossed.json" "$work/corr_colours.json" <<'PY' && pass || fail "correspond crossed legs JSON"
+import json, sys
+crossed, consecutive = (json.load(open(p)) for p in sys.argv[1:3])
+assert len(crossed["swapped"]) >= 20, crossed["swapped"]
+assert all(0 <= i < 200 for i in crossed["swapped"])
+assert consecutive["swapped"] == [], consecutive["swapped"]
+PY
 expect_bad_input "correspond colours size" "$work/c3.png" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --colours "$work/blank.png" "$work/a/frame_0004.png" --output "$work/c3.png"
 expect_bad_input "correspond onto input" "" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/a/mask_0003.png"
 

@@ -36,7 +36,9 @@ int RunCorrespond(int argc, char** argv) {
   CLI::App app(
       "Correspondence between two silhouettes (paper Fig. 4): contour A in blue, "
       "B in green, a grey line per final match, red lines for the error-matches "
-      "of the assignment (eq. 3) and orange for their re-estimates (eq. 4).",
+      "of the assignment (eq. 3), orange for their re-estimates (eq. 4) and, with "
+      "--colours, magenta for the final matches of two limbs found crossed (the back "
+      "leg become the front one) and matched swapped.",
       "cmotion correspond");
   std::string path_a, path_b, output;
   int points = 200;
@@ -51,7 +53,8 @@ int RunCorrespond(int argc, char** argv) {
                  "video: the colours just inside the outline join the matching")
       ->expected(2);
   app.add_flag("--json", json,
-               "print {\"pairs\": [[ax, ay, bx, by], ...], \"error_matches\": [i, ...]} on stdout");
+               "print {\"pairs\": [[ax, ay, bx, by], ...], \"error_matches\": [i, ...], "
+               "\"swapped\": [i, ...], ...} on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   if (points < 8 || points > 5000) throw InputError("--points", "must be 8..5000");
@@ -92,6 +95,11 @@ int RunCorrespond(int argc, char** argv) {
     cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(b.col(c.corrected[i]), scale),
              cv::Scalar(0, 150, 255), 1, cv::LINE_AA);
   }
+  for (int i = 0; i < a.cols(); ++i) {
+    if (!c.swapped[i]) continue;
+    cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(c.target_points.col(i), scale),
+             cv::Scalar(200, 40, 200), 1, cv::LINE_AA);
+  }
   DrawContour(canvas, a, scale, cv::Scalar(200, 90, 20));
   DrawContour(canvas, b, scale, cv::Scalar(40, 160, 40));
   cv::circle(canvas, ToCanvas(a.col(0), scale), 5, cv::Scalar(200, 90, 20), -1, cv::LINE_AA);
@@ -99,13 +107,16 @@ int RunCorrespond(int argc, char** argv) {
   WritePng(output, canvas);
 
   if (json) {
-    nlohmann::json pairs = nlohmann::json::array(), errors = nlohmann::json::array();
+    nlohmann::json pairs = nlohmann::json::array(), errors = nlohmann::json::array(),
+                   swapped = nlohmann::json::array();
     for (int i = 0; i < a.cols(); ++i) {
       pairs.push_back({a(0, i), a(1, i), c.target_points(0, i), c.target_points(1, i)});
       if (c.error_match[i]) errors.push_back(i);
+      if (c.swapped[i]) swapped.push_back(i);
     }
     std::cout << nlohmann::json{{"pairs", pairs},
                                 {"error_matches", errors},
+                                {"swapped", swapped},
                                 {"assignment", c.assignment},
                                 {"corrected", c.corrected},
                                 {"target_arc",

@@ -286,6 +286,7 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   }
   result.corrected = result.assignment;
   result.error_match.assign(na, false);
+  result.swapped.assign(na, false);
 
   if (options.correct_order && prior == nullptr) {
     // Eq. 3.
@@ -503,7 +504,9 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     };
     const StretchCosts costs{options.stretch_penalty, options.gap_open, options.gap_extend,
                              half_width};
-    SwapCrossedLimbs(a, b, u, colour_a, colour_b, local, options.limbs, costs, &pos);
+    for (int i : SwapCrossedLimbs(a, b, u, colour_a, colour_b, local, options.limbs, costs, &pos)) {
+      result.swapped[i] = true;
+    }
   }
   const double spacing = perimeter / nb;
   const int rounds =

@@ -97,6 +97,9 @@ struct Correspondence {
   Eigen::VectorXd target_arc;
   /// Final matched points on b, 2 by n_a.
   Points2 target_points;
+  /// True where a_i was realigned by the crossed-limbs step (its limb found
+  /// on the other limb's side of b; CorrespondenceOptions::swap_limbs).
+  std::vector<bool> swapped;
 };
 
 /// Runs the stages of `options` on contours a and b (closed, same

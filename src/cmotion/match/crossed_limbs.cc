@@ -145,10 +145,11 @@ std::vector<int> ConcaveRoots(const Contour& c, int span, double min_turn, int c
   return out;
 }
 
-int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows& colour_a,
-                     const ColourRows& colour_b, const std::function<double(int, int)>& local,
-                     const LimbSwapOptions& options, const StretchCosts& costs,
-                     std::vector<double>* pos) {
+std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
+                                  const ColourRows& colour_a, const ColourRows& colour_b,
+                                  const std::function<double(int, int)>& local,
+                                  const LimbSwapOptions& options, const StretchCosts& costs,
+                                  std::vector<double>* pos) {
   const int na = static_cast<int>(a.cols()), m = u * static_cast<int>(b.cols());
   CMOTION_CHECK(u >= 1 && static_cast<int>(pos->size()) == na && colour_a.rows() == na &&
                 colour_b.rows() == m && colour_a.cols() == colour_b.cols())
@@ -190,7 +191,7 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
       }
     }
   }
-  if (splits.empty()) return 0;
+  if (splits.empty()) return {};
 
   // The stretches of b that the w points of a before a split and the w
   // after it are aligned to: [back, split] and [split, front].
@@ -198,7 +199,7 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
   std::vector<int> widths;
   for (int w = kMinLimb; w <= reach; w += kLimbStep) widths.push_back(w);
   const int nw = static_cast<int>(widths.size());
-  if (nw == 0) return 0;
+  if (nw == 0) return {};
   struct Ends {
     int back, split, front;
     bool valid;
@@ -246,7 +247,7 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
       s.evidence = std::max(s.evidence, w * (cut - swapped));
     }
   }
-  if (!suspect) return 0;
+  if (!suspect) return {};
   std::stable_sort(splits.begin(), splits.end(),
                    [](const Split& x, const Split& y) { return x.evidence > y.evidence; });
 
@@ -321,7 +322,7 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
       }
     }
   }
-  if (best.w1 == 0) return 0;
+  if (best.w1 == 0) return {};
 
   // The swapped alignment of the best pair, traced back (the tables again,
   // now for one pair, their costs from the cache).
@@ -344,7 +345,10 @@ int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows
     const std::vector<int> c = Stretch::Trace(t, best.w2 - 1, at);
     for (int q = 0; q < best.w2; ++q) p[CyclicIndex(r + best.w2 - 1 - q, na)] = best.split - c[q];
   }
-  return best.w1 + best.w2;
+  std::vector<int> moved(best.w1 + best.w2);
+  for (int q = 0; q < best.w1 + best.w2; ++q) moved[q] = CyclicIndex(r - best.w1 + q, na);
+  std::sort(moved.begin(), moved.end());
+  return moved;
 }
 
 }  // namespace cmotion

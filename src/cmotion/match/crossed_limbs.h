@@ -59,12 +59,13 @@ struct StretchCosts {
 /// points moved; `colour_a` (n_a rows) and `colour_b` (m rows) are the
 /// colours just inside each outline; `local(i, k)` is the cost of a's point
 /// i at dense position k (0 <= k < m), with the shape contexts weighed by
-/// options.context_weight. Returns the number of points moved
-/// (0: none).
-int SwapCrossedLimbs(const Contour& a, const Contour& b, int u, const ColourRows& colour_a,
-                     const ColourRows& colour_b, const std::function<double(int, int)>& local,
-                     const LimbSwapOptions& options, const StretchCosts& costs,
-                     std::vector<double>* pos);
+/// options.context_weight. Returns the points moved, in a's order (none:
+/// nothing swapped).
+std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
+                                  const ColourRows& colour_a, const ColourRows& colour_b,
+                                  const std::function<double(int, int)>& local,
+                                  const LimbSwapOptions& options, const StretchCosts& costs,
+                                  std::vector<double>* pos);
 
 /// The points of the closed contour c where it turns inwards by more than
 /// min_turn radians over ±span points, each the deepest within ±span,

@@ -1,5 +1,7 @@
 #include "cmotion/match/crossed_limbs.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -84,13 +86,21 @@ TEST(SwapCrossedLimbs, FollowsTheColoursOfSwappedLegs) {
     std::vector<double> pos(n);
     for (int i = 0; i < n; ++i) pos[i] = u * i;
     const std::vector<double> before = pos;
-    const int moved = SwapCrossedLimbs(c, c, u, colour_a, colour_b, local, {}, {}, &pos);
+    const std::vector<int> moved =
+        SwapCrossedLimbs(c, c, u, colour_a, colour_b, local, {}, {}, &pos);
     if (!swapped) {
-      EXPECT_EQ(moved, 0);
+      EXPECT_TRUE(moved.empty());
       EXPECT_EQ(pos, before);
       continue;
     }
-    EXPECT_GT(moved, 0);
+    EXPECT_FALSE(moved.empty());
+    // The points not reported moved keep their positions.
+    for (int i = 0; i < n; ++i) {
+      const bool reported = std::binary_search(moved.begin(), moved.end(), i);
+      if (!reported) {
+        EXPECT_EQ(pos[i], before[i]) << "point " << i;
+      }
+    }
     int lower_leg = 0, crossed = 0;
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d p = c.col(i);
