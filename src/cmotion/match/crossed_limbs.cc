@@ -44,46 +44,57 @@ class Stretch {
 
   double Skip(int length) const { return length <= max_step_ ? 0.0 : gap_open_ + extend_ * length; }
 
-  // Point t searched within [lo[t], hi[t]] when `lo` and `hi` are given.
-  template <class CostFn>
-  Table Fill(const CostFn& cost, int rows, int width, const std::vector<int>* lo = nullptr,
+  // Point t's costs from row_of(t) (a callable of the position), point t
+  // searched within [lo[t], hi[t]] when `lo` and `hi` are given; the
+  // traceback kept with kTrace.
+  template <bool kTrace, class RowFn>
+  Table Fill(const RowFn& row_of, int rows, int width, const std::vector<int>* lo = nullptr,
              const std::vector<int>* hi = nullptr) const {
     Table t;
     t.rows = rows, t.width = width;
     t.cost.assign(static_cast<std::size_t>(rows) * width, kInf);
-    t.back.assign(static_cast<std::size_t>(rows) * width, -1);
+    if (kTrace) t.back.assign(static_cast<std::size_t>(rows) * width, -1);
     auto range = [&](int r, int* from, int* to) {
       *from = lo != nullptr ? std::max(0, (*lo)[r]) : 0;
       *to = hi != nullptr ? std::min(width - 1, (*hi)[r]) : width - 1;
     };
     int from = 0, to = 0;
     range(0, &from, &to);
-    for (int c = from; c <= to; ++c) t.cost[c] = Skip(c) + cost(0, c);
+    {
+      const auto cost = row_of(0);
+      for (int c = from; c <= to; ++c) t.cost[c] = Skip(c) + cost(c);
+    }
+    int prev_from = from;
     for (int r = 1; r < rows; ++r) {
       const double* prev = t.Row(r - 1);
       double* row = t.cost.data() + static_cast<std::size_t>(r) * width;
-      int* back = t.back.data() + static_cast<std::size_t>(r) * width;
+      const auto cost = row_of(r);
       range(r, &from, &to);
       // The cheapest gap into c: min over c' <= c − max_step − 1 of
-      // prev[c'] − extend c', folded in as c advances.
+      // prev[c'] − extend c', folded in as c advances (from the previous
+      // point's first reachable position).
       double run = kInf;
-      int run_arg = -1;
-      for (int c = 0; c <= to; ++c) {
-        if (const int g = c - max_step_ - 1; g >= 0 && prev[g] - extend_ * g < run) {
-          run = prev[g] - extend_ * g, run_arg = g;
+      int run_arg = -1, next = prev_from;
+      for (int c = from; c <= to; ++c) {
+        for (; next <= c - max_step_ - 1; ++next) {
+          if (prev[next] - extend_ * next < run) run = prev[next] - extend_ * next, run_arg = next;
         }
-        if (c < from) continue;
-        double best = kInf;
-        int arg = -1;
-        if (gap_open_ > 0 && run_arg >= 0) best = run + gap_open_ + extend_ * c, arg = run_arg;
-        for (int st = 0; st <= std::min(max_step_, c); ++st) {
+        double best = gap_open_ > 0 && run_arg >= 0 ? run + gap_open_ + extend_ * c : kInf;
+        int arg = best < kInf ? run_arg : -1;
+        const int steps = std::min(max_step_, c);
+        for (int st = 0; st <= steps; ++st) {
           const double v = prev[c - st] + step_cost_[st];
-          if (v < best) best = v, arg = c - st;
+          if (kTrace) {
+            if (v < best) best = v, arg = c - st;
+          } else {
+            best = std::min(best, v);
+          }
         }
-        if (arg < 0 || best == kInf) continue;
-        row[c] = best + cost(r, c);
-        back[c] = arg;
+        if (best == kInf) continue;
+        row[c] = best + cost(c);
+        if (kTrace) t.back[static_cast<std::size_t>(r) * width + c] = arg;
       }
+      prev_from = from;
     }
     return t;
   }
@@ -260,11 +271,19 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
   const Stretch stretch(u, costs);
   // The costs, each computed once (the candidates' regions overlap).
   std::vector<double> cache(static_cast<std::size_t>(na) * m, kNotComputed);
-  auto cost = [&](int i, int k) {
-    i = CyclicIndex(i, na), k = CyclicIndex(k, m);
-    double& v = cache[static_cast<std::size_t>(i) * m + k];
-    if (v == kNotComputed) v = local(i, k);
-    return v;
+  // Point i's costs (i unrolled) at the dense positions k0 + dir c, c < m
+  // (k0 unrolled, dir ±1).
+  auto cost_row = [&](int i, int k0, int dir) {
+    const int ci = CyclicIndex(i, na), base = CyclicIndex(k0, m);
+    double* row = cache.data() + static_cast<std::size_t>(ci) * m;
+    return [row, ci, base, dir, m, &local](int c) {
+      int k = base + dir * c;
+      if (k >= m) k -= m;
+      if (k < 0) k += m;
+      double& v = row[k];
+      if (v == kNotComputed) v = local(ci, k);
+      return v;
+    };
   };
   struct Best {
     double gain = 0;
@@ -290,15 +309,15 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
     for (int q1 = 0; q1 < nw; ++q1) {
       if (!ok[q1]) continue;
       const int w1 = widths[q1];
-      const Table t = stretch.Fill([&](int tt, int c) { return cost(r - w1 + tt, split + c); }, w1,
-                                   width_before);
+      const Table t = stretch.Fill<false>([&](int tt) { return cost_row(r - w1 + tt, split, 1); },
+                                          w1, width_before);
       for (int q2 = 0; q2 < nw; ++q2) before(q1, q2) = stretch.End(t, w1 - 1, kf[q2] - split);
     }
     for (int q2 = 0; q2 < nw; ++q2) {
       if (!ok[q2]) continue;
       const int w2 = widths[q2];
-      const Table t = stretch.Fill([&](int tt, int c) { return cost(r + w2 - 1 - tt, split - c); },
-                                   w2, width_after);
+      const Table t = stretch.Fill<false>(
+          [&](int tt) { return cost_row(r + w2 - 1 - tt, split, -1); }, w2, width_after);
       for (int q1 = 0; q1 < nw; ++q1) after(q1, q2) = stretch.End(t, w2 - 1, split - kb[q1]);
     }
     for (int q1 = 0; q1 < nw; ++q1) {
@@ -311,8 +330,8 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
         lo[tt] = static_cast<int>(std::floor(at)) - costs.band;
         hi[tt] = static_cast<int>(std::ceil(at)) + costs.band;
       }
-      const Table kept = stretch.Fill([&](int tt, int c) { return cost(r - w1 + tt, kb[q1] + c); },
-                                      rows, width, &lo, &hi);
+      const Table kept = stretch.Fill<false>(
+          [&](int tt) { return cost_row(r - w1 + tt, kb[q1], 1); }, rows, width, &lo, &hi);
       for (int q2 = 0; q2 < nw; ++q2) {
         const int w2 = widths[q2];
         if (!ok[q2] || kf[q2] - kb[q1] >= 0.75 * m) continue;
@@ -329,8 +348,8 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
   const int r = best.row;
   {
     const int width = best.front - best.split + 1;
-    const Table t = stretch.Fill(
-        [&](int tt, int c) { return cost(r - best.w1 + tt, best.split + c); }, best.w1, width);
+    const Table t = stretch.Fill<true>(
+        [&](int tt) { return cost_row(r - best.w1 + tt, best.split, 1); }, best.w1, width);
     int at = 0;
     stretch.End(t, best.w1 - 1, width - 1, &at);
     const std::vector<int> c = Stretch::Trace(t, best.w1 - 1, at);
@@ -338,8 +357,8 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
   }
   {
     const int width = best.split - best.back + 1;
-    const Table t = stretch.Fill(
-        [&](int tt, int c) { return cost(r + best.w2 - 1 - tt, best.split - c); }, best.w2, width);
+    const Table t = stretch.Fill<true>(
+        [&](int tt) { return cost_row(r + best.w2 - 1 - tt, best.split, -1); }, best.w2, width);
     int at = 0;
     stretch.End(t, best.w2 - 1, width - 1, &at);
     const std::vector<int> c = Stretch::Trace(t, best.w2 - 1, at);
