@@ -542,8 +542,9 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
     const int radius = std::max(1, static_cast<int>(std::ceil(3 * options.smoothing)));
     std::vector<double> smooth(na);
     // The unrolled position of point q (any integer), and whether the step
-    // from q to q + 1 is a gap (or a seam of the two passes as long), which
-    // the smoothing does not cross.
+    // from q to q + 1 is a gap (or a seam of the two passes as long) or
+    // steps back (the ends of two limbs matched swapped), which the
+    // smoothing does not cross.
     auto unrolled = [&](int q) {
       return pos[CyclicIndex(q, na)] + std::floor(static_cast<double>(q) / na) * m;
     };
