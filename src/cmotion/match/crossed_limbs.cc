@@ -234,9 +234,19 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
              sum_b = ColourRows::Zero(2 * m + 1, channels);
   for (int i = 0; i < 2 * na; ++i) sum_a.row(i + 1) = sum_a.row(i) + colour_a.row(i % na);
   for (int k = 0; k < 2 * m; ++k) sum_b.row(k + 1) = sum_b.row(k) + colour_b.row(k % m);
-  auto mean = [](const ColourRows& sum, int n, int from, int to) {
-    const int f = CyclicIndex(from, n), count = std::max(1, to - from);
-    return Eigen::VectorXd((sum.row(f + count) - sum.row(f)).transpose() / count);
+  // Squared distance between the mean colours of a's points [from_a, to_a)
+  // and of b's dense positions [from_b, to_b).
+  auto distance2 = [&](int from_a, int to_a, int from_b, int to_b) {
+    const int fa = CyclicIndex(from_a, na), ca = std::max(1, to_a - from_a);
+    const int fb = CyclicIndex(from_b, m), cb = std::max(1, to_b - from_b);
+    const double *a0 = &sum_a(fa, 0), *a1 = &sum_a(fa + ca, 0);
+    const double *b0 = &sum_b(fb, 0), *b1 = &sum_b(fb + cb, 0);
+    double d2 = 0;
+    for (int ch = 0; ch < channels; ++ch) {
+      const double d = (a1[ch] - a0[ch]) / ca - (b1[ch] - b0[ch]) / cb;
+      d2 += d * d;
+    }
+    return d2;
   };
   bool suspect = false;
   for (Split& s : splits) {
@@ -246,15 +256,14 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
     for (int w : widths) {
       const Ends e = ends(s, w);
       if (!e.valid) continue;
-      const Eigen::VectorXd ax = mean(sum_a, na, s.row - w, s.row),
-                            ay = mean(sum_a, na, s.row, s.row + w),
-                            bb = mean(sum_b, m, e.back, e.split),
-                            bf = mean(sum_b, m, e.split, e.front);
-      const double swapped = (ax - bf).squaredNorm() + (ay - bb).squaredNorm();
-      const double kept = (ax - mean(sum_b, m, e.back, aligned)).squaredNorm() +
-                          (ay - mean(sum_b, m, aligned, e.front)).squaredNorm();
+      const int r = s.row;
+      const double swapped =
+          distance2(r - w, r, e.split, e.front) + distance2(r, r + w, e.back, e.split);
+      const double kept =
+          distance2(r - w, r, e.back, aligned) + distance2(r, r + w, aligned, e.front);
       suspect = suspect || kept > swapped;
-      const double cut = (ax - bb).squaredNorm() + (ay - bf).squaredNorm();
+      const double cut =
+          distance2(r - w, r, e.back, e.split) + distance2(r, r + w, e.split, e.front);
       s.evidence = std::max(s.evidence, w * (cut - swapped));
     }
   }
