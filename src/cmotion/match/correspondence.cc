@@ -11,6 +11,7 @@
 #include "cmotion/core/check.h"
 #include "cmotion/match/assignment.h"
 #include "cmotion/match/crossed_limbs.h"
+#include "cmotion/match/stretch_costs.h"
 #include "cmotion/match/tps.h"
 
 namespace cmotion {
@@ -114,11 +115,7 @@ std::vector<double> AlignCycles(int na, int m, const CostFn& cost, int start, in
   CMOTION_CHECK(na > 0 && m > 0);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const int max_step = 2 * u;
-  std::vector<double> step_cost(max_step + 1);
-  for (int st = 0; st <= max_step; ++st) {
-    const double x = static_cast<double>(st - u) / u;
-    step_cost[st] = mu * x * x;
-  }
+  const std::vector<double> step_cost = StepCosts(u, mu);
   // Each row's band [lo, hi] of unrolled positions.
   std::vector<int> lo(na), hi(na);
   for (int r = 0; r < na; ++r) {

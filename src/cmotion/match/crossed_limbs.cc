@@ -20,9 +20,9 @@ constexpr int kMinLimb = 8, kLimbStep = 4;
 // The dynamic-programming table of an order-preserving alignment of `rows`
 // points with `width` positions: entry (t, c) is the least cost of points
 // 0..t with point t at position c, `back` the position of point t − 1 on
-// that path.
+// that path (empty when filled without the traceback).
 struct Table {
-  int rows = 0, width = 0;
+  int width = 0;
   std::vector<double> cost;
   std::vector<int> back;
   const double* Row(int t) const { return cost.data() + static_cast<std::size_t>(t) * width; }
@@ -35,12 +35,10 @@ struct Table {
 class Stretch {
  public:
   Stretch(int u, const StretchCosts& o)
-      : max_step_(2 * u), gap_open_(o.gap_open), extend_(o.gap_extend / u), step_cost_(2 * u + 1) {
-    for (int st = 0; st <= max_step_; ++st) {
-      const double x = static_cast<double>(st - u) / u;
-      step_cost_[st] = o.stretch_penalty * x * x;
-    }
-  }
+      : max_step_(2 * u),
+        gap_open_(o.gap_open),
+        extend_(o.gap_extend / u),
+        step_cost_(StepCosts(u, o.stretch_penalty)) {}
 
   double Skip(int length) const { return length <= max_step_ ? 0.0 : gap_open_ + extend_ * length; }
 
@@ -51,7 +49,7 @@ class Stretch {
   Table Fill(const RowFn& row_of, int rows, int width, const std::vector<int>* lo = nullptr,
              const std::vector<int>* hi = nullptr) const {
     Table t;
-    t.rows = rows, t.width = width;
+    t.width = width;
     t.cost.assign(static_cast<std::size_t>(rows) * width, kInf);
     if (kTrace) t.back.assign(static_cast<std::size_t>(rows) * width, -1);
     auto range = [&](int r, int* from, int* to) {

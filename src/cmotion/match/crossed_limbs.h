@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "cmotion/core/types.h"
+#include "cmotion/match/stretch_costs.h"
 
 namespace cmotion {
 
@@ -43,15 +44,6 @@ struct LimbSwapOptions {
   double context_weight = 0.3;
 };
 
-/// The final stage's alignment costs (CorrespondenceOptions): steps of 0
-/// to 2u dense positions at stretch_penalty ((step − u) / u)², longer ones
-/// (gaps) at gap_open + gap_extend per skipped sample; the kept alignment
-/// is searched within `band` dense positions of the one found.
-struct StretchCosts {
-  double stretch_penalty = 0.2, gap_open = 1, gap_extend = 0.05;
-  int band = 20;
-};
-
 /// Realigns the points of contour a (n_a points) on the dense positions of
 /// contour b (u per sample of b's n_b, m = u n_b) where two of a's limbs
 /// are found swapped on b. `pos` holds each point's unrolled dense position
@@ -59,7 +51,8 @@ struct StretchCosts {
 /// points moved; `colour_a` (n_a rows) and `colour_b` (m rows) are the
 /// colours just inside each outline; `local(i, k)` is the cost of a's point
 /// i at dense position k (0 <= k < m), with the shape contexts weighed by
-/// options.context_weight. Returns the points moved, in a's order (none:
+/// options.context_weight; `costs` are the final stage's, the kept alignment
+/// searched within costs.band of the one found. Returns the points moved, in a's order (none:
 /// nothing swapped).
 std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
                                   const ColourRows& colour_a, const ColourRows& colour_b,
