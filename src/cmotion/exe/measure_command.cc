@@ -41,6 +41,10 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--frames", frames, "frames per sequence (trajectories, manifold, synthesis)")
       ->capture_default_str();
   app.add_option("--points", study.contour.points, "contour points")->capture_default_str();
+  app.add_option("--contour-smoothing", study.contour.smoothing_sigma,
+                 "Gaussian smoothing of the pixel outline before resampling, pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 50.0));
   app.add_option("--start-frames", study.start_frames,
                  "correspondence: the frames each pair starts at, comma-separated")
       ->delimiter(',')
@@ -69,6 +73,10 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--swap-context-weight", limbs.context_weight,
                  "crossed limbs: weight of the shape contexts")
       ->capture_default_str();
+  app.add_option("--swap-skip-top", limbs.skip_top,
+                 "crossed limbs: fraction of the outline's height, from the top, without splits")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--swap-candidates", limbs.candidates, "crossed limbs: splits realigned")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));

@@ -208,7 +208,7 @@ void CorrespondenceOptions::Check() const {
   CMOTION_CHECK(band >= 0) << "CorrespondenceOptions.band";
   CMOTION_CHECK(smoothing >= 0) << "CorrespondenceOptions.smoothing";
   CMOTION_CHECK(limbs.candidates >= 0 && limbs.split_reach >= 0 && limbs.row_reach >= 0 &&
-                limbs.context_weight >= 0)
+                limbs.context_weight >= 0 && limbs.skip_top >= 0 && limbs.skip_top < 1)
       << "CorrespondenceOptions.limbs";
 }
 

@@ -130,15 +130,18 @@ class Stretch {
 
 }  // namespace
 
-std::vector<int> ConcaveRoots(const Contour& c, int span, double min_turn, int count) {
+std::vector<int> ConcaveRoots(const Contour& c, int span, double min_turn, int count,
+                              double skip_top) {
   const int n = static_cast<int>(c.cols());
+  const double top = c.row(1).minCoeff();
+  const double below = top + skip_top * (c.row(1).maxCoeff() - top);
   const TurningMatrix turn = TurningAngles(c, span, 1);
   // TurningAngles is positive at convex corners of a positive-area contour.
   const double sign = SignedArea2(c) > 0 ? 1.0 : -1.0;
   std::vector<std::pair<double, int>> roots;
   for (int i = 0; i < n; ++i) {
     const double t = sign * turn(i, 0);
-    if (t > -min_turn) continue;
+    if (t > -min_turn || c(1, i) < below) continue;
     bool deepest = true;
     for (int r = 1; r <= span && deepest; ++r) {
       deepest =
@@ -184,12 +187,12 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
     double evidence = 0;
   };
   std::vector<Split> splits;
-  for (int r : ConcaveRoots(a, kSpan, options.min_turn, kRoots)) {
+  for (int r : ConcaveRoots(a, kSpan, options.min_turn, kRoots, options.skip_top)) {
     for (int off = -options.split_reach; off <= options.split_reach; off += 4) {
       splits.push_back({r, p[r] + wrap(p[CyclicIndex(r + off, na)] - p[r])});
     }
   }
-  for (int rb : ConcaveRoots(b, kSpan, options.min_turn, kRoots)) {
+  for (int rb : ConcaveRoots(b, kSpan, options.min_turn, kRoots, options.skip_top)) {
     for (int i = 0; i < na; ++i) {
       const double here = wrap(p[i] - u * rb), before = wrap(p[CyclicIndex(i - 1, na)] - u * rb);
       if (here >= 0 && before < 0) {

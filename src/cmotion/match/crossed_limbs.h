@@ -24,6 +24,12 @@ struct LimbSwapOptions {
   /// A split is where two limbs meet: a concave root of either contour,
   /// turning inwards by more than min_turn radians over ±4 points.
   double min_turn = 1.0;
+  /// Roots in the top `skip_top` of the outline's height (image rows, the
+  /// head up) are not tried: there the arms meet the head, whose skin is the
+  /// hands' colour, and a swap exchanged a raised hand with the head (the
+  /// jumping jack five apart 0.872 without the step, 0.854 with every root,
+  /// 0.871 without those in the top quarter).
+  double skip_top = 0.25;
   /// For a root of a, b's side of the split is tried at the alignment of
   /// each 4th point of a within ±split_reach of it (where the legs part on
   /// b need not be where a's root is aligned when b's legs overlap).
@@ -62,7 +68,9 @@ std::vector<int> SwapCrossedLimbs(const Contour& a, const Contour& b, int u,
 
 /// The points of the closed contour c where it turns inwards by more than
 /// min_turn radians over ±span points, each the deepest within ±span,
-/// deepest first, at most `count`.
-std::vector<int> ConcaveRoots(const Contour& c, int span, double min_turn, int count);
+/// deepest first, at most `count`; none in the top `skip_top` of c's height
+/// (y growing downwards).
+std::vector<int> ConcaveRoots(const Contour& c, int span, double min_turn, int count,
+                              double skip_top = 0);
 
 }  // namespace cmotion

@@ -50,6 +50,20 @@ TEST(ConcaveRoots, FindsTheCrotch) {
   EXPECT_TRUE(ConcaveRoots(ExtractContour(disc, {.points = 120}), 4, 1.0, 3).empty());
 }
 
+// Roots in the top part of the outline are left out: the crotch, 64% of the
+// figure's height down, is kept with the top half skipped; the same figure
+// upside down (two arms raised beside a head), its root 36% down, has none.
+TEST(ConcaveRoots, SkipsTheTopOfTheOutline) {
+  const Contour up = ExtractContour(TwoLegs(), {.points = 120});
+  cv::Mat flipped;
+  cv::flip(TwoLegs(), flipped, 0);
+  const Contour down = ExtractContour(flipped, {.points = 120});
+  ASSERT_FALSE(ConcaveRoots(down, 4, 1.0, 3).empty());
+  EXPECT_FALSE(ConcaveRoots(up, 4, 1.0, 3, 0.5).empty());
+  EXPECT_TRUE(ConcaveRoots(down, 4, 1.0, 3, 0.5).empty());
+  EXPECT_FALSE(ConcaveRoots(down, 4, 1.0, 3, 0.3).empty());
+}
+
 // The same outline twice, the legs' colours exchanged on the second: the
 // identity alignment puts each leg on the same place, the colours say the
 // legs swapped. The step moves the lower left leg of a onto the right leg
