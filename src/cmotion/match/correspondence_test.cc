@@ -392,6 +392,24 @@ TEST(CrossedLimbs, OtherMotionsKeepTheirAccuracy) {
       << "with " << c.accuracy << " without " << c.other_accuracy;
 }
 
+// The jumping jack five apart, arms out on one frame and raised beside the
+// head on the other: the head and the hands share their skin colour, and
+// splits where the raised arms meet the head exchanged a hand with the
+// head. With the top quarter of the outline left without splits the step
+// keeps the matches as they were (0.851 with the default, 0.832 with every
+// root tried, 0.851 without the step, when set).
+TEST(CrossedLimbs, RaisedHandsAreNotSwappedWithTheHead) {
+  std::vector<FigurePair> pairs = FigurePairs({"jumpingjack"}, {1, 5, 13}, 5, 23);
+  CorrespondenceOptions every_root;
+  every_root.limbs.skip_top = 0;
+  const Compared c = CompareWithColours(&pairs, every_root);
+  EXPECT_GE(c.accuracy, c.other_accuracy + 0.01)
+      << "top quarter skipped " << c.accuracy << ", every root " << c.other_accuracy;
+  const Compared kept = CompareWithColours(&pairs, KeepingLimbs());
+  EXPECT_GE(kept.accuracy, kept.other_accuracy - 0.005)
+      << "with the step " << kept.accuracy << ", without " << kept.other_accuracy;
+}
+
 // Two frames of one video five apart are held by their colours; the
 // refinement round's TPS pull (made for one pose on two bodies) moves their
 // matches off, so with colours it is skipped unless asked for.
