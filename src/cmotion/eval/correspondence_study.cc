@@ -28,7 +28,10 @@ Frame MakeFrame(const puppet::Sequence& seq, const puppet::SequenceOptions& o, i
   mask = JitterMaskBoundary(mask, study.boundary_jitter, study.seed * 7919u + salt);
   Frame f{seq.poses[t], ExtractContour(mask, study.contour), {}};
   f.described = Describe(f.contour, study.correspondence);
-  if (colours) f.described.appearance = ContourAppearance(f.contour, image);
+  if (colours) {
+    f.described.appearance =
+        ContourAppearance(f.contour, image, {1.5, 3.0, 5.0}, study.appearance_smoothing);
+  }
   return f;
 }
 

@@ -43,6 +43,9 @@ struct CorrespondenceStudyOptions {
   /// Per-point jitter of the mask boundary (±pixels, 0: clean), for the
   /// noise-robustness measurement; applied to both masks.
   double boundary_jitter = 0;
+  /// Samples over which the contour is smoothed where its colours are read
+  /// (ContourAppearance's `smoothing`).
+  double appearance_smoothing = 1.0;
   unsigned seed = 1;
   // With correspondence.appearance_weight > 0 the frames' colours just
   // inside the outline join the matching of two frames of one sequence

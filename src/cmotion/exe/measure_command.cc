@@ -101,6 +101,10 @@ int RunMeasure(int argc, char** argv) {
                  "weight of the colours inside the outline in the matching of two frames of "
                  "one sequence (0: masks alone)")
       ->capture_default_str();
+  app.add_option("--appearance-smoothing", study.appearance_smoothing,
+                 "samples over which the contour is smoothed where its colours are read")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--band", study.correspondence.band, "alignment band, samples (0: whole contour)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));

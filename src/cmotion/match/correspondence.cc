@@ -600,9 +600,11 @@ DescribedContour Describe(const Contour& points, const CorrespondenceOptions& op
   return {points, ShapeContexts(points, options.shape_context), {}};
 }
 
-Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
-                                  const std::vector<double>& depths) {
+Eigen::MatrixXd ContourAppearance(const Contour& outline, const cv::Mat& image,
+                                  const std::vector<double>& depths, double smoothing) {
   CMOTION_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC4) << "appearance image type";
+  CMOTION_CHECK_GE(smoothing, 0) << "appearance smoothing";
+  const Contour points = SmoothClosed(outline, smoothing);
   const int n = static_cast<int>(points.cols());
   const int channels = image.channels();
   CMOTION_CHECK_GE(n, 3);

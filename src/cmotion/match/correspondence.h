@@ -120,9 +120,14 @@ DescribedContour Describe(const Contour& points, const CorrespondenceOptions& op
 
 /// The colours of `image` (CV_8UC3 or CV_8UC4, BGR) at each point of the
 /// closed contour `points` moved inwards along its normal by each of
-/// `depths` pixels (bilinear), in [0, 1]: n by 3 × depths.
+/// `depths` pixels (bilinear), in [0, 1]: n by 3 × depths. The points and
+/// their normals are taken on the contour smoothed over `smoothing` samples
+/// (SmoothClosed; 0: as they are): on a noisy outline the samples then stay
+/// inside the figure (with ±2 px boundary jitter, 5-apart pairs 0.820 →
+/// 0.830 in `measure correspondence`; docs/paper-map.md).
 Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
-                                  const std::vector<double>& depths = {1.5, 3.0, 5.0});
+                                  const std::vector<double>& depths = {1.5, 3.0, 5.0},
+                                  double smoothing = 1.0);
 
 /// Correspond on described contours (described with the same options):
 /// the same result as Correspond(a.points, b.points, options).

@@ -266,6 +266,34 @@ TEST(Appearance, SamplesInsideTheOutline) {
 // A disc whose colours turn by 6 samples between two frames: the shapes are
 // the same, so the masks alone match every point to itself; the colours
 // find the turn.
+// A walking figure's mask jittered by ±2 px, its image the clean figure in
+// white on black: read on the contour smoothed over a sample, the colours
+// just inside the outline are the figure's more often than read on the
+// jittered points themselves, whose bumps put the shallowest sample in the
+// background (measure correspondence with ±2 px jitter: 5-apart pairs 0.820
+// -> 0.830).
+TEST(Appearance, SmoothedOutlineReadsInsideTheFigure) {
+  puppet::SequenceOptions o;
+  o.motion = "walk";
+  o.frames = 12;
+  const puppet::Sequence seq = puppet::GenerateSequence(o);
+  double raw = 0, smoothed = 0;
+  for (int t : {2, 6, 10}) {
+    cv::Mat mask;
+    puppet::RenderPose(seq.poses[t], o.render, nullptr, &mask);
+    cv::Mat figure;
+    cv::cvtColor(mask, figure, cv::COLOR_GRAY2BGR);
+    const Contour c = ExtractContour(JitterMaskBoundary(mask, 2.0, 5u + t));
+    // Mean brightness of the shallowest samples (1.5 px in): 1 inside.
+    raw += ContourAppearance(c, figure, {1.5}, 0).mean();
+    smoothed += ContourAppearance(c, figure, {1.5}, 1.0).mean();
+  }
+  // Measured: 3.6% of the brightness missing on the points as they are,
+  // 3.0% on the smoothed contour.
+  EXPECT_LE(1 - smoothed / 3, 0.9 * (1 - raw / 3)) << "raw " << raw / 3 << " smoothed "
+                                                   << smoothed / 3;
+}
+
 TEST(Appearance, RecoversATurnTheShapesCannotSee) {
   cv::Mat mask = cv::Mat::zeros(160, 160, CV_8UC1);
   cv::circle(mask, cv::Point(80, 80), 60, cv::Scalar(255), -1);
