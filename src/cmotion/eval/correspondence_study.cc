@@ -30,7 +30,7 @@ Frame MakeFrame(const puppet::Sequence& seq, const puppet::SequenceOptions& o, i
   f.described = Describe(f.contour, study.correspondence);
   if (colours) {
     f.described.appearance =
-        ContourAppearance(f.contour, image, {1.5, 3.0, 5.0}, study.appearance_smoothing);
+        ContourAppearance(f.contour, image, kAppearanceDepths, study.appearance_smoothing);
   }
   return f;
 }

@@ -600,17 +600,17 @@ DescribedContour Describe(const Contour& points, const CorrespondenceOptions& op
   return {points, ShapeContexts(points, options.shape_context), {}};
 }
 
-Eigen::MatrixXd ContourAppearance(const Contour& outline, const cv::Mat& image,
+Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
                                   const std::vector<double>& depths, double smoothing) {
   CMOTION_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC4) << "appearance image type";
   CMOTION_CHECK_GE(smoothing, 0) << "appearance smoothing";
-  const Contour points = SmoothClosed(outline, smoothing);
-  const int n = static_cast<int>(points.cols());
+  const Contour smoothed = SmoothClosed(points, smoothing);
+  const int n = static_cast<int>(smoothed.cols());
   const int channels = image.channels();
   CMOTION_CHECK_GE(n, 3);
   // Inward: (−t_y, t_x) for a polygon of positive signed area.
-  const double sign = SignedArea2(points) > 0 ? 1.0 : -1.0;
-  const Points2 chords = ChordTangents(points, 2);
+  const double sign = SignedArea2(smoothed) > 0 ? 1.0 : -1.0;
+  const Points2 chords = ChordTangents(smoothed, 2);
   Eigen::MatrixXd out(n, 3 * static_cast<Eigen::Index>(depths.size()));
   for (int i = 0; i < n; ++i) {
     Eigen::Vector2d t = chords.col(i);
@@ -618,7 +618,7 @@ Eigen::MatrixXd ContourAppearance(const Contour& outline, const cv::Mat& image,
     t = len > 0 ? Eigen::Vector2d(t / len) : Eigen::Vector2d(1, 0);
     const Eigen::Vector2d inward = sign * Eigen::Vector2d(-t.y(), t.x());
     for (std::size_t d = 0; d < depths.size(); ++d) {
-      const Eigen::Vector2d p = points.col(i) + depths[d] * inward;
+      const Eigen::Vector2d p = smoothed.col(i) + depths[d] * inward;
       const double x = std::clamp(p.x(), 0.0, image.cols - 1.001),
                    y = std::clamp(p.y(), 0.0, image.rows - 1.001);
       const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);

@@ -125,8 +125,9 @@ DescribedContour Describe(const Contour& points, const CorrespondenceOptions& op
 /// (SmoothClosed; 0: as they are): on a noisy outline the samples then stay
 /// inside the figure (with ±2 px boundary jitter, 5-apart pairs 0.820 →
 /// 0.830 in `measure correspondence`; docs/paper-map.md).
+inline const std::vector<double> kAppearanceDepths = {1.5, 3.0, 5.0};
 Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
-                                  const std::vector<double>& depths = {1.5, 3.0, 5.0},
+                                  const std::vector<double>& depths = kAppearanceDepths,
                                   double smoothing = 1.0);
 
 /// Correspond on described contours (described with the same options):
