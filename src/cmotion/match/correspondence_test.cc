@@ -290,8 +290,8 @@ TEST(Appearance, SmoothedOutlineReadsInsideTheFigure) {
   }
   // Measured: 3.6% of the brightness missing on the points as they are,
   // 3.0% on the smoothed contour.
-  EXPECT_LE(1 - smoothed / 3, 0.9 * (1 - raw / 3)) << "raw " << raw / 3 << " smoothed "
-                                                   << smoothed / 3;
+  EXPECT_LE(1 - smoothed / 3, 0.9 * (1 - raw / 3))
+      << "raw " << raw / 3 << " smoothed " << smoothed / 3;
 }
 
 TEST(Appearance, RecoversATurnTheShapesCannotSee) {
