@@ -45,7 +45,7 @@ struct CorrespondenceStudyOptions {
   double boundary_jitter = 0;
   /// Samples over which the contour is smoothed where its colours are read
   /// (ContourAppearance's `smoothing`).
-  double appearance_smoothing = 1.0;
+  double appearance_smoothing = kAppearanceSmoothing;
   unsigned seed = 1;
   // With correspondence.appearance_weight > 0 the frames' colours just
   // inside the outline join the matching of two frames of one sequence

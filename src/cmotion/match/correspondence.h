@@ -126,9 +126,10 @@ DescribedContour Describe(const Contour& points, const CorrespondenceOptions& op
 /// inside the figure (with ±2 px boundary jitter, 5-apart pairs 0.820 →
 /// 0.830 in `measure correspondence`; docs/paper-map.md).
 inline const std::vector<double> kAppearanceDepths = {1.5, 3.0, 5.0};
+inline constexpr double kAppearanceSmoothing = 1.0;
 Eigen::MatrixXd ContourAppearance(const Contour& points, const cv::Mat& image,
                                   const std::vector<double>& depths = kAppearanceDepths,
-                                  double smoothing = 1.0);
+                                  double smoothing = kAppearanceSmoothing);
 
 /// Correspond on described contours (described with the same options):
 /// the same result as Correspond(a.points, b.points, options).
