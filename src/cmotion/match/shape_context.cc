@@ -346,6 +346,20 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void CrossSums(cons
   }
 }
 
+// out[i] = Σ_c x[bin[c]][i] y_c / (x[bin[c]][i] + y_c) over the `count`
+// non-empty bins (y_c > 0) of one histogram, for the `rows` histograms
+// stored bin by bin in x (bin k's values at x + k rows); summed in bin
+// order, one running sum per histogram.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void BinCrossSums(
+    const float* x, int rows, const int* bin, const float* y, int count, float* out) {
+  for (int i = 0; i < rows; ++i) out[i] = 0;
+  for (int c = 0; c < count; ++c) {
+    const float* xk = x + static_cast<std::ptrdiff_t>(bin[c]) * rows;
+    const float yc = y[c];
+    for (int i = 0; i < rows; ++i) out[i] += xk[i] * yc / (xk[i] + yc);
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -369,16 +383,28 @@ Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> PaddedFloa
 
 Eigen::MatrixXd ChiSquaredCosts(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   CMOTION_CHECK_EQ(a.cols(), b.cols());
-  const Eigen::Index na = a.rows(), nb = b.rows();
-  const int stride = PaddedStride(a.cols());
-  const auto af = PaddedFloat(a, stride), bf = PaddedFloat(b, stride);
+  const Eigen::Index na = a.rows(), nb = b.rows(), bins = a.cols();
   const Eigen::VectorXd sa = a.rowwise().sum(), sb = b.rowwise().sum();
-  Eigen::MatrixXd cost(na, nb);
   // (x - y)² / (x + y) = (x + y) - 4xy / (x + y), so
-  // cost = 1/2 (Σx + Σy) - 2 Σ xy / (x + y); bins where x + y = 0 add 0.
-  std::vector<float> cross(na);
+  // cost = 1/2 (Σx + Σy) - 2 Σ xy / (x + y); bins where x + y = 0 add 0,
+  // and so do bins where y = 0: for each of b's histograms only its
+  // non-empty bins are visited (about half of them on a contour), each
+  // against all of a's histograms at once (a stored bin by bin).
+  const int rows = PaddedStride(na);
+  std::vector<float> by_bin(static_cast<std::size_t>(bins) * rows, 0.0f);
+  for (Eigen::Index k = 0; k < bins; ++k) {
+    for (Eigen::Index i = 0; i < na; ++i) by_bin[k * rows + i] = static_cast<float>(a(i, k));
+  }
+  std::vector<int> nonzero(bins);
+  std::vector<float> value(bins), cross(rows);
+  Eigen::MatrixXd cost(na, nb);
   for (Eigen::Index j = 0; j < nb; ++j) {
-    CrossSums(af.data(), bf.data() + j * stride, static_cast<int>(na), stride, cross.data());
+    int count = 0;
+    for (Eigen::Index k = 0; k < bins; ++k) {
+      const float y = static_cast<float>(b(j, k));
+      if (y > 0) nonzero[count] = static_cast<int>(k), value[count] = y, ++count;
+    }
+    BinCrossSums(by_bin.data(), rows, nonzero.data(), value.data(), count, cross.data());
     for (Eigen::Index i = 0; i < na; ++i) {
       cost(i, j) = 0.5 * (sa(i) + sb(j)) - 2.0 * static_cast<double>(cross[i]);
     }

@@ -47,8 +47,9 @@ Eigen::MatrixXd ShapeContextsAt(const Points2& queries, const Points2& query_tan
 /// the denominator is > 0. `a` is n_a by K, `b` n_b by K; returns n_a by n_b.
 Eigen::MatrixXd ChiSquaredCosts(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
-/// Eq. 2 one pair at a time, for callers that need few of the costs (the
-/// same single-precision sum as ChiSquaredCosts, equal to it exactly).
+/// Eq. 2 one pair at a time, for callers that need few of the costs (a
+/// single-precision sum like ChiSquaredCosts', in another order: equal to
+/// it within float rounding, about 1e-7).
 class ChiSquaredPairs {
  public:
   ChiSquaredPairs(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);

@@ -173,7 +173,7 @@ TEST(ShapeContext, PairCostsEqualTheCostMatrix) {
   const Eigen::MatrixXd cost = ChiSquaredCosts(a, b);
   const ChiSquaredPairs pairs(a, b);
   for (int i = 0; i < a.rows(); ++i) {
-    for (int j = 0; j < b.rows(); ++j) EXPECT_EQ(pairs(i, j), cost(i, j)) << i << ", " << j;
+    for (int j = 0; j < b.rows(); ++j) EXPECT_NEAR(pairs(i, j), cost(i, j), 1e-6) << i << ", " << j;
   }
 }
 
