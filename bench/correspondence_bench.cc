@@ -8,6 +8,7 @@
 #include "cmotion/match/assignment.h"
 #include "cmotion/match/correspondence.h"
 #include "cmotion/match/shape_context.h"
+#include "cmotion/match/tps.h"
 #include "cmotion/puppet/sequence.h"
 
 namespace cmotion {
@@ -65,6 +66,20 @@ void BM_ChiSquaredCosts(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ChiSquaredCosts(ha, hb));
 }
 BENCHMARK(BM_ChiSquaredCosts)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// The thin-plate spline as eq. 4 and the refinement round use it: fitted
+// on 100 of a contour's points (their matches on the next frame), applied
+// to all 200.
+void BM_ThinPlateSpline(benchmark::State& state) {
+  const Contour a = ContourOf(Pair().mask_a, 200), b = ContourOf(Pair().mask_b, 200);
+  Points2 src(2, 100), dst(2, 100);
+  for (int k = 0; k < 100; ++k) src.col(k) = a.col(2 * k), dst.col(k) = b.col(2 * k);
+  for (auto _ : state) {
+    const ThinPlateSpline tps(src, dst, 5.0);
+    benchmark::DoNotOptimize(tps.Apply(a));
+  }
+}
+BENCHMARK(BM_ThinPlateSpline)->Unit(benchmark::kMicrosecond);
 
 // LAPJV on uniform random costs.
 void BM_LapjvRandom(benchmark::State& state) {

@@ -6,6 +6,9 @@ target_compile_options(cmotion_build_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
   -Wformat=2 -Wimplicit-fallthrough
+  # cmotion never reads errno after a math call; without it std::sqrt is
+  # one instruction and loops over it vectorize (results unchanged).
+  -fno-math-errno
   # GCC 12 reports false positives inside libstdc++ string concatenation
   # (PR 105329) and nlohmann::json iterators; neither is in cmotion's code.
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)

@@ -87,27 +87,42 @@ __attribute__((target_clones("avx2", "default"))) void QuadrantBins(const double
   }
 }
 
+// Σ_{i < j} |p_j − p_i| over the n points (px, py), in kSumLanes partial
+// sums that the compiler keeps in vector registers (cloned for AVX2).
+constexpr int kSumLanes = 8;
+__attribute__((target_clones("avx2", "default"))) double SumOfDistances(const double* px,
+                                                                        const double* py, int n) {
+  double acc[kSumLanes] = {};
+  for (int i = 0; i < n; ++i) {
+    const int rest = n - 1 - i;
+    const double* xs = px + i + 1;
+    const double* ys = py + i + 1;
+    int t = 0;
+    for (; t + kSumLanes <= rest; t += kSumLanes) {
+      for (int l = 0; l < kSumLanes; ++l) {
+        const double dx = xs[t + l] - px[i], dy = ys[t + l] - py[i];
+        acc[l] += std::sqrt(dx * dx + dy * dy);
+      }
+    }
+    for (; t < rest; ++t) {
+      const double dx = xs[t] - px[i], dy = ys[t] - py[i];
+      acc[t % kSumLanes] += std::sqrt(dx * dx + dy * dy);
+    }
+  }
+  double total = 0;
+  for (double v : acc) total += v;
+  return total;
+}
+
 // The bins of offsets from a query, for one contour's scale.
 class Binning {
  public:
   Binning(const std::vector<double>& px, const std::vector<double>& py,
           const ShapeContextOptions& options)
       : nr_(options.radial_bins), na_(options.angular_bins) {
-    // Mean pairwise distance of the contour: the scale unit, summed in
-    // pair order (i, j > i).
+    // Mean pairwise distance of the contour: the scale unit.
     const int n = static_cast<int>(px.size());
-    std::vector<double> d(n);
-    double total = 0;
-    for (int i = 0; i < n; ++i) {
-      const int rest = n - 1 - i;
-      const double* xs = px.data() + i + 1;
-      const double* ys = py.data() + i + 1;
-      for (int t = 0; t < rest; ++t) {
-        const double dx = xs[t] - px[i], dy = ys[t] - py[i];
-        d[t] = std::sqrt(dx * dx + dy * dy);
-      }
-      for (int t = 0; t < rest; ++t) total += d[t];
-    }
+    const double total = SumOfDistances(px.data(), py.data(), n);
     const double mean = total / (0.5 * n * (n - 1));
     CMOTION_CHECK_GT(mean, 0) << "all points coincide";
     // Squared radial edges in absolute units: edge_k = mean * r_inner * ratio^k.
