@@ -6,9 +6,11 @@ target_compile_options(cmotion_build_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
   -Wformat=2 -Wimplicit-fallthrough
-  # cmotion never reads errno after a math call; without it std::sqrt is
-  # one instruction and loops over it vectorize (results unchanged).
-  -fno-math-errno
+  # cmotion never reads errno after a math call nor traps on floating-point
+  # exceptions: without them std::sqrt is one instruction, and loops with
+  # floating-point comparisons and selects vectorize. Neither changes a
+  # computed value (both are IEEE-exact; no reassociation is allowed).
+  -fno-math-errno -fno-trapping-math
   # GCC 12 reports false positives inside libstdc++ string concatenation
   # (PR 105329) and nlohmann::json iterators; neither is in cmotion's code.
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)
