@@ -90,7 +90,13 @@ int RunMeasure(int argc, char** argv) {
       ->check(CLI::Range(0, 1000));
   app.add_option("--geometric-weight", study.correspondence.geometric_weight)
       ->capture_default_str();
-  app.add_option("--refine-lambda", study.correspondence.refine_lambda)->capture_default_str();
+  app.add_option("--refine-lambda", study.correspondence.refine_lambda,
+                 "refinement: TPS smoothing of the warp")
+      ->capture_default_str();
+  app.add_option("--refine-control-points", study.correspondence.refine_control_points,
+                 "refinement: TPS control points of the warp")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 100000));
   app.add_option("--density", study.correspondence.density)->capture_default_str();
   app.add_flag("--interpolate-costs", study.correspondence.interpolate_costs,
                "final stage: dense costs interpolated between samples");

@@ -207,6 +207,8 @@ void CorrespondenceOptions::Check() const {
   CMOTION_CHECK(density >= 1 && density <= 16) << "CorrespondenceOptions.density";
   CMOTION_CHECK(band >= 0) << "CorrespondenceOptions.band";
   CMOTION_CHECK(smoothing >= 0) << "CorrespondenceOptions.smoothing";
+  CMOTION_CHECK(refine_control_points >= 3 && refine_lambda >= 0)
+      << "CorrespondenceOptions.refine_control_points / refine_lambda";
   CMOTION_CHECK(limbs.candidates >= 0 && limbs.split_reach >= 0 && limbs.row_reach >= 0 &&
                 limbs.context_weight >= 0 && limbs.skip_top >= 0 && limbs.skip_top < 1)
       << "CorrespondenceOptions.limbs";
@@ -511,7 +513,7 @@ Correspondence CorrespondImpl(const DescribedContour& da, const DescribedContour
   for (int round = 0; round < rounds; ++round) {
     std::vector<int> all(na);
     for (int i = 0; i < na; ++i) all[i] = i;
-    const std::vector<int> control = EvenlySpread(all, kMaxControlPoints);
+    const std::vector<int> control = EvenlySpread(all, options.refine_control_points);
     Points2 src(2, control.size()), matched(2, control.size());
     for (std::size_t k = 0; k < control.size(); ++k) {
       src.col(k) = a.col(control[k]);

@@ -67,8 +67,12 @@ struct CorrespondenceOptions {
   /// with colours unless refine_with_appearance).
   int refine_iterations = 1;
   double geometric_weight = 0.02;
-  /// TPS smoothing λ of the refinement warps.
-  double refine_lambda = 5.0;
+  /// The refinement warp: a TPS on `refine_control_points` of the source's
+  /// points, evenly spread, with smoothing λ (of their summed squared
+  /// misfit; a few stiff points measured better than many soft ones, and
+  /// cost 1/64 of the fit: docs/paper-map.md).
+  int refine_control_points = 25;
+  double refine_lambda = 10.0;
   /// Refinement rounds also when both contours carry colours (two frames
   /// of one video). Off: such pairs are held by their colours, and the
   /// warp's pull, which helps one pose on two bodies, costs frames far
