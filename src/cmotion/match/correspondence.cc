@@ -25,7 +25,9 @@ std::vector<int> EvenlySpread(const std::vector<int>& indices, int limit) {
   for (int k = 0; k < limit; ++k) out[k] = indices[k * indices.size() / limit];
   return out;
 }
-constexpr int kMaxControlPoints = 100;
+// Eq. 4's TPS: at most this many of the inliers (25 measured as 100 to
+// 0.0001 in the final accuracy, at a 64th of the solve: docs/paper-map.md).
+constexpr int kMaxControlPoints = 25;
 // Marks a cost not yet computed (χ² costs are >= 0 up to rounding).
 constexpr double kNotComputed = -1e30;
 
