@@ -60,14 +60,14 @@ void Lapjv(const std::vector<double>& c, int dim, std::vector<int>& x, std::vect
   // reduced costs differ by a rounding error would otherwise bounce between
   // columns lowering prices by that error again and again (the known
   // floating-point cycling trap): such ties count as equal, and the work of
-  // each pass is capped at a few row scans per row (structured costs, like
+  // each pass is capped at one row scan per row on average (structured costs, like
   // shape contexts, can otherwise bounce rows for a very long time); the
   // augmentation below handles whatever stays free.
   double scale = 0;
   for (double value : c) scale = std::max(scale, std::abs(value));
   const double tie_eps = 1e-12 * std::max(1.0, scale);
   for (int pass = 0; pass < 2 && num_free > 0; ++pass) {
-    long budget = 4L * dim;
+    long budget = dim;
     int k = 0;
     const int prev_free = num_free;
     num_free = 0;
