@@ -67,9 +67,9 @@ void BM_ChiSquaredCosts(benchmark::State& state) {
 }
 BENCHMARK(BM_ChiSquaredCosts)->Arg(200)->Unit(benchmark::kMicrosecond);
 
-// The thin-plate spline as eq. 4 and the refinement round use it: fitted
-// on 100 of a contour's points (their matches on the next frame), applied
-// to all 200.
+// A thin-plate spline fitted on 100 of a contour's points (their matches
+// on the next frame, λ = 5) and applied to all 200: the fit's cubic solve
+// and the kernel evaluations (a frame pair's two fits use 25 points).
 void BM_ThinPlateSpline(benchmark::State& state) {
   const Contour a = ContourOf(Pair().mask_a, 200), b = ContourOf(Pair().mask_b, 200);
   Points2 src(2, 100), dst(2, 100);

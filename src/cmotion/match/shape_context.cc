@@ -379,8 +379,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void BinCrossSums(
 
 namespace {
 
-int PaddedStride(Eigen::Index bins) {
-  return static_cast<int>((bins + kLanes - 1) / kLanes) * kLanes;
+// `count` rounded up to a multiple of kLanes.
+int PaddedStride(Eigen::Index count) {
+  return static_cast<int>((count + kLanes - 1) / kLanes) * kLanes;
 }
 
 // Row-major single-precision copy of histograms, each padded with empty

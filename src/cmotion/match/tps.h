@@ -27,11 +27,11 @@ class ThinPlateSpline {
   double BendingEnergy() const;
 
  private:
-  Eigen::Vector2d center_;
-  double scale_ = 1;  // normalized = (p - center) / scale
   // f at p, U(|p − c_i|) written to `scratch` (one value per centre).
   Eigen::Vector2d Apply(const Eigen::Vector2d& p, double* scratch) const;
 
+  Eigen::Vector2d center_;
+  double scale_ = 1;                            // normalized = (p - center) / scale
   Eigen::VectorXd cx_, cy_;                     // normalized source points
   Eigen::Matrix<double, Eigen::Dynamic, 2> w_;  // n by 2 kernel weights (normalized target)
   Eigen::Matrix<double, 3, 2> affine_;          // [1 x y] -> normalized target
