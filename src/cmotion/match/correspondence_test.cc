@@ -263,9 +263,6 @@ TEST(Appearance, SamplesInsideTheOutline) {
   }
 }
 
-// A disc whose colours turn by 6 samples between two frames: the shapes are
-// the same, so the masks alone match every point to itself; the colours
-// find the turn.
 // A walking figure's mask jittered by ±2 px, its image the clean figure in
 // white on black: read on the contour smoothed over a sample, the colours
 // just inside the outline are the figure's more often than read on the
@@ -294,6 +291,9 @@ TEST(Appearance, SmoothedOutlineReadsInsideTheFigure) {
       << "raw " << raw / 3 << " smoothed " << smoothed / 3;
 }
 
+// A disc whose colours turn by 6 samples between two frames: the shapes are
+// the same, so the masks alone match every point to itself; the colours
+// find the turn.
 TEST(Appearance, RecoversATurnTheShapesCannotSee) {
   cv::Mat mask = cv::Mat::zeros(160, 160, CV_8UC1);
   cv::circle(mask, cv::Point(80, 80), 60, cv::Scalar(255), -1);
