@@ -231,17 +231,41 @@ Eigen::VectorXd InwardWidths(const Contour& polygon, const cv::Mat& mask, int sp
 
 cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size) {
   cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
-  // fillPoly works in pixel-index coordinates (pixel centres at integers),
-  // with 8 fractional bits.
-  constexpr int kShift = 8;
-  std::vector<cv::Point> pts(polygon.cols());
-  for (int i = 0; i < polygon.cols(); ++i) {
-    pts[i] = cv::Point(static_cast<int>(std::lround((polygon(0, i) - 0.5) * (1 << kShift))),
-                       static_cast<int>(std::lround((polygon(1, i) - 0.5) * (1 << kShift))));
+  const int n = static_cast<int>(polygon.cols());
+  // Scanlines through the pixel centres (y + 0.5): each edge crossing a
+  // scanline adds its direction (+1 down, -1 up) to the winding number from
+  // its crossing on; pixels whose centre has a non-zero winding are filled.
+  struct Crossing {
+    double x;
+    int dir;
+  };
+  std::vector<Crossing> crossings;
+  const double top = std::max(0.0, polygon.row(1).minCoeff() - 0.5);
+  const double bottom = std::min(static_cast<double>(size.height) - 1, polygon.row(1).maxCoeff());
+  for (int y = static_cast<int>(std::floor(top)); y <= static_cast<int>(bottom); ++y) {
+    const double yc = y + 0.5;
+    crossings.clear();
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d a = polygon.col(i), b = polygon.col(i + 1 < n ? i + 1 : 0);
+      // Half-open in y, so a vertex on the scanline is crossed once.
+      if ((a.y() <= yc) == (b.y() <= yc)) continue;
+      const double f = (yc - a.y()) / (b.y() - a.y());
+      crossings.push_back({a.x() + f * (b.x() - a.x()), b.y() > a.y() ? 1 : -1});
+    }
+    std::sort(crossings.begin(), crossings.end(),
+              [](const Crossing& p, const Crossing& q) { return p.x < q.x; });
+    uchar* row = mask.ptr<uchar>(y);
+    int winding = 0;
+    for (std::size_t k = 0; k + 1 < crossings.size(); ++k) {
+      winding += crossings[k].dir;
+      if (winding == 0) continue;
+      // Pixel centres x + 0.5 within [crossing k, crossing k + 1).
+      const int x0 = std::max(0, static_cast<int>(std::ceil(crossings[k].x - 0.5)));
+      const int x1 =
+          std::min(size.width - 1, static_cast<int>(std::ceil(crossings[k + 1].x - 0.5)) - 1);
+      for (int x = x0; x <= x1; ++x) row[x] = 255;
+    }
   }
-  const cv::Point* data = pts.data();
-  const int npts = static_cast<int>(pts.size());
-  cv::fillPoly(mask, &data, &npts, 1, cv::Scalar(255), cv::LINE_8, kShift);
   return mask;
 }
 

@@ -79,8 +79,10 @@ Points2 ChordTangents(const Contour& points, int span);
 /// pixels, to within 0.5. 0 where neither side is inside.
 Eigen::VectorXd InwardWidths(const Contour& polygon, const cv::Mat& mask, int span = 3);
 
-/// Fills the closed polygon into a CV_8UC1 0/255 mask of `size` (pixel
-/// centres inside the polygon).
+/// Fills the closed polygon into a CV_8UC1 0/255 mask of `size`: the pixels
+/// whose centre has a non-zero winding number, so a polygon that overlaps
+/// itself with one orientation (an arm carried over the body) is filled as
+/// the union of its loops, as the deformed mesh covers them.
 cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size);
 
 }  // namespace cmotion

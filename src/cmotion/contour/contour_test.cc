@@ -89,7 +89,25 @@ TEST(Contour, RasterizedContourReproducesAFigureMask) {
   ContourOptions co;
   co.points = 600;
   const Contour c = ExtractContour(mask, co);
-  EXPECT_GT(CompareMasks(RasterizeContour(c, mask.size()), mask).iou, 0.95);
+  // Pixel centres inside: measured IoU 0.997 (7480 pixels against the
+  // mask's 7460). OpenCV's fillPoly of the same polygon also fills every
+  // pixel its edges touch: 7850 pixels, IoU 0.950.
+  EXPECT_GT(CompareMasks(RasterizeContour(c, mask.size()), mask).iou, 0.99);
+}
+
+TEST(Contour, RasterizeFillsAPolygonThatOverlapsItselfAsTheUnion) {
+  // A square outline followed twice (winding number 2 inside: a part carried
+  // over the body with the body's orientation) is filled, not emptied as
+  // by the even–odd rule; a square with a second loop over half of it fills
+  // the square's area.
+  Contour twice(2, 8);
+  twice << 10, 30, 30, 10, 10, 30, 30, 10, 10, 10, 30, 30, 10, 10, 30, 30;
+  const cv::Mat m = RasterizeContour(twice, cv::Size(40, 40));
+  EXPECT_EQ(cv::countNonZero(m), 20 * 20);
+  EXPECT_EQ(m.at<uchar>(20, 20), 255);
+  Contour over(2, 8);
+  over << 10, 30, 30, 10, 10, 20, 20, 10, 10, 10, 30, 30, 10, 10, 30, 30;
+  EXPECT_EQ(cv::countNonZero(RasterizeContour(over, cv::Size(40, 40))), 20 * 20);
 }
 
 TEST(Contour, ArcHelpersAgree) {
