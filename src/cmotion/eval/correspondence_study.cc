@@ -82,7 +82,6 @@ std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
   int max_start = 0;
   for (int t : study.start_frames) max_start = std::max(max_start, t);
   for (const std::string& motion : puppet::MotionNames()) {
-    StageAccuracy consecutive, five, cross;
     std::vector<puppet::Sequence> sequences;
     std::vector<puppet::SequenceOptions> options;
     for (const std::string& body : puppet::BodyPresetNames()) {
@@ -100,6 +99,7 @@ std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
       if (bodies[k] == study.reference_body) reference = static_cast<int>(k);
     }
     for (std::size_t k = 0; k < bodies.size(); ++k) {
+      StageAccuracy consecutive, five, cross;
       for (int t : study.start_frames) {
         const unsigned salt = static_cast<unsigned>(k * 1000 + t);
         const Frame f0 = MakeFrame(sequences[k], options[k], t, study, salt);
@@ -112,13 +112,15 @@ std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
           Score(f0, ref, cross_options, &cross);
         }
       }
+      Normalize(&consecutive);
+      Normalize(&five);
+      rows.push_back({motion, bodies[k], PairKind::kConsecutive, consecutive});
+      rows.push_back({motion, bodies[k], PairKind::kFiveApart, five});
+      if (static_cast<int>(k) != reference) {
+        Normalize(&cross);
+        rows.push_back({motion, bodies[k], PairKind::kCrossBody, cross});
+      }
     }
-    Normalize(&consecutive);
-    Normalize(&five);
-    Normalize(&cross);
-    rows.push_back({motion, PairKind::kConsecutive, consecutive});
-    rows.push_back({motion, PairKind::kFiveApart, five});
-    rows.push_back({motion, PairKind::kCrossBody, cross});
   }
   return rows;
 }
@@ -166,10 +168,13 @@ std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOpti
   return rows;
 }
 
-StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, PairKind kind) {
+StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, PairKind kind,
+                           const std::string& motion, const std::string& body) {
   StageAccuracy total;
   for (const CorrespondenceStudyRow& r : rows) {
-    if (r.kind != kind) continue;
+    if (r.kind != kind || (!motion.empty() && r.motion != motion) ||
+        (!body.empty() && r.body != body))
+      continue;
     const StageAccuracy& a = r.accuracy;
     total.assignment += a.assignment * a.points;
     total.corrected += a.corrected * a.points;

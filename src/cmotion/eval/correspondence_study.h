@@ -28,6 +28,7 @@ struct StageAccuracy {
 
 struct CorrespondenceStudyRow {
   std::string motion;
+  std::string body;  // the body of the pair's first frame (cross-body: the object)
   PairKind kind;
   StageAccuracy accuracy;
 };
@@ -53,8 +54,9 @@ struct CorrespondenceStudyOptions {
   // people do not share their clothes).
 };
 
-/// Runs the study; rows per motion and pair kind, accuracy averaged over
-/// pairs (each pair weighted by its scored points).
+/// Runs the study; rows per motion, body and pair kind (the reference body
+/// has no cross-body row), accuracy averaged over pairs (each pair weighted
+/// by its scored points).
 std::vector<CorrespondenceStudyRow> RunCorrespondenceStudy(
     const CorrespondenceStudyOptions& options);
 
@@ -68,7 +70,9 @@ struct TrajectoryStudyRow {
 std::vector<TrajectoryStudyRow> RunTrajectoryStudy(const CorrespondenceStudyOptions& options,
                                                    int frames, ChainMode mode);
 
-/// Totals per pair kind over all motions.
-StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, PairKind kind);
+/// Totals of one pair kind over the rows of `motion` and `body` (empty:
+/// every motion, every body), each pair weighted by its scored points.
+StageAccuracy TotalForKind(const std::vector<CorrespondenceStudyRow>& rows, PairKind kind,
+                           const std::string& motion = "", const std::string& body = "");
 
 }  // namespace cmotion

@@ -13,6 +13,8 @@
 #include "cmotion/eval/synthesis_study.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/puppet/body.h"
+#include "cmotion/puppet/motion.h"
 
 namespace cmotion {
 
@@ -325,6 +327,7 @@ int RunMeasure(int argc, char** argv) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& r : rows) {
       out.push_back({{"motion", r.motion},
+                     {"body", r.body},
                      {"pairs", PairKindName(r.kind)},
                      {"assignment", r.accuracy.assignment},
                      {"corrected", r.accuracy.corrected},
@@ -342,14 +345,23 @@ int RunMeasure(int argc, char** argv) {
       "correspondence accuracy (match within one sample spacing of the truth), n = %d; "
       "(c) with the frames' colours on pairs of one sequence at weight %g (0: masks alone)\n",
       study.contour.points, study.correspondence.appearance_weight);
-  std::printf("%-12s %-12s %6s %11s %10s %7s %7s %6s %8s %6s\n", "motion", "pairs", "count",
+  std::printf("%-12s %-12s %6s %11s %10s %7s %7s %6s %8s %6s\n", "motion/body", "pairs", "count",
               "(a)assign", "(b)corr", "(c)final", "swapped", "points", "junction", "hidden");
   auto print = [](const std::string& motion, const char* kind, const StageAccuracy& a) {
     std::printf("%-12s %-12s %6d %11.3f %10.3f %7.3f %7.3f %6d %8d %6d\n", motion.c_str(), kind,
                 a.pairs, a.assignment, a.corrected, a.final, a.swapped, a.points, a.junctions,
                 a.hidden);
   };
-  for (const auto& r : rows) print(r.motion, PairKindName(r.kind), r.accuracy);
+  // Per motion (every body), per body (every motion), then everything.
+  for (const std::string& motion : puppet::MotionNames()) {
+    for (PairKind k : kinds) print(motion, PairKindName(k), TotalForKind(rows, k, motion));
+  }
+  for (const std::string& body : puppet::BodyPresetNames()) {
+    for (PairKind k : kinds) {
+      const StageAccuracy a = TotalForKind(rows, k, "", body);
+      if (a.pairs > 0) print(body, PairKindName(k), a);
+    }
+  }
   for (PairKind k : kinds) print("ALL", PairKindName(k), TotalForKind(rows, k));
   return 0;
 }
