@@ -102,10 +102,20 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
         row.true_partners += iou(tru.Synthesize(estimated[0], estimated[t], shift), t);
         row.true_paths +=
             iou(est.Synthesize(true_paths[0], true_paths[t], true_root[t] - true_root[0]), t);
+        // The reference's outline points at t carried onto the object body
+        // by their material at t: the outline any transfer of those points
+        // would ideally give.
+        Points2 carried(2, n_ref);
+        for (int j = 0; j < n_ref; ++j) {
+          carried.col(j) =
+              obj.poses[t].PointOf(ref.poses[t].MaterialOnBoundary(estimated[t].col(j)));
+        }
+        row.true_map += iou(est.PartnerPoints(carried), t);
       }
       row.estimated /= options.frames - 1;
       row.true_partners /= options.frames - 1;
       row.true_paths /= options.frames - 1;
+      row.true_map /= options.frames - 1;
       rows.push_back(row);
     }
   }

@@ -6,7 +6,9 @@
 // the true partners (S_1's material on the reference), with the reference's
 // true trajectories (frame 0's material followed through the motion, hidden
 // or not), and with the adult itself as the photo (same body: the ceiling
-// of the reference trajectories).
+// of the reference trajectories), and the reference's points at t carried
+// onto the object body by their material (the ceiling of any transfer of
+// those points).
 #pragma once
 
 #include <string>
@@ -40,7 +42,11 @@ struct SynthesisStudyRow {
   double estimated = 0;      // animate's trajectories and partners
   double true_partners = 0;  // estimated trajectories, true partners
   double true_paths = 0;     // true material trajectories, estimated partners
-  double worst = 1;          // worst frame of `estimated`
+  /// Each estimated partner's position at t carried onto the object body by
+  /// its material (the figure generator's part-wise map): the outline a
+  /// perfect transfer of the reference's points would give.
+  double true_map = 0;
+  double worst = 1;  // worst frame of `estimated`
 };
 
 std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& options);

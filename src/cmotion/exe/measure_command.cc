@@ -190,13 +190,14 @@ int RunMeasure(int argc, char** argv) {
           "shape synthesis (%s): IoU of the filled synthesized contour against the object "
           "body's true mask, frames 1-%d, n = %d; estimated = animate's trajectories and "
           "partners (reference colours %g, smoothing %g); then true partners; then the "
-          "reference's true material trajectories\n",
+          "reference's true material trajectories; then the reference's points carried onto "
+          "the object body by their material (the ideal transfer)\n",
           synthesis.c_str(), so.frames - 1, so.points, so.reference_colour_weight,
           so.trajectory_smoothing);
-      std::printf("%-12s %-12s %9s %9s %9s %9s\n", "motion", "body", "estimated", "worst",
-                  "true-part", "true-path");
+      std::printf("%-12s %-12s %9s %9s %9s %9s %9s\n", "motion", "body", "estimated", "worst",
+                  "true-part", "true-path", "true-map");
     }
-    double sum[3] = {0, 0, 0}, same[3] = {0, 0, 0};
+    double sum[4] = {0, 0, 0, 0}, same[4] = {0, 0, 0, 0};
     int count = 0, same_count = 0;
     for (const auto& r : rows) {
       if (json) {
@@ -205,23 +206,25 @@ int RunMeasure(int argc, char** argv) {
                        {"estimated", r.estimated},
                        {"worst", r.worst},
                        {"true_partners", r.true_partners},
-                       {"true_paths", r.true_paths}});
+                       {"true_paths", r.true_paths},
+                       {"true_map", r.true_map}});
       } else {
-        std::printf("%-12s %-12s %9.3f %9.3f %9.3f %9.3f\n", r.motion.c_str(), r.body.c_str(),
-                    r.estimated, r.worst, r.true_partners, r.true_paths);
+        std::printf("%-12s %-12s %9.3f %9.3f %9.3f %9.3f %9.3f\n", r.motion.c_str(), r.body.c_str(),
+                    r.estimated, r.worst, r.true_partners, r.true_paths, r.true_map);
       }
       double* acc = r.body == "adult" ? same : sum;
       acc[0] += r.estimated, acc[1] += r.true_partners, acc[2] += r.true_paths;
+      acc[3] += r.true_map;
       ++(r.body == "adult" ? same_count : count);
     }
     if (json) {
       std::printf("%s\n", out.dump(2).c_str());
     } else if (count > 0 && same_count > 0) {
       std::printf(
-          "other bodies: estimated %.3f, true partners %.3f, true paths %.3f; "
-          "the adult itself: %.3f, %.3f, %.3f\n",
-          sum[0] / count, sum[1] / count, sum[2] / count, same[0] / same_count,
-          same[1] / same_count, same[2] / same_count);
+          "other bodies: estimated %.3f, true partners %.3f, true paths %.3f, true map %.3f; "
+          "the adult itself: %.3f, %.3f, %.3f, %.3f\n",
+          sum[0] / count, sum[1] / count, sum[2] / count, sum[3] / count, same[0] / same_count,
+          same[1] / same_count, same[2] / same_count, same[3] / same_count);
     }
     return 0;
   }
