@@ -232,6 +232,7 @@ Eigen::VectorXd InwardWidths(const Contour& polygon, const cv::Mat& mask, int sp
 cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size) {
   cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
   const int n = static_cast<int>(polygon.cols());
+  if (n < 3) return mask;
   // Scanlines through the pixel centres (y + 0.5): each edge crossing a
   // scanline adds its direction (+1 down, -1 up) to the winding number from
   // its crossing on; pixels whose centre has a non-zero winding are filled.
@@ -240,9 +241,10 @@ cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size) {
     int dir;
   };
   std::vector<Crossing> crossings;
-  const double top = std::max(0.0, polygon.row(1).minCoeff() - 0.5);
-  const double bottom = std::min(static_cast<double>(size.height) - 1, polygon.row(1).maxCoeff());
-  for (int y = static_cast<int>(std::floor(top)); y <= static_cast<int>(bottom); ++y) {
+  const double h = size.height;
+  const int top = static_cast<int>(std::floor(std::clamp(polygon.row(1).minCoeff() - 0.5, 0.0, h)));
+  const int bottom = static_cast<int>(std::clamp(polygon.row(1).maxCoeff(), -1.0, h - 1));
+  for (int y = top; y <= bottom; ++y) {
     const double yc = y + 0.5;
     crossings.clear();
     for (int i = 0; i < n; ++i) {
@@ -259,10 +261,13 @@ cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size) {
     for (std::size_t k = 0; k + 1 < crossings.size(); ++k) {
       winding += crossings[k].dir;
       if (winding == 0) continue;
-      // Pixel centres x + 0.5 within [crossing k, crossing k + 1).
-      const int x0 = std::max(0, static_cast<int>(std::ceil(crossings[k].x - 0.5)));
-      const int x1 =
-          std::min(size.width - 1, static_cast<int>(std::ceil(crossings[k + 1].x - 0.5)) - 1);
+      // Pixel centres x + 0.5 within [crossing k, crossing k + 1), the
+      // crossings clamped to the image before they are made integers.
+      auto column = [&](double x) {
+        return static_cast<int>(std::ceil(std::clamp(x - 0.5, -1.0, 1.0 * size.width)));
+      };
+      const int x0 = std::max(0, column(crossings[k].x));
+      const int x1 = std::min(size.width - 1, column(crossings[k + 1].x) - 1);
       for (int x = x0; x <= x1; ++x) row[x] = 255;
     }
   }

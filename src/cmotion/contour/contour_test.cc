@@ -108,6 +108,11 @@ TEST(Contour, RasterizeFillsAPolygonThatOverlapsItselfAsTheUnion) {
   Contour over(2, 8);
   over << 10, 30, 30, 10, 10, 20, 20, 10, 10, 10, 30, 30, 10, 10, 30, 30;
   EXPECT_EQ(cv::countNonZero(RasterizeContour(over, cv::Size(40, 40))), 20 * 20);
+  // Far outside the image, or straddling it by far: clipped, no overflow.
+  EXPECT_EQ(cv::countNonZero(RasterizeContour(twice.array() + 1e12, cv::Size(40, 40))), 0);
+  Contour huge(2, 4);
+  huge << -1e15, 1e15, 1e15, -1e15, -1e15, -1e15, 1e15, 1e15;
+  EXPECT_EQ(cv::countNonZero(RasterizeContour(huge, cv::Size(40, 30))), 40 * 30);
 }
 
 TEST(Contour, ArcHelpersAgree) {
