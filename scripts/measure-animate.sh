@@ -18,23 +18,28 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 printf '%-12s %-12s %8s %8s %8s %9s %9s %9s %9s\n' motion body iou worst texture hold_iou hold_worst \
   disp_iou disp_worst | tee "$work/table"
+# animate_case OUT [FLAGS…]: the truth's frame 0 animated by the reference
+# into OUT, scored against the truth into OUT.json.
+animate_case() {
+  local out=$1
+  shift
+  "$bin" animate --image "$work/truth/frame_0000.png" --mask "$work/truth/mask_0000.png" \
+    --reference "$work/ref" --output "$out" -q $ANIMATE_FLAGS "$@"
+  "$bin" eval --pred "$out" --truth "$work/truth" --json >"$out.json"
+  rm -rf "$out"
+}
 for motion in walk run wave jumpingjack squat kick bend; do
   "$bin" synth --motion "$motion" --body adult --frames "$frames" --travel 0.5 --background plain \
     --output "$work/ref" -q
   for body in tall-slim stocky child long-legged; do
     "$bin" synth --motion "$motion" --body "$body" --root-from adult --frames "$frames" --travel 0.5 \
       --output "$work/truth" -q
-    "$bin" animate --image "$work/truth/frame_0000.png" --mask "$work/truth/mask_0000.png" \
-      --reference "$work/ref" --output "$work/pred" -q $ANIMATE_FLAGS
+    animate_case "$work/e"
     mkdir -p "$work/hold"
     for ((t = 0; t < frames; t++)); do cp "$work/truth/mask_0000.png" "$(printf '%s/hold/mask_%04d.png' "$work" "$t")"; done
-    "$bin" eval --pred "$work/pred" --truth "$work/truth" --json >"$work/e.json"
     "$bin" eval --pred "$work/hold" --truth "$work/truth" --json >"$work/h.json"
     if [[ $BASELINE != 0 ]]; then
-      "$bin" animate --image "$work/truth/frame_0000.png" --mask "$work/truth/mask_0000.png" \
-        --reference "$work/ref" --output "$work/disp" -q $ANIMATE_FLAGS --synthesis displacement
-      "$bin" eval --pred "$work/disp" --truth "$work/truth" --json >"$work/d.json"
-      rm -rf "$work/disp"
+      animate_case "$work/d" --synthesis displacement
     else
       echo null >"$work/d.json"
     fi

@@ -241,6 +241,11 @@ cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size) {
     int dir;
   };
   std::vector<Crossing> crossings;
+  // A crossing's first pixel column at or right of it, clamped to the image
+  // before it is made an integer.
+  auto column = [&](double x) {
+    return static_cast<int>(std::ceil(std::clamp(x - 0.5, -1.0, 1.0 * size.width)));
+  };
   const double h = size.height;
   const int top = static_cast<int>(std::floor(std::clamp(polygon.row(1).minCoeff() - 0.5, 0.0, h)));
   const int bottom = static_cast<int>(std::clamp(polygon.row(1).maxCoeff(), -1.0, h - 1));
@@ -261,11 +266,7 @@ cv::Mat RasterizeContour(const Contour& polygon, const cv::Size& size) {
     for (std::size_t k = 0; k + 1 < crossings.size(); ++k) {
       winding += crossings[k].dir;
       if (winding == 0) continue;
-      // Pixel centres x + 0.5 within [crossing k, crossing k + 1), the
-      // crossings clamped to the image before they are made integers.
-      auto column = [&](double x) {
-        return static_cast<int>(std::ceil(std::clamp(x - 0.5, -1.0, 1.0 * size.width)));
-      };
+      // Pixel centres x + 0.5 within [crossing k, crossing k + 1).
       const int x0 = std::max(0, column(crossings[k].x));
       const int x1 = std::min(size.width - 1, column(crossings[k + 1].x) - 1);
       for (int x = x0; x <= x1; ++x) row[x] = 255;

@@ -63,6 +63,14 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
       const puppet::Material mat = ref.poses[0].MaterialOnBoundary(m[0].col(i));
       for (int t = 0; t < options.frames; ++t) true_paths[t].col(i) = ref.poses[t].PointOf(mat);
     }
+    // The material under each estimated point at every frame (the same for
+    // every object body): the ideal transfer carries it onto the body.
+    std::vector<std::vector<puppet::Material>> material_at(options.frames);
+    for (int t = 0; t < options.frames; ++t) {
+      for (int j = 0; j < n_ref; ++j) {
+        material_at[t].push_back(ref.poses[t].MaterialOnBoundary(estimated[t].col(j)));
+      }
+    }
     const std::vector<Eigen::Vector2d> root = TrackRoot(estimated),
                                        true_root = TrackRoot(true_paths);
     const Eigen::VectorXd arc0 = ArcLengths(m[0]);
@@ -106,10 +114,7 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
         // by their material at t: the outline any transfer of those points
         // would ideally give.
         Points2 carried(2, n_ref);
-        for (int j = 0; j < n_ref; ++j) {
-          carried.col(j) =
-              obj.poses[t].PointOf(ref.poses[t].MaterialOnBoundary(estimated[t].col(j)));
-        }
+        for (int j = 0; j < n_ref; ++j) carried.col(j) = obj.poses[t].PointOf(material_at[t][j]);
         row.true_map += iou(est.PartnerPoints(carried), t);
       }
       row.estimated /= options.frames - 1;
