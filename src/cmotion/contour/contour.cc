@@ -123,8 +123,13 @@ Contour ExtractBoundary(const cv::Mat& mask, const ContourOptions& options,
                         const std::string& source) {
   options.Check();
   CMOTION_CHECK_EQ(mask.type(), CV_8UC1);
-  cv::Mat binary;
-  cv::threshold(mask, binary, 127, 255, cv::THRESH_BINARY);
+  cv::Mat thresholded;
+  cv::threshold(mask, thresholded, 127, 255, cv::THRESH_BINARY);
+  // Labelling and tracing run on the box around every foreground pixel
+  // only: a person is a small part of a frame.
+  const cv::Rect box = cv::boundingRect(thresholded);
+  if (box.empty()) throw InputError(source, "mask is empty (no foreground pixel > 127)");
+  const cv::Mat binary = thresholded(box);
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
   int best = -1, best_area = 0;
@@ -153,9 +158,10 @@ Contour ExtractBoundary(const cv::Mat& mask, const ContourOptions& options,
   const int n = static_cast<int>(outline.size());
   Contour raw(2, n);
   for (int i = 0; i < n; ++i) {
-    // Undo the padding; pixel (x, y) has its centre at (x + 0.5, y + 0.5).
-    raw(0, i) = outline[i].x - 1 + 0.5;
-    raw(1, i) = outline[i].y - 1 + 0.5;
+    // Undo the padding and the box; pixel (x, y) has its centre at
+    // (x + 0.5, y + 0.5).
+    raw(0, i) = outline[i].x - 1 + box.x + 0.5;
+    raw(1, i) = outline[i].y - 1 + box.y + 0.5;
   }
   if (SignedArea2(raw) < 0) raw = raw.rowwise().reverse().eval();
   Contour smooth = SmoothClosed(raw, options.smoothing_sigma);

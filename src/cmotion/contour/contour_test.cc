@@ -78,6 +78,19 @@ TEST(Contour, RegionTouchingTheBorderCloses) {
   EXPECT_NEAR(0.5 * SignedArea2(c), 600, 10);
 }
 
+// A region moved within the frame gives the same outline moved (the
+// labelling and tracing run on the box around the foreground).
+TEST(Contour, MovedRegionGivesTheMovedOutline) {
+  cv::Mat a(90, 110, CV_8UC1, cv::Scalar(0));
+  cv::ellipse(a, cv::Point(30, 40), cv::Size(18, 11), 25, 0, 360, cv::Scalar(255), cv::FILLED);
+  a(cv::Rect(28, 45, 6, 30)).setTo(255);  // a leg down to the lower border
+  cv::Mat b(90, 110, CV_8UC1, cv::Scalar(0));
+  a(cv::Rect(0, 0, 70, 90)).copyTo(b(cv::Rect(37, 0, 70, 90)));
+  const Contour ca = ExtractContour(a, {}), cb = ExtractContour(b, {});
+  ASSERT_EQ(ca.cols(), cb.cols());
+  EXPECT_LT((cb - ca - Eigen::Vector2d(37, 0).replicate(1, ca.cols())).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 // The contour of a puppet frame, filled again, reproduces the mask.
 TEST(Contour, RasterizedContourReproducesAFigureMask) {
   puppet::SequenceOptions o;
