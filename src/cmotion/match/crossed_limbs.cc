@@ -73,24 +73,42 @@ class Stretch {
       // point's first reachable position).
       double run = kInf;
       int run_arg = -1, next = prev_from;
-      for (int c = from; c <= to; ++c) {
+      // The gap's cost into c (kInf when none), run_arg its source.
+      auto gap = [&](int c) {
         for (; next <= c - max_step_ - 1; ++next) {
           if (prev[next] - extend_ * next < run) run = prev[next] - extend_ * next, run_arg = next;
         }
-        double best = gap_open_ > 0 && run_arg >= 0 ? run + gap_open_ + extend_ * c : kInf;
-        int arg = best < kInf ? run_arg : -1;
-        const int steps = std::min(max_step_, c);
-        for (int st = 0; st <= steps; ++st) {
-          const double v = prev[c - st] + step_cost_[st];
-          if (kTrace) {
+        return gap_open_ > 0 && run_arg >= 0 ? run + gap_open_ + extend_ * c : kInf;
+      };
+      if (kTrace) {
+        for (int c = from; c <= to; ++c) {
+          double best = gap(c);
+          int arg = best < kInf ? run_arg : -1;
+          const int steps = std::min(max_step_, c);
+          for (int st = 0; st <= steps; ++st) {
+            const double v = prev[c - st] + step_cost_[st];
             if (v < best) best = v, arg = c - st;
-          } else {
-            best = std::min(best, v);
+          }
+          if (best == kInf) continue;
+          row[c] = best + cost(c);
+          t.back[static_cast<std::size_t>(r) * width + c] = arg;
+        }
+      } else if (from <= to) {
+        // The same minimum in passes over the whole row: the gaps, then
+        // each step length (a minimum is exact in any order, so the table
+        // is the traced one's to the bit).
+        best_.resize(width);
+        for (int c = from; c <= to; ++c) best_[c] = gap(c);
+        for (int st = 0; st <= max_step_; ++st) {
+          const double step = step_cost_[st];
+          double* best = best_.data();
+          for (int c = std::max(from, st); c <= to; ++c) {
+            best[c] = std::min(best[c], prev[c - st] + step);
           }
         }
-        if (best == kInf) continue;
-        row[c] = best + cost(c);
-        if (kTrace) t.back[static_cast<std::size_t>(r) * width + c] = arg;
+        for (int c = from; c <= to; ++c) {
+          if (best_[c] != kInf) row[c] = best_[c] + cost(c);
+        }
       }
       prev_from = from;
     }
@@ -126,6 +144,7 @@ class Stretch {
   int max_step_;
   double gap_open_, extend_;
   std::vector<double> step_cost_;
+  mutable std::vector<double> best_;  // Fill's row of minima (no traceback)
 };
 
 }  // namespace
