@@ -175,7 +175,7 @@ expect_bad_input "silhouettes bad range" "$work/sil5" -- "$bin" silhouettes --in
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim" -q && pass || fail "animate"
 n=$(ls "$work/anim" | grep -c '^frame_'); [ "$n" -eq 8 ] && pass || fail "animate wrote $n frames"
-python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever" and j["parameters"]["reference_colours"] == 3' \
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever" and j["parameters"]["reference_colours"] == 3 and j["perspective"]["applied"] is False' \
   "$work/anim/run.json" && pass || fail "animate run.json"
 # A reference of masks alone: matched by shape, and run.json says so.
 mkdir -p "$work/refmasks" && cp "$work"/refw/mask_*.png "$work/refmasks/"
@@ -194,6 +194,7 @@ cp "$work/pt/mask_0000.png" "$work/refsize/frame_0003.png"
 expect_bad_input "animate reference frame size" "$work/an8" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refsize" --output "$work/an8"
 grep -q 'frame_0003.png' "$work/stderr" && pass || fail "animate reference frame size names the file"
 expect_bad_input "animate bad synthesis" "$work/an7" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an7" --synthesis rigid
+expect_bad_input "animate bad perspective" "$work/an9" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an9" --perspective always
 expect_bad_input "animate bad background" "$work/an4" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an4" --background purple
 # --start auto finds the reference frame the photo was posed at (photo =
 # another body's kick frame 3; measured eq. 16 distances 0.254 0.236 0.158

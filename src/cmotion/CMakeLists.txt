@@ -50,7 +50,7 @@ cmotion_add_library(cmotion_synth
   DEPS cmotion_core cmotion_contour)
 
 cmotion_add_library(cmotion_pipeline
-  SOURCES pipeline/animate.cc pipeline/carve.cc
+  SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc
   DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth opencv_photo)
 
 cmotion_add_library(cmotion_eval

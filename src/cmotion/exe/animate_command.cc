@@ -120,6 +120,18 @@ int RunAnimate(int argc, char** argv) {
                  "narrows the gaps cut between its parts (0: the reference's gaps)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
+  std::string perspective = "auto";
+  app.add_option("--perspective", perspective,
+                 "the reference's drift in depth (a walker going away shrinks and rises in the "
+                 "image): auto removes it when the height changes steadily by 8% or more and the "
+                 "feet move with it, off keeps it")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "off"}));
+  app.add_option("--perspective-min-change", options.perspective_options.min_change,
+                 "auto: the least change of the reference's height over the frames that is "
+                 "removed")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   std::string start_frame = "0";
   app.add_option("--start", start_frame,
                  "reference frame the photo's pose matches (the motion plays from it): a "
@@ -132,6 +144,7 @@ int RunAnimate(int argc, char** argv) {
   options.synthesis.method = SynthesisByName(synthesis);
   options.synthesis.scale = !no_segment_scale;
   options.carve = !no_carve;
+  options.perspective = perspective == "auto";
   options.chain = chain == "anchored" ? ChainMode::kAnchored
                   : chain == "own"    ? ChainMode::kOwnSamples
                                       : ChainMode::kTracked;
@@ -215,6 +228,8 @@ int RunAnimate(int argc, char** argv) {
                             {"carve", options.carve},
                             {"carve_margin", options.carve_margin},
                             {"carve_width_gain", options.carve_width_gain},
+                            {"perspective", perspective},
+                            {"perspective_min_change", options.perspective_options.min_change},
                             {"mesh_overlay", options.mesh_overlay},
                             {"trajectories", chain},
                             {"trajectory_smoothing", options.trajectory_smoothing},
@@ -230,6 +245,12 @@ int RunAnimate(int argc, char** argv) {
                             {"total", total}}}};
     if (!result.start_distances.empty()) run["start_distances"] = result.start_distances;
     if (options.carve) run["carve_inner_margin"] = result.carve_inner_margin;
+    if (options.perspective) {
+      run["perspective"] = {{"applied", result.perspective.applied},
+                            {"scale_change", result.perspective.total_change},
+                            {"fit", result.perspective.fit},
+                            {"ground_drift", result.perspective.ground_drift}};
+    }
     const std::string text = run.dump(1) + "\n";
     WriteFileAtomically(out / "run.json", text.data(), text.size());
     out.Commit();

@@ -60,6 +60,7 @@ void AnimateOptions::Check() const {
   CMOTION_CHECK_GE(carve_margin, 0) << "AnimateOptions.carve_margin";
   CMOTION_CHECK(carve_width_gain >= 0 && carve_width_gain <= 10)
       << "AnimateOptions.carve_width_gain";
+  perspective_options.Check();
 }
 
 cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask) {
@@ -140,6 +141,12 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
     traj = ContourManifold(traj, {}).back_projected();
   }
   SmoothAlongContours(&traj, m, options.trajectory_smoothing);
+  if (options.perspective) {
+    result.perspective = FitPerspective(traj, 0.5 * reference[0].cols, options.perspective_options);
+    for (std::size_t t = 0; t < traj.size(); ++t) {
+      traj[t] = RemovePerspective(result.perspective, static_cast<int>(t), traj[t]);
+    }
+  }
   result.timings.manifold = Since(t0);
 
   // Each photo point's partner on M_0 as a fractional sample index.
@@ -216,9 +223,10 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
         const cv::Rect roi =
             cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
             cv::Rect(0, 0, alpha.cols, alpha.rows);
-        const cv::Mat carried =
-            CarryReferenceMask(reference[start + t], targets, synthesizer.PartnerPoints(traj[t]),
-                               roi, alpha.size(), 4);
+        const cv::Mat carried = CarryReferenceMask(
+            reference[start + t], targets,
+            RestorePerspective(result.perspective, t, synthesizer.PartnerPoints(traj[t])), roi,
+            alpha.size(), 4);
         keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
       }

@@ -11,6 +11,7 @@
 
 #include "cmotion/core/types.h"
 #include "cmotion/match/trajectories.h"
+#include "cmotion/pipeline/perspective.h"
 #include "cmotion/synth/shape_synthesis.h"
 
 namespace cmotion {
@@ -56,6 +57,13 @@ struct AnimateOptions {
   /// Weight of the reference frames' colours in the matching of one frame
   /// to another (0: their masks alone; docs/paper-map.md).
   double reference_colour_weight = CorrespondenceOptions{}.appearance_weight;
+  /// Remove the reference's drift in depth (a walker coming towards or
+  /// going away from the camera grows or shrinks and moves down or up the
+  /// image) before the synthesis, when the person's height changes steadily
+  /// by `perspective_options.min_change` or more and their feet move with
+  /// it (pipeline/perspective.h).
+  bool perspective = true;
+  PerspectiveOptions perspective_options;
   void Check() const;
 };
 
@@ -74,6 +82,8 @@ struct AnimateResult {
   /// Where the sides of the carved gaps lie, pixels beyond the carried
   /// reference silhouette (< 0: inside it; AnimateOptions::carve_width_gain).
   double carve_inner_margin = 0;
+  /// The reference's drift in depth as fitted (`applied` when removed).
+  PerspectiveTrend perspective;
   AnimateTimings timings;
 };
 
