@@ -26,6 +26,8 @@ Line FitLine(const std::vector<double>& v) {
 
 void PerspectiveOptions::Check() const {
   CMOTION_CHECK(min_change >= 0) << "PerspectiveOptions.min_change";
+  CMOTION_CHECK(min_fit >= 0 && min_fit <= 1) << "PerspectiveOptions.min_fit";
+  CMOTION_CHECK(min_ground_drift >= 0) << "PerspectiveOptions.min_ground_drift";
 }
 
 PerspectiveTrend FitPerspective(const std::vector<Points2>& trajectories, double centre_x,
