@@ -137,7 +137,7 @@ Contour ExtractBoundary(const cv::Mat& mask, const ContourOptions& options,
     const int area = stats.at<int>(k, cv::CC_STAT_AREA);
     if (area > best_area) best_area = area, best = k;
   }
-  if (best < 0) throw InputError(source, "mask is empty (no foreground pixel > 127)");
+  CMOTION_CHECK_GE(best, 1) << "a non-empty box holds a component";
   if (best_area < options.min_area) {
     throw InputError(source, "largest foreground region has " + std::to_string(best_area) +
                                  " pixels, fewer than " + std::to_string(options.min_area));

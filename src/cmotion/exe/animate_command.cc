@@ -247,7 +247,7 @@ int RunAnimate(int argc, char** argv) {
     if (options.carve) run["carve_inner_margin"] = result.carve_inner_margin;
     if (options.perspective) {
       run["perspective"] = {{"applied", result.perspective.applied},
-                            {"scale_change", result.perspective.total_change},
+                            {"scale_change", result.perspective.TotalChange()},
                             {"fit", result.perspective.fit},
                             {"ground_drift", result.perspective.ground_drift}};
     }

@@ -8,18 +8,27 @@
 namespace cmotion {
 namespace {
 
-// Least-squares line v ≈ a + b t over t = 0 … size − 1.
+// The least-squares line y ≈ a + b x, and the fraction of y's variance it
+// explains (R²; 0 when y does not vary).
 struct Line {
-  double a = 0, b = 0;
+  double a = 0, b = 0, r2 = 0;
 };
-Line FitLine(const std::vector<double>& v) {
-  const int m = static_cast<int>(v.size());
-  double st = 0, sv = 0, stt = 0, stv = 0;
-  for (int t = 0; t < m; ++t) st += t, sv += v[t], stt += 1.0 * t * t, stv += t * v[t];
-  const double det = m * stt - st * st;
-  if (m < 2 || det <= 0) return {m > 0 ? sv / m : 0.0, 0.0};
-  const double b = (m * stv - st * sv) / det;
-  return {(sv - b * st) / m, b};
+Line FitLine(const std::vector<double>& x, const std::vector<double>& y) {
+  const int m = static_cast<int>(y.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < m; ++i) sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i];
+  const double det = m * sxx - sx * sx;
+  Line line;
+  line.b = det > 1e-12 ? (m * sxy - sx * sy) / det : 0.0;
+  line.a = m > 0 ? (sy - line.b * sx) / m : 0.0;
+  double total = 0, residual = 0;
+  for (int i = 0; i < m; ++i) {
+    total += (y[i] - sy / m) * (y[i] - sy / m);
+    const double r = y[i] - line.a - line.b * x[i];
+    residual += r * r;
+  }
+  line.r2 = total > 0 ? 1 - residual / total : 0.0;
+  return line;
 }
 
 }  // namespace
@@ -42,51 +51,37 @@ PerspectiveTrend FitPerspective(const std::vector<Points2>& trajectories, double
   // in the image; walking at a steady pace, it is a straight line in t. (A
   // squat or a raised arm changes the height too, but the feet stay where
   // they are: the gate below.)
-  auto height_of = [](const Points2& p) { return p.row(1).maxCoeff() - p.row(1).minCoeff(); };
-  const double height = std::max(1.0, height_of(first));
-  std::vector<double> depth(frames), lowest(frames);
+  std::vector<double> frame(frames), depth(frames), lowest(frames);
+  double height = 1;
   for (int t = 0; t < frames; ++t) {
     const Points2& p = trajectories[t];
     CMOTION_CHECK_EQ(p.cols(), n);
-    depth[t] = height / std::max(1.0, height_of(p));
     lowest[t] = p.row(1).maxCoeff();
+    const double h = std::max(1.0, lowest[t] - p.row(1).minCoeff());
+    if (t == 0) height = h;
+    frame[t] = t;
+    depth[t] = height / h;
   }
-  const Line line = FitLine(depth);
+  const Line line = FitLine(frame, depth);
   PerspectiveTrend trend;
-  const double last = line.a + line.b * (frames - 1);
-  if (!(line.a > 0 && last > 0)) return trend;  // no trend to remove
-  trend.total_change = line.a / last;
-  // How much of the change in depth the line explains.
-  double mean = 0, total = 0, residual = 0;
-  for (double v : depth) mean += v / frames;
-  for (int t = 0; t < frames; ++t) {
-    total += (depth[t] - mean) * (depth[t] - mean);
-    const double r = depth[t] - line.a - line.b * t;
-    residual += r * r;
-  }
-  trend.fit = total > 0 ? 1 - residual / total : 0.0;
+  if (!(line.a > 0 && line.a + line.b * (frames - 1) > 0)) return trend;  // no trend to remove
+  trend.fit = line.r2;
   trend.scale.resize(frames);
   for (int t = 0; t < frames; ++t) trend.scale[t] = line.a / (line.a + line.b * t);
   // A pinhole camera sees the whole scene scaled about its horizon as the
   // person's depth changes: the feet's lowest y = horizon + scale × (their
   // height under the horizon at frame 0), a line in the scale.
-  double sk = 0, sy = 0, skk = 0, sky = 0;
-  for (int t = 0; t < frames; ++t) {
-    const double k = trend.scale[t];
-    sk += k, sy += lowest[t], skk += k * k, sky += k * lowest[t];
-  }
-  const double det = frames * skk - sk * sk;
-  const double below = det > 1e-12 ? (frames * sky - sk * sy) / det : 0.0;
-  trend.centre = {centre_x, (sy - below * sk) / frames};
-  trend.ground_drift = below * (trend.scale[frames - 1] - 1) / height;
+  const Line feet = FitLine(trend.scale, lowest);
+  trend.centre = {centre_x, feet.a};
+  trend.ground_drift = feet.b * (trend.scale[frames - 1] - 1) / height;
   // Depth: the line explains most of the change, and the feet move the way
   // the height does (up the image as the person shrinks into the distance,
   // down as they come closer); a squat, a bend or a raised arm does not
   // move them, a jump moves them without a change of height.
-  const bool shrinks = trend.total_change < 1;
-  trend.applied = std::max(trend.total_change, 1 / trend.total_change) - 1 >= options.min_change &&
-                  trend.fit >= options.min_fit &&
-                  (shrinks ? -trend.ground_drift : trend.ground_drift) >= options.min_ground_drift;
+  const double change = trend.TotalChange();
+  trend.applied =
+      std::max(change, 1 / change) - 1 >= options.min_change && trend.fit >= options.min_fit &&
+      (change < 1 ? -trend.ground_drift : trend.ground_drift) >= options.min_ground_drift;
   return trend;
 }
 

@@ -34,13 +34,13 @@ struct PerspectiveOptions {
 /// point's x and the horizon's y).
 struct PerspectiveTrend {
   bool applied = false;
-  /// The scale of the last frame relative to frame 0 by the fitted trend
-  /// (reported whether or not it was applied).
-  double total_change = 1;
   double fit = 0;           // R² of the depth's line
   double ground_drift = 0;  // the feet's move over the frames, in heights (down > 0)
   std::vector<double> scale;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  /// The scale of the last frame relative to frame 0 by the fitted trend
+  /// (reported whether or not it was applied; 1 when there is none).
+  double TotalChange() const { return scale.empty() ? 1.0 : scale.back(); }
 };
 
 /// Fits the person's depth (the inverse of their height in the image) as a

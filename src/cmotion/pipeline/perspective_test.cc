@@ -70,7 +70,7 @@ TEST(Perspective, RecoversARecedingWalkersDrift) {
   const std::vector<Points2> traj = Trajectories(receding);
   const PerspectiveTrend trend = FitPerspective(traj, 0.5 * masks[0].cols);
   ASSERT_TRUE(trend.applied);
-  EXPECT_NEAR(trend.total_change, Shrink(kFrames - 1), 0.03);
+  EXPECT_NEAR(trend.TotalChange(), Shrink(kFrames - 1), 0.03);
   EXPECT_GT(trend.fit, 0.8);
   EXPECT_NEAR(trend.centre.x(), 0.5 * masks[0].cols, 1e-9);
   EXPECT_NEAR(trend.centre.y(), kHorizon, 15);
@@ -93,7 +93,7 @@ TEST(Perspective, NoMotionOfTheFigureLooksLikeDepth) {
     std::vector<cv::Mat> images;
     const std::vector<cv::Mat> masks = Masks(Walk(motion, "adult"), &images);
     const PerspectiveTrend trend = FitPerspective(Trajectories(masks), 0.5 * masks[0].cols);
-    EXPECT_FALSE(trend.applied) << motion << ": change " << trend.total_change << ", fit "
+    EXPECT_FALSE(trend.applied) << motion << ": change " << trend.TotalChange() << ", fit "
                                 << trend.fit << ", ground " << trend.ground_drift;
     const Points2 p = Points2::Random(2, 5);
     EXPECT_EQ(RemovePerspective(trend, 3, p), p);
