@@ -2,7 +2,7 @@
 # End-to-end tests of the cmotion binary: determinism of synth, eval's exact
 # values, and bad input: exit status 2, one line on stderr, nothing written.
 set -u
-bin=$1
+bin=$(realpath "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -248,6 +248,44 @@ lever, disp = means(sys.argv[1]), means(sys.argv[2])
 assert lever[0] > disp[0] + 0.003, (lever, disp)
 assert abs(lever[1] - disp[1]) < 0.005, (lever, disp)
 PY
+
+# --- existing outputs -----------------------------------------------------------
+# A folder holding the user's own files, named as cmotion names its outputs,
+# is refused for every command that writes a folder and left byte-identical;
+# --force replaces it; a folder cmotion wrote is replaced; an empty one used.
+for ext in png txt json gif mp4 avi; do
+  d="$work/mine_$ext"; mkdir -p "$d"
+  printf 'my own %s' "$ext" >"$d/holiday.$ext"; printf 'notes' >"$d/notes.txt"
+  cp -a "$d" "$d.copy"
+  expect_bad_input "synth into a foreign folder ($ext)" "" -- "$bin" synth --frames 2 --output "$d" -q
+  expect_bad_input "animate into a foreign folder ($ext)" "" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$d" -q
+  expect_bad_input "silhouettes into a foreign folder ($ext)" "" -- "$bin" silhouettes --input "$work/sil_in" --output "$d" --track 85,184 -q
+  expect_bad_input "eval overlay into a foreign folder ($ext)" "" -- "$bin" eval --pred "$work/a" --truth "$work/b" --overlay "$d"
+  diff -r "$d" "$d.copy" >/dev/null && pass || fail "foreign folder ($ext) was changed"
+done
+grep -q "mine_avi: holds 'holiday.avi', which cmotion did not write" "$work/stderr" && pass || fail "refusal names the folder and the file: $(cat "$work/stderr")"
+"$bin" synth --frames 2 --output "$work/mine_png" --force -q && [ -f "$work/mine_png/frame_0001.png" ] && [ ! -e "$work/mine_png/holiday.png" ] \
+  && pass || fail "--force replaces a foreign folder"
+"$bin" synth --frames 3 --output "$work/mine_png" -q && [ -f "$work/mine_png/frame_0002.png" ] && pass || fail "a folder cmotion wrote is replaced"
+mkdir -p "$work/empty_out"
+"$bin" synth --frames 2 --output "$work/empty_out" -q && [ -f "$work/empty_out/frame_0001.png" ] && pass || fail "an empty folder is used"
+(cd "$work/mine_txt" && "$bin" synth --frames 2 --output . --force -q) 2>"$work/stderr"
+[ $? -eq 2 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ] && grep -q "contains the current folder" "$work/stderr" \
+  && pass || fail "--output . refused: $(cat "$work/stderr")"
+[ -f "$work/mine_txt/holiday.txt" ] && pass || fail "--output . touched the folder"
+expect_bad_input "--force onto an input" "" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/photo" --force -q
+# A single-file output replaces only a file of its own kind, never a folder.
+printf 'my notes' >"$work/notes.gif"
+expect_bad_input "gif over a foreign file" "" -- "$bin" synth --frames 2 --output "$work/notes.gif" -q
+[ "$(cat "$work/notes.gif")" = "my notes" ] && pass || fail "foreign .gif was changed"
+mkdir -p "$work/folder.mp4"
+expect_bad_input "mp4 over a folder" "" -- "$bin" synth --frames 2 --output "$work/folder.mp4" -q
+printf 'my picture' >"$work/notes.png"
+expect_bad_input "correspond over a foreign png" "" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/notes.png"
+"$bin" synth --frames 2 --output "$work/anim.gif" -q && pass || fail "a gif replaces a gif"
+# The GIF gets the PNGs' permissions.
+[ "$(stat -c %a "$work/anim.gif")" = "$(stat -c %a "$work/a/frame_0000.png")" ] && pass \
+  || fail "gif mode $(stat -c %a "$work/anim.gif") vs png $(stat -c %a "$work/a/frame_0000.png")"
 
 # --- help and version ----------------------------------------------------------
 "$bin" --version | grep -q '^cmotion [0-9]' && pass || fail "--version"

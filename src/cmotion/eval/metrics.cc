@@ -135,7 +135,8 @@ FolderEvaluation EvaluateFolders(const fs::path& pred_dir, const fs::path& truth
   const std::vector<FrameEntry> pred_frames = ListFrameFolder(pred_dir);
   std::optional<OutputFolder> overlay;
   if (options.overlay_dir)
-    overlay.emplace(*options.overlay_dir, std::vector<fs::path>{pred_dir, truth_dir});
+    overlay.emplace(*options.overlay_dir, std::vector<fs::path>{pred_dir, truth_dir},
+                    options.force_overlay);
 
   auto load_mask = [](const FrameEntry& e) { return ReadMask(!e.mask.empty() ? e.mask : e.image); };
   FolderEvaluation result;

@@ -55,6 +55,8 @@ struct EvalOptions {
   double boundary_tolerance_px = 2.0;
   /// When set, one overlay_NNNN.png per frame is written there.
   std::optional<std::filesystem::path> overlay_dir;
+  /// Replace an existing overlay folder even if it holds foreign files.
+  bool force_overlay = false;
   void Check() const;
 };
 

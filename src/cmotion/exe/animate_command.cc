@@ -60,7 +60,7 @@ int RunAnimate(int argc, char** argv) {
   std::string image_path, mask_path, bbox, reference, output, background = "inpaint";
   AnimateOptions options;
   double fps = 10;
-  bool quiet = false, use_manifold = false, no_segment_scale = false;
+  bool quiet = false, force = false, use_manifold = false, no_segment_scale = false;
   app.add_option("--image", image_path, "the photo")->required();
   app.add_option("--mask", mask_path, "the person's mask in the photo");
   app.add_option("--bbox", bbox, "X,Y,W,H around the person (GrabCut finds the mask)");
@@ -137,6 +137,8 @@ int RunAnimate(int argc, char** argv) {
                  "reference frame the photo's pose matches (the motion plays from it): a "
                  "number, or auto (the frame most like the photo, eq. 16)")
       ->capture_default_str();
+  app.add_flag("--force", force,
+               "replace an existing output folder even if it holds files cmotion did not write");
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
@@ -183,7 +185,10 @@ int RunAnimate(int argc, char** argv) {
   }
   const bool video_out = IsVideoPath(output);
   const std::vector<std::filesystem::path> inputs = {image_path, mask_path, reference};
-  CheckOutputTarget(output, inputs);
+  if (video_out)
+    CheckOutputFile(output, inputs);
+  else
+    CheckOutputFolder(output, inputs, force);
 
   const cv::Mat image = ReadImage(image_path);
   const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox);
@@ -204,7 +209,7 @@ int RunAnimate(int argc, char** argv) {
     for (const cv::Mat& f : result.frames) writer.Write(f);
     writer.Finish();
   } else {
-    OutputFolder out(output, inputs);
+    OutputFolder out(output, inputs, force);
     for (std::size_t t = 0; t < result.frames.size(); ++t) {
       WritePng(out / FrameName(static_cast<int>(t)), result.frames[t]);
       WritePng(out / MaskName(static_cast<int>(t)), result.masks[t]);

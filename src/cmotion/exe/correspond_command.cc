@@ -60,7 +60,7 @@ int RunCorrespond(int argc, char** argv) {
   if (points < 8 || points > 5000) throw InputError("--points", "must be 8..5000");
   std::vector<std::filesystem::path> inputs = {path_a, path_b};
   for (const std::string& p : colour_paths) inputs.push_back(p);
-  CheckOutputTarget(output, inputs);
+  CheckOutputFile(output, inputs);
 
   ContourOptions contour_options;
   contour_options.points = points;

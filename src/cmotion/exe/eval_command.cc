@@ -31,7 +31,7 @@ int RunEval(int argc, char** argv) {
       "paper's accuracy, boundary F-score and texture error.",
       "cmotion eval");
   std::string pred, truth, overlay;
-  bool json = false;
+  bool json = false, force = false;
   double tolerance = 2;
   app.add_option("--pred", pred, "prediction frame folder")->required();
   app.add_option("--truth", truth, "ground-truth frame folder")->required();
@@ -41,6 +41,9 @@ int RunEval(int argc, char** argv) {
   app.add_option("--tolerance", tolerance, "boundary match tolerance in pixels")
       ->capture_default_str();
   app.add_flag("--json", json, "print the scores as JSON on stdout");
+  app.add_flag("--force", force,
+               "replace an existing --overlay folder even if it holds files cmotion did not "
+               "write");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   if (!(tolerance >= 0 && tolerance < 1000)) throw InputError("--tolerance", "must be >= 0");
@@ -48,6 +51,7 @@ int RunEval(int argc, char** argv) {
   EvalOptions options;
   options.boundary_tolerance_px = tolerance;
   if (!overlay.empty()) options.overlay_dir = overlay;
+  options.force_overlay = force;
   const FolderEvaluation result = EvaluateFolders(pred, truth, options);
 
   if (json) {

@@ -113,7 +113,7 @@ int RunManifold(int argc, char** argv) {
                      "is a video: extract the person's masks first with "
                      "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
   }
-  CheckOutputTarget(output, {reference});
+  CheckOutputFile(output, {reference});
   const MaskSequence masks = ReadMaskFolder(reference);
   if (masks.masks.size() < 2) throw InputError(reference, "needs at least two masks");
   ContourOptions co;

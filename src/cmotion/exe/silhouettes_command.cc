@@ -27,7 +27,7 @@ int RunSilhouettes(int argc, char** argv) {
       "cmotion silhouettes");
   std::string input, output, method = "median", track;
   int first = 0, last = -1;
-  bool quiet = false;
+  bool quiet = false, force = false;
   SilhouetteOptions so;
   TrackOptions to;
   app.add_option("--input", input, "video file or folder of frames")->required();
@@ -48,6 +48,8 @@ int RunSilhouettes(int argc, char** argv) {
   app.add_option("--max-jump", to.max_jump, "largest move between frames, pixels")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_flag("--force", force,
+               "replace an existing output folder even if it holds files cmotion did not write");
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
@@ -61,7 +63,7 @@ int RunSilhouettes(int argc, char** argv) {
   so.method = method == "median" ? BackgroundMethod::kMedian
               : method == "mog2" ? BackgroundMethod::kMog2
                                  : BackgroundMethod::kKnn;
-  CheckOutputTarget(output, {input});
+  CheckOutputFolder(output, {input}, force);
 
   std::vector<cv::Mat> frames;
   if (IsVideoPath(input)) {
@@ -84,7 +86,7 @@ int RunSilhouettes(int argc, char** argv) {
   const std::vector<cv::Mat> foreground = ForegroundMasks(frames, so);
   const Track person = TrackPerson(foreground, to);
 
-  OutputFolder out(output, {input});
+  OutputFolder out(output, {input}, force);
   Progress bar("silhouettes", static_cast<int>(person.masks.size()), quiet);
   nlohmann::json areas = nlohmann::json::array();
   for (std::size_t k = 0; k < person.masks.size(); ++k) {

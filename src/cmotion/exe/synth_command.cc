@@ -7,6 +7,7 @@
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/io/atomic_output.h"
 #include "cmotion/io/video_io.h"
 #include "cmotion/puppet/sequence.h"
 
@@ -21,7 +22,7 @@ int RunSynth(int argc, char** argv) {
   std::string background = "textured", output;
   int frames = 40;
   double speed = 1, phase = 0, period = 24, travel = 1, stature = 0, fps = 10;
-  bool no_pattern = false, quiet = false;
+  bool no_pattern = false, quiet = false, force = false;
   std::string motions, bodies;
   for (const auto& m : puppet::MotionNames()) motions += (motions.empty() ? "" : ", ") + m;
   for (const auto& b : puppet::BodyPresetNames()) bodies += (bodies.empty() ? "" : ", ") + b;
@@ -44,6 +45,8 @@ int RunSynth(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--fps", fps, "frame rate of a video output")->capture_default_str();
   app.add_flag("--no-pattern", no_pattern, "plain clothes (no stripes or checks)");
+  app.add_flag("--force", force,
+               "replace an existing output folder even if it holds files cmotion did not write");
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
@@ -76,6 +79,10 @@ int RunSynth(int argc, char** argv) {
   options.timing.travel = travel;
   options.adult_stature_px = stature;
 
+  if (IsVideoPath(output))
+    CheckOutputFile(output, {});
+  else
+    CheckOutputFolder(output, {}, force);
   const puppet::Sequence sequence = puppet::GenerateSequence(options);
   if (IsVideoPath(output)) {
     VideoWriter writer(output, fps);
@@ -89,7 +96,7 @@ int RunSynth(int argc, char** argv) {
     writer.Finish();
     progress.Finish();
   } else {
-    puppet::WriteSequenceFolder(sequence, options, output);
+    puppet::WriteSequenceFolder(sequence, options, output, force);
   }
   if (!quiet) std::cerr << "cmotion synth: wrote " << frames << " frames to " << output << "\n";
   return 0;

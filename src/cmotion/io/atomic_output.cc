@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <regex>
+#include <set>
 
 #include "cmotion/core/error.h"
 
@@ -38,10 +40,72 @@ bool IsWithin(const fs::path& inner, const fs::path& outer) {
   return true;
 }
 
-bool IsCmotionOutputName(const std::string& name) {
-  static const std::regex kPattern(
-      R"((frame|mask|overlay|mesh|corr|viz)_[^/]*\.png|[^/]*\.(json|png|gif|mp4|avi|txt))");
-  return std::regex_match(name, kPattern);
+constexpr const char* kMarkerHeader = "cmotion output folder";
+
+// Everything below `folder`, files and folders, as sorted relative paths.
+std::vector<std::string> ListTree(const fs::path& folder) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    names.push_back(it->path().lexically_relative(folder).generic_string());
+  }
+  if (ec) throw InputError(folder.string(), "cannot be listed: " + ec.message());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The paths a marker lists; empty when `path` is no cmotion marker.
+std::set<std::string> ReadMarker(const fs::path& path) {
+  std::set<std::string> listed;
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line) || line != kMarkerHeader) return listed;
+  while (std::getline(in, line)) {
+    if (!line.empty()) listed.insert(line);
+  }
+  return listed;
+}
+
+std::string LowerExtension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Whether the file at `path` (not empty) is of the kind `ext` names, by its
+// first bytes; `kind` gets that kind's name.
+bool IsFileOfKind(const fs::path& path, const std::string& ext, std::string* kind) {
+  char head[16] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(head, sizeof(head));
+  const std::string h(head, static_cast<std::size_t>(in.gcount()));
+  auto starts = [&h](std::size_t at, const std::string& with) {
+    return h.size() >= at + with.size() && h.compare(at, with.size(), with) == 0;
+  };
+  if (ext == ".png") {
+    *kind = "PNG";
+    return starts(0, "\x89PNG\r\n\x1a\n");
+  }
+  if (ext == ".gif") {
+    *kind = "GIF";
+    return starts(0, "GIF87a") || starts(0, "GIF89a");
+  }
+  if (ext == ".mp4" || ext == ".mov" || ext == ".m4v") {
+    *kind = "MP4";
+    return starts(4, "ftyp");
+  }
+  if (ext == ".avi") {
+    *kind = "AVI";
+    return starts(0, "RIFF") && starts(8, "AVI ");
+  }
+  if (ext == ".json") {
+    *kind = "JSON";
+    const std::size_t first = h.find_first_not_of(" \t\r\n");
+    return first != std::string::npos && (h[first] == '{' || h[first] == '[');
+  }
+  *kind = "'" + ext + "'";
+  return false;
 }
 
 fs::path ParentOf(const fs::path& target) {
@@ -104,6 +168,11 @@ void CheckOutputTarget(const fs::path& output, const std::vector<fs::path>& inpu
   if (output.empty()) throw InputError("--output", "is empty");
   CheckParent(output);
   const fs::path out_abs = Absolute(output);
+  std::error_code ec;
+  const fs::path here = fs::current_path(ec);
+  if (!ec && IsWithin(Absolute(here), out_abs)) {
+    throw InputError(output.string(), "contains the current folder; choose another output");
+  }
   for (const fs::path& input : inputs) {
     if (input.empty()) continue;
     const fs::path in_abs = Absolute(input);
@@ -114,25 +183,58 @@ void CheckOutputTarget(const fs::path& output, const std::vector<fs::path>& inpu
   }
 }
 
-OutputFolder::OutputFolder(fs::path target, const std::vector<fs::path>& inputs)
-    : target_(WithoutTrailingSeparators(std::move(target))) {
-  CheckOutputTarget(target_, inputs);
+void CheckOutputFolder(const fs::path& output, const std::vector<fs::path>& inputs, bool force) {
+  const fs::path target = WithoutTrailingSeparators(output);
+  CheckOutputTarget(target, inputs);
   std::error_code ec;
-  if (fs::exists(target_, ec)) {
-    if (!fs::is_directory(target_, ec)) {
-      throw InputError(target_.string(),
-                       "exists and is not a folder; remove it or choose "
-                       "another output");
-    }
-    for (const auto& entry : fs::directory_iterator(target_, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (!entry.is_regular_file() || !IsCmotionOutputName(name)) {
-        throw InputError(target_.string(), "exists and holds '" + name +
-                                               "', which cmotion did not write; remove it or "
-                                               "choose another output");
-      }
+  const fs::file_status status = fs::symlink_status(target, ec);
+  if (!fs::exists(status)) return;
+  if (fs::is_symlink(status)) {
+    throw InputError(target.string(), "is a link; give the folder itself or another output");
+  }
+  if (!fs::is_directory(status)) {
+    throw InputError(target.string(),
+                     "exists and is not a folder; remove it or choose another output");
+  }
+  const std::vector<std::string> entries = ListTree(target);
+  if (entries.empty() || force) return;
+  const std::set<std::string> listed = ReadMarker(target / kOutputMarker);
+  for (const std::string& name : entries) {
+    if (name == kOutputMarker) continue;
+    if (listed.count(name) == 0 || fs::is_symlink(fs::symlink_status(target / name, ec))) {
+      throw InputError(target.string(),
+                       "holds '" + name +
+                           "', which cmotion did not write; remove it, choose "
+                           "another output, or give --force to replace the folder");
     }
   }
+}
+
+void CheckOutputFile(const fs::path& output, const std::vector<fs::path>& inputs) {
+  CheckOutputTarget(output, inputs);
+  std::error_code ec;
+  const fs::file_status status = fs::status(output, ec);
+  if (!fs::exists(status)) return;
+  if (fs::is_directory(status)) {
+    throw InputError(output.string(),
+                     "is a folder; a file output never replaces one (choose another name)");
+  }
+  if (!fs::is_regular_file(status)) {
+    throw InputError(output.string(), "exists and is not a regular file; choose another output");
+  }
+  if (fs::file_size(output, ec) == 0 && !ec) return;
+  std::string kind;
+  if (!IsFileOfKind(output, LowerExtension(output), &kind)) {
+    throw InputError(output.string(), "exists and is not a " + kind +
+                                          " file; cmotion replaces only a file of the kind it "
+                                          "writes (remove it or choose another output)");
+  }
+}
+
+OutputFolder::OutputFolder(fs::path target, const std::vector<fs::path>& inputs, bool force)
+    : target_(WithoutTrailingSeparators(std::move(target))) {
+  CheckOutputFolder(target_, inputs, force);
+  std::error_code ec;
   staging_ = TemporarySibling(target_, "");
   if (!fs::create_directory(staging_, ec) || ec) {
     throw InputError(target_.string(), "cannot be written: " + ec.message());
@@ -147,6 +249,9 @@ OutputFolder::~OutputFolder() {
 }
 
 void OutputFolder::Commit() {
+  std::string marker = std::string(kMarkerHeader) + "\n";
+  for (const std::string& name : ListTree(staging_)) marker += name + "\n";
+  WriteFileAtomically(staging_ / kOutputMarker, marker.data(), marker.size());
   std::error_code ec;
   fs::path old;
   if (fs::exists(target_, ec)) {
@@ -167,11 +272,7 @@ void OutputFolder::Commit() {
 
 OutputFile::OutputFile(fs::path target, const std::vector<fs::path>& inputs)
     : target_(std::move(target)) {
-  CheckOutputTarget(target_, inputs);
-  std::error_code ec;
-  if (fs::exists(target_, ec) && !fs::is_regular_file(target_, ec)) {
-    throw InputError(target_.string(), "exists and is not a file");
-  }
+  CheckOutputFile(target_, inputs);
   staging_ = TemporarySibling(target_, target_.extension().string());
 }
 

@@ -14,19 +14,38 @@ namespace cmotion {
 /// a rename. Throws InputError naming `path` when it cannot be written.
 void WriteFileAtomically(const std::filesystem::path& path, const void* data, std::size_t size);
 
-/// Throws InputError unless `output` may be written: its parent folder exists
-/// and `output` is none of `inputs`, does not contain them and is not inside
-/// an input folder.
+/// Throws InputError unless `output` may be written: its parent folder exists,
+/// `output` is none of `inputs`, does not contain them or the current
+/// folder, and is not inside an input folder.
 void CheckOutputTarget(const std::filesystem::path& output,
                        const std::vector<std::filesystem::path>& inputs);
 
-/// A folder of outputs built under a temporary name. An existing folder at
-/// the target is replaced only if it is empty or holds nothing but files
-/// cmotion writes (frame_*, mask_*, overlay_*, *.json, *.png, *.gif, ...);
-/// anything else is refused before any work is done.
+/// The marker every output folder holds: its first line names cmotion, the
+/// others list, one relative path a line, every file and folder it wrote.
+inline constexpr const char* kOutputMarker = ".cmotion-output";
+
+/// Throws InputError unless an output folder may be written at `output`
+/// (CheckOutputTarget, and then): nothing is there, an empty folder is
+/// there, or a folder that cmotion wrote (its marker lists everything in
+/// it). With `force`, any folder (still never one that is or holds an
+/// input). A file at `output` is always refused.
+void CheckOutputFolder(const std::filesystem::path& output,
+                       const std::vector<std::filesystem::path>& inputs, bool force = false);
+
+/// Throws InputError unless a single output file may be written at `output`
+/// (CheckOutputTarget, and then): nothing is there, or a file of the kind
+/// its extension names (.png, .gif, .mp4, .avi, .json by their first bytes;
+/// an empty file) that it replaces. A folder at `output` is always refused.
+void CheckOutputFile(const std::filesystem::path& output,
+                     const std::vector<std::filesystem::path>& inputs);
+
+/// A folder of outputs built under a temporary name; CheckOutputFolder
+/// decides whether an existing folder at the target may be replaced.
+/// Commit() writes the marker and moves the folder into place.
 class OutputFolder {
  public:
-  OutputFolder(std::filesystem::path target, const std::vector<std::filesystem::path>& inputs = {});
+  OutputFolder(std::filesystem::path target, const std::vector<std::filesystem::path>& inputs = {},
+               bool force = false);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
@@ -37,7 +56,8 @@ class OutputFolder {
   std::filesystem::path operator/(const std::string& name) const { return staging_ / name; }
   const std::filesystem::path& target() const { return target_; }
 
-  /// Moves the staging folder to the target (replacing an old output).
+  /// Writes the marker listing what the staging folder holds and moves it
+  /// to the target (replacing an old output).
   void Commit();
 
  private:
@@ -47,7 +67,8 @@ class OutputFolder {
 };
 
 /// One output file (a video, a picture) written under a temporary name with
-/// the same extension, renamed into place on Commit().
+/// the same extension, renamed into place on Commit(); CheckOutputFile
+/// decides whether an existing file may be replaced.
 class OutputFile {
  public:
   OutputFile(std::filesystem::path target, const std::vector<std::filesystem::path>& inputs = {});

@@ -1,11 +1,15 @@
 #include "cmotion/io/video_io.h"
 
+#include <fcntl.h>
 #include <gif_lib.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -54,9 +58,17 @@ cv::Mat ToBgr(const cv::Mat& frame, const cv::Scalar& matte) {
 class GifStream {
  public:
   GifStream(const fs::path& path, const fs::path& target, double fps) : target_(target) {
+    // Opened here rather than by EGifOpenFileName, which creates the file
+    // readable by its owner alone: the GIF gets the mode every other output
+    // gets (0666 less the umask).
     int error = 0;
-    gif_ = EGifOpenFileName(path.c_str(), false, &error);
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+      throw InputError(target.string(), std::string("cannot be written: ") + std::strerror(errno));
+    }
+    gif_ = EGifOpenFileHandle(fd, &error);  // owns fd from here on
     if (gif_ == nullptr) {
+      ::close(fd);
       throw InputError(target.string(), std::string("cannot be written: ") + GifErrorString(error));
     }
     EGifSetGifVersion(gif_, true);

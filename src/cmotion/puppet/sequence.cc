@@ -210,8 +210,8 @@ void ValidateSequenceMeta(const nlohmann::json& meta, const std::string& source)
 }
 
 void WriteSequenceFolder(const Sequence& sequence, const SequenceOptions& options,
-                         const std::filesystem::path& output) {
-  OutputFolder out(output);
+                         const std::filesystem::path& output, bool force) {
+  OutputFolder out(output, {}, force);
   cv::Mat image, mask;
   for (std::size_t t = 0; t < sequence.poses.size(); ++t) {
     RenderPose(sequence.poses[t], options.render, &image, &mask);

@@ -61,6 +61,6 @@ void ValidateSequenceMeta(const nlohmann::json& meta, const std::string& source)
 /// Renders every frame of `sequence` and writes the frame folder `output`
 /// atomically: frame_NNNN.png, mask_NNNN.png, meta.json.
 void WriteSequenceFolder(const Sequence& sequence, const SequenceOptions& options,
-                         const std::filesystem::path& output);
+                         const std::filesystem::path& output, bool force = false);
 
 }  // namespace cmotion::puppet
