@@ -50,18 +50,22 @@ cmotion_add_library(cmotion_synth
   DEPS cmotion_core cmotion_contour)
 
 cmotion_add_library(cmotion_pipeline
-  SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc
-  DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth opencv_photo)
+  SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc pipeline/repair.cc
+          pipeline/repair_clip.cc
+  DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth cmotion_segment
+       opencv_photo opencv_video)
 
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
-          eval/manifold_study.cc eval/synthesis_study.cc
-  DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet cmotion_synth)
+          eval/manifold_study.cc eval/synthesis_study.cc eval/repair_study.cc
+  DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet cmotion_synth
+       cmotion_pipeline cmotion_segment)
 
 add_executable(cmotion
   exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc
   exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc
-  exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc)
+  exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc
+  exe/measure_repair_command.cc exe/repair_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
   cmotion_render cmotion_pipeline cmotion_segment CLI11::CLI11

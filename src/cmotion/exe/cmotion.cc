@@ -28,6 +28,8 @@ struct Command {
 const std::vector<Command>& Commands() {
   static const std::vector<Command> kCommands = {
       {"animate", cmotion::RunAnimate, "animate the person in a photo with a reference motion"},
+      {"repair", cmotion::RunRepair,
+       "repair the missing or damaged frames of a person in a clip with a reference motion"},
       {"silhouettes", cmotion::RunSilhouettes,
        "extract one person's silhouettes from a static-camera video"},
       {"synth", cmotion::RunSynth, "render the ground-truth figure performing a motion"},

@@ -13,5 +13,7 @@ int RunBench(int argc, char** argv);
 int RunManifold(int argc, char** argv);
 int RunAnimate(int argc, char** argv);
 int RunSilhouettes(int argc, char** argv);
+int RunMeasureRepair(int argc, char** argv);
+int RunRepair(int argc, char** argv);
 
 }  // namespace cmotion

@@ -19,6 +19,7 @@
 namespace cmotion {
 
 int RunMeasure(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "repair") return RunMeasureRepair(argc - 1, argv + 1);
   CLI::App app("Measure cmotion against the figure generator's ground truth.", "cmotion measure");
   std::string what;
   CorrespondenceStudyOptions study;
@@ -38,7 +39,7 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--pca-tolerance", pca_tolerance,
                  "manifold: PCA variance cut-off of the truncated window rows")
       ->capture_default_str();
-  app.add_option("what", what, "what to measure: correspondence, trajectories, manifold, synthesis")
+  app.add_option("what", what, "what to measure: correspondence, trajectories, manifold, synthesis, repair")
       ->required();
   app.add_option("--frames", frames, "frames per sequence (trajectories, manifold, synthesis)")
       ->capture_default_str();
@@ -163,7 +164,8 @@ int RunMeasure(int argc, char** argv) {
   if (what != "correspondence" && what != "trajectories" && what != "manifold" &&
       what != "synthesis") {
     throw InputError("what", "unknown measurement '" + what +
-                                 "' (known: correspondence, trajectories, manifold, synthesis)");
+                                 "' (known: correspondence, trajectories, manifold, synthesis, "
+                                 "repair)");
   }
   if (frames < 2 || frames > 1000) throw InputError("--frames", "must be 2..1000");
   if (robust < 0 || robust > 1000) throw InputError("--robust-iterations", "must be 0..1000");

@@ -61,6 +61,27 @@ void AnimateOptions::Check() const {
   CMOTION_CHECK(carve_width_gain >= 0 && carve_width_gain <= 10)
       << "AnimateOptions.carve_width_gain";
   perspective_options.Check();
+  CMOTION_CHECK(times.empty() || times[0] == 0) << "AnimateOptions.times starts at 0";
+  for (double t : times) CMOTION_CHECK(std::isfinite(t)) << "AnimateOptions.times";
+}
+
+std::vector<Points2> ResampleTrajectories(const std::vector<Points2>& trajectories,
+                                          const std::vector<double>& times, bool on_manifold) {
+  CMOTION_CHECK_GE(trajectories.size(), 2u);
+  std::vector<Points2> out;
+  out.reserve(times.size());
+  if (on_manifold) {
+    const ContourManifold manifold(trajectories, {});
+    for (double t : times) out.push_back(manifold.PostureAt(t));
+    return out;
+  }
+  const int last = static_cast<int>(trajectories.size()) - 1;
+  for (double t : times) {
+    const int k = std::clamp(static_cast<int>(std::floor(t)), 0, last - 1);
+    const double w = t - k;  // outside [0, 1] past either end
+    out.push_back((1 - w) * trajectories[k] + w * trajectories[k + 1]);
+  }
+  return out;
 }
 
 cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask) {
@@ -147,6 +168,17 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
       traj[t] = RemovePerspective(result.perspective, static_cast<int>(t), traj[t]);
     }
   }
+  // Each output frame's nearest reference frame (for the carving).
+  std::vector<int> nearest(traj.size());
+  for (std::size_t t = 0; t < traj.size(); ++t) nearest[t] = static_cast<int>(t);
+  if (!options.times.empty()) {
+    traj = ResampleTrajectories(traj, options.times, options.resample_on_manifold);
+    const int last = static_cast<int>(m.size()) - 1;
+    nearest.clear();
+    for (double t : options.times) {
+      nearest.push_back(std::clamp(static_cast<int>(std::lround(t)), 0, last));
+    }
+  }
   result.timings.manifold = Since(t0);
 
   // Each photo point's partner on M_0 as a fractional sample index.
@@ -224,9 +256,9 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
             cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
             cv::Rect(0, 0, alpha.cols, alpha.rows);
         const cv::Mat carried = CarryReferenceMask(
-            reference[start + t], targets,
-            RestorePerspective(result.perspective, t, synthesizer.PartnerPoints(traj[t])), roi,
-            alpha.size(), 4);
+            reference[start + nearest[t]], targets,
+            RestorePerspective(result.perspective, nearest[t], synthesizer.PartnerPoints(traj[t])),
+            roi, alpha.size(), 4);
         keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
       }

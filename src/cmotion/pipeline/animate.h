@@ -64,6 +64,16 @@ struct AnimateOptions {
   /// it (pipeline/perspective.h).
   bool perspective = true;
   PerspectiveOptions perspective_options;
+  /// The reference times the output frames play, in reference frames after
+  /// `start` (fractional; times[0] must be 0): output frame k shows the
+  /// motion from the start to start + times[k]. Empty: every reference
+  /// frame from the start on. The trajectories are resampled at these times
+  /// (ResampleTrajectories), past either end extended along the motion of
+  /// the end frames.
+  std::vector<double> times;
+  /// Resample on the contour manifold (its back-projected postures) rather
+  /// than linearly between the trajectories' own frames.
+  bool resample_on_manifold = false;
   void Check() const;
 };
 
@@ -101,6 +111,14 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
                       const std::vector<cv::Mat>& reference,
                       const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                       const std::function<void(int, int)>& progress = {});
+
+/// Trajectories (one 2 by n block per frame, m >= 2) at fractional `times`:
+/// on the contour manifold (ContourManifold::PostureAt: linear between its
+/// back-projected postures, extended past the ends), or, without
+/// `on_manifold`, linear between the frames themselves (extended past the
+/// ends along the first and last steps).
+std::vector<Points2> ResampleTrajectories(const std::vector<Points2>& trajectories,
+                                          const std::vector<double>& times, bool on_manifold);
 
 /// The photo with the person removed: OpenCV inpainting over the mask
 /// dilated by a few pixels.

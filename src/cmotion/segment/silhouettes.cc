@@ -17,11 +17,9 @@ cv::Mat Disc(int r) {
   return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
 }
 
-cv::Mat MedianBackground(const std::vector<cv::Mat>& frames, int samples) {
-  const int count = std::min<int>(samples, static_cast<int>(frames.size()));
-  std::vector<const cv::Mat*> picked;
-  for (int k = 0; k < count; ++k) picked.push_back(&frames[k * frames.size() / count]);
-  const cv::Size size = frames[0].size();
+cv::Mat MedianOf(const std::vector<const cv::Mat*>& picked) {
+  const int count = static_cast<int>(picked.size());
+  const cv::Size size = picked[0]->size();
   cv::Mat bg(size, CV_8UC3);
   std::vector<uchar> v(count);
   for (int y = 0; y < size.height; ++y) {
@@ -34,6 +32,13 @@ cv::Mat MedianBackground(const std::vector<cv::Mat>& frames, int samples) {
     }
   }
   return bg;
+}
+
+cv::Mat MedianBackground(const std::vector<cv::Mat>& frames, int samples) {
+  const int count = std::min<int>(samples, static_cast<int>(frames.size()));
+  std::vector<const cv::Mat*> picked;
+  for (int k = 0; k < count; ++k) picked.push_back(&frames[k * frames.size() / count]);
+  return MedianOf(picked);
 }
 
 // The median of a CV_8UC1 image's values (the element at total / 2 in
@@ -73,6 +78,54 @@ void TrackOptions::Check() const {
   CMOTION_CHECK(min_area >= 1 && max_jump > 0) << "TrackOptions";
 }
 
+cv::Mat MedianImage(const std::vector<cv::Mat>& frames) {
+  CMOTION_CHECK(!frames.empty());
+  std::vector<const cv::Mat*> picked;
+  for (const cv::Mat& f : frames) {
+    CMOTION_CHECK(f.type() == CV_8UC3 && f.size() == frames[0].size());
+    picked.push_back(&f);
+  }
+  return MedianOf(picked);
+}
+
+cv::Mat ForegroundAgainst(const cv::Mat& frame, const cv::Mat& background,
+                          const SilhouetteOptions& options) {
+  options.Check();
+  CMOTION_CHECK(frame.type() == CV_8UC3 && background.type() == CV_8UC3 &&
+                frame.size() == background.size());
+  cv::Mat diff, channels[3], d;
+  cv::absdiff(frame, background, diff);
+  cv::split(diff, channels);
+  cv::max(channels[0], channels[1], d);
+  cv::max(d, channels[2], d);
+  double limit = options.threshold;
+  if (limit <= 0) {
+    // The median difference is the background's noise (most pixels are
+    // background); 1.4826 × median absolute deviation ≈ σ.
+    limit = std::max(15.0, 5 * 1.4826 * MedianValue(d));
+  }
+  return Clean(d > limit, options);
+}
+
+cv::Mat LargestComponent(const cv::Mat& mask) {
+  CMOTION_CHECK(mask.type() == CV_8UC1);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask > 127, labels, stats, centroids, 8);
+  int best = 0;
+  for (int k = 1; k < n; ++k) {
+    if (best == 0 || stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA))
+      best = k;
+  }
+  cv::Mat out = cv::Mat::zeros(mask.size(), CV_8UC1);
+  if (best == 0) return out;
+  out.setTo(255, labels == best);
+  // Holes: the background not reachable from the border.
+  std::vector<std::vector<cv::Point>> outer;
+  cv::findContours(out.clone(), outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::drawContours(out, outer, -1, cv::Scalar(255), cv::FILLED);
+  return out;
+}
+
 std::vector<cv::Mat> ForegroundMasks(const std::vector<cv::Mat>& frames,
                                      const SilhouetteOptions& options) {
   options.Check();
@@ -83,20 +136,7 @@ std::vector<cv::Mat> ForegroundMasks(const std::vector<cv::Mat>& frames,
   }
   if (options.method == BackgroundMethod::kMedian) {
     const cv::Mat bg = MedianBackground(frames, options.median_samples);
-    for (const cv::Mat& f : frames) {
-      cv::Mat diff, channels[3], d;
-      cv::absdiff(f, bg, diff);
-      cv::split(diff, channels);
-      cv::max(channels[0], channels[1], d);
-      cv::max(d, channels[2], d);
-      double limit = options.threshold;
-      if (limit <= 0) {
-        // The median difference is the background's noise (most pixels are
-        // background); 1.4826 × median absolute deviation ≈ σ.
-        limit = std::max(15.0, 5 * 1.4826 * MedianValue(d));
-      }
-      out.push_back(Clean(d > limit, options));
-    }
+    for (const cv::Mat& f : frames) out.push_back(ForegroundAgainst(f, bg, options));
     return out;
   }
   cv::Ptr<cv::BackgroundSubtractor> model;

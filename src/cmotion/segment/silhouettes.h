@@ -31,6 +31,21 @@ struct SilhouetteOptions {
   void Check() const;
 };
 
+/// The per-pixel, per-channel median of `frames` (CV_8UC3, one size; at
+/// least one): a static camera's background when the people in the frames
+/// move (each pixel shows the background in most of them).
+cv::Mat MedianImage(const std::vector<cv::Mat>& frames);
+
+/// The foreground of `frame` against a known `background` (both CV_8UC3, one
+/// size) by the kMedian rule of `options`: the largest channel difference
+/// over the threshold, cleaned by the morphology.
+cv::Mat ForegroundAgainst(const cv::Mat& frame, const cv::Mat& background,
+                          const SilhouetteOptions& options = {});
+
+/// The largest 8-connected component of `mask` (CV_8UC1 0/255), its holes
+/// filled; empty (all zero) when the mask is.
+cv::Mat LargestComponent(const cv::Mat& mask);
+
 /// Foreground masks (CV_8UC1 0/255) of `frames` (CV_8UC3, one size).
 std::vector<cv::Mat> ForegroundMasks(const std::vector<cv::Mat>& frames,
                                      const SilhouetteOptions& options = {});

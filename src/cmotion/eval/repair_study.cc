@@ -1,0 +1,106 @@
+#include "cmotion/eval/repair_study.h"
+
+#include <chrono>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/core/check.h"
+#include "cmotion/eval/metrics.h"
+#include "cmotion/puppet/sequence.h"
+#include "cmotion/segment/silhouettes.h"
+
+namespace cmotion {
+namespace {
+
+struct Rendered {
+  std::vector<cv::Mat> images, masks;
+};
+
+Rendered Render(const puppet::SequenceOptions& o) {
+  const puppet::Sequence seq = puppet::GenerateSequence(o);
+  Rendered r;
+  r.images.resize(seq.poses.size());
+  r.masks.resize(seq.poses.size());
+  for (std::size_t t = 0; t < seq.poses.size(); ++t) {
+    puppet::RenderPose(seq.poses[t], o.render, &r.images[t], &r.masks[t]);
+    if (r.images[t].channels() == 4) cv::cvtColor(r.images[t], r.images[t], cv::COLOR_BGRA2BGR);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
+  CMOTION_CHECK(options.clip_frames >= 8) << "RepairStudyOptions.clip_frames";
+  std::vector<RepairStudyRow> rows;
+  for (const std::string& motion : puppet::MotionNames()) {
+    puppet::SequenceOptions ro;
+    ro.motion = motion;
+    ro.frames = options.reference_frames;
+    ro.timing.speed = options.reference_speed;
+    ro.timing.phase = options.reference_phase;
+    ro.render.background = puppet::Background::kPlain;
+    // Wide enough that the walk and the run stay in the picture.
+    ro.render.size = cv::Size(720, 300);
+    ro.timing.travel = 0.5;
+    const Rendered ref = Render(ro);
+    const RepairReference reference(ref.masks, ref.images, options.repair.points);
+    for (const std::string& body : options.bodies) {
+      puppet::SequenceOptions co;
+      co.motion = motion;
+      co.body = puppet::BodyPreset(body);
+      co.frames = options.clip_frames;
+      const Rendered clip = Render(co);
+      for (int length : options.gaps) {
+        CMOTION_CHECK(length + 2 * (options.repair.context + 1) <= options.clip_frames)
+            << "gap of " << length << " in a clip of " << options.clip_frames;
+        GapContext context;
+        context.gap.first = (options.clip_frames - length) / 2;
+        context.gap.last = context.gap.first + length - 1;
+        std::vector<cv::Mat> good;
+        for (int t = 0; t < options.clip_frames; ++t) {
+          if (t < context.gap.first || t > context.gap.last) good.push_back(clip.images[t]);
+        }
+        context.background = MedianImage(good);
+        for (int k = 0; k <= options.repair.context; ++k) {
+          const int b = context.gap.first - 1 - k, a = context.gap.last + 1 + k;
+          context.before.push_back({b, clip.images[b], clip.masks[b]});
+          context.after.push_back({a, clip.images[a], clip.masks[a]});
+        }
+        for (const std::string& method : options.methods) {
+          RepairOptions ro_repair = options.repair;
+          ro_repair.method = RepairMethodByName(method);
+          const auto t0 = std::chrono::steady_clock::now();
+          const GapResult result = RepairGap(context, reference, ro_repair);
+          RepairStudyRow row;
+          row.seconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          row.method = method;
+          row.used = result.method;
+          row.motion = motion;
+          row.body = body;
+          row.gap = length;
+          if (!result.spans.empty()) row.cost = result.spans[0].cost;
+          int textured = 0;
+          for (int k = 0; k < length; ++k) {
+            const int t = context.gap.first + k;
+            const MaskScores s = CompareMasks(result.masks[k], clip.masks[t]);
+            row.iou += s.iou / length;
+            row.accuracy += s.accuracy / length;
+            row.worst = std::min(row.worst, s.iou);
+            if (const auto e =
+                    TextureError(result.frames[k], clip.images[t], result.masks[k], clip.masks[t])) {
+              row.texture += *e;
+              ++textured;
+            }
+          }
+          if (textured > 0) row.texture /= textured;
+          rows.push_back(row);
+        }
+      }
+    }
+  }
+  return rows;
+}
+
+}  // namespace cmotion

@@ -1,0 +1,173 @@
+// cmotion repair: a clip of a person with missing or damaged frames + a
+// reference motion (a folder of masks) -> every frame of the clip, the
+// missing ones filled.
+#include <chrono>
+#include <iostream>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cmotion/core/error.h"
+#include "cmotion/core/progress.h"
+#include "cmotion/exe/cli_util.h"
+#include "cmotion/exe/commands.h"
+#include "cmotion/io/atomic_output.h"
+#include "cmotion/io/frame_folder.h"
+#include "cmotion/io/image_io.h"
+#include "cmotion/io/video_io.h"
+#include "cmotion/pipeline/repair_clip.h"
+
+namespace cmotion {
+
+int RunRepair(int argc, char** argv) {
+  CLI::App app(
+      "Repair the missing or damaged frames of a person in a clip with a reference motion "
+      "performed by someone else (the paper's motion repairing, eq. 16). The output holds every "
+      "frame of the clip: the good ones as they were, the missing ones filled.",
+      "cmotion repair");
+  std::string video, masks, missing, reference, output, method = "paper";
+  ClipRepairOptions options;
+  double fps = 0;
+  bool quiet = false, force = false, no_blend = false;
+  app.add_option("--video", video,
+                 "the clip: a frame folder (frame_NNNN.png; a number absent from it is a missing "
+                 "frame) or a video file")
+      ->required();
+  app.add_option("--masks", masks,
+                 "folder of the person's masks (mask_NNNN.png); default: the clip folder's own, "
+                 "else extracted against the clip's median background (static camera)");
+  app.add_option("--missing", missing,
+                 "frames to repair: A-B[,C-D...] (inclusive, 0-based; replaced even when a file "
+                 "exists), or auto (absent, blank or near-black frames, and silhouettes missing "
+                 "or abnormal against their neighbours)")
+      ->required();
+  app.add_option("--reference", reference,
+                 "folder of the reference motion's masks (and its frames, whose colours help "
+                 "match them)")
+      ->required();
+  app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
+  app.add_option("--method", method,
+                 "paper (eq. 16 span search, synthesis from both ends), hold, linear "
+                 "(corresponded contours interpolated, same renderer) or flow (frames "
+                 "interpolated along DIS optical flow)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(RepairMethodNames()));
+  app.add_option("--context", options.repair.context,
+                 "paper: good frames each side of a gap, beyond the two beside it, matched in "
+                 "the span search")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 20));
+  app.add_option("--max-cost", options.repair.max_cost,
+                 "paper: a gap whose best reference span costs more (eq. 16) is filled by linear, "
+                 "and run.json says so")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-blend", no_blend,
+               "paper: synthesize forward from the frame before a gap only (no backward "
+               "synthesis blended in)");
+  app.add_option("--points", options.repair.points, "contour points")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 5000));
+  app.add_option("--fps", fps, "frame rate of a video output (0: the clip's, or 25)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 240.0));
+  app.add_flag("--force", force,
+               "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_flag("--quiet,-q", quiet, "no progress bar");
+  int exit_code = 0;
+  if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  options.missing = missing;
+  options.masks = masks;
+  options.repair.method = RepairMethodByName(method);
+  options.repair.blend = !no_blend;
+  if (IsVideoPath(reference)) {
+    throw InputError(reference,
+                     "is a video: extract the person's masks first with "
+                     "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
+  }
+  const std::vector<std::filesystem::path> inputs = {video, masks, reference};
+  const bool video_out = IsVideoPath(output);
+  if (video_out)
+    CheckOutputFile(output, inputs);
+  else
+    CheckOutputFolder(output, inputs, force);
+
+  const auto start = std::chrono::steady_clock::now();
+  const ClipSource clip(video);
+  const MaskSequence ref = ReadMaskFolder(reference, true);
+  const RepairReference ref_motion(ref.masks, ref.images, options.repair.points);
+
+  std::optional<OutputFolder> folder;
+  std::optional<VideoWriter> writer;
+  if (video_out)
+    writer.emplace(output, fps > 0 ? fps : clip.fps(), inputs);
+  else
+    folder.emplace(output, inputs, force);
+  Progress bar("repair", clip.frames(), quiet);
+  const ClipRepairReport report = RepairClip(
+      clip, ref_motion, options,
+      [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {
+        if (writer) {
+          writer->Write(frame);
+        } else {
+          WritePng(*folder / FrameName(index), frame);
+          WritePng(*folder / MaskName(index), mask);
+        }
+      },
+      [&bar](int done, int) { bar.Update(done); });
+  bar.Finish();
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  nlohmann::json gaps = nlohmann::json::array();
+  for (const GapResult& g : report.gaps) {
+    nlohmann::json spans = nlohmann::json::array();
+    for (const SpanChoice& s : g.spans) {
+      spans.push_back({{"start", s.start}, {"end", s.end}, {"rate", s.rate}, {"cost", s.cost}});
+    }
+    gaps.push_back({{"first", g.gap.first},
+                    {"last", g.gap.last},
+                    {"before", g.before},
+                    {"after", g.after},
+                    {"method", g.method},
+                    {"note", g.note},
+                    {"spans", spans},
+                    {"seconds", {{"search", g.search_seconds}, {"synthesis", g.synthesis_seconds}}}});
+  }
+  nlohmann::json found = nlohmann::json::array();
+  for (const MissingFrame& f : report.missing) {
+    found.push_back({{"index", f.index}, {"reason", f.reason}});
+  }
+  const nlohmann::json run = {{"command", "repair"},
+                              {"video", video},
+                              {"masks", masks},
+                              {"masks_from", report.masks_from},
+                              {"reference", reference},
+                              {"frames", report.frames},
+                              {"missing_asked", missing},
+                              {"missing", found},
+                              {"method", method},
+                              {"parameters",
+                               {{"points", options.repair.points},
+                                {"context", options.repair.context},
+                                {"blend", options.repair.blend},
+                                {"max_cost", options.repair.max_cost}}},
+                              {"gaps", gaps},
+                              {"seconds", {{"total", total}}}};
+  if (writer) {
+    writer->Finish();
+  } else {
+    const std::string text = run.dump(1) + "\n";
+    WriteFileAtomically(*folder / "run.json", text.data(), text.size());
+    folder->Commit();
+  }
+  if (!quiet) {
+    std::cerr << "cmotion repair: " << report.missing.size() << " frames in " << report.gaps.size()
+              << " gaps repaired, " << report.frames << " frames in " << total << " s -> " << output
+              << "\n";
+  }
+  return 0;
+}
+
+}  // namespace cmotion

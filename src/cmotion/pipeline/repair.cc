@@ -1,0 +1,559 @@
+#include "cmotion/pipeline/repair.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <regex>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/core/check.h"
+#include "cmotion/core/error.h"
+#include "cmotion/io/image_io.h"
+#include "cmotion/match/correspondence.h"
+#include "cmotion/match/shape_distance.h"
+#include "cmotion/render/arap.h"
+#include "cmotion/render/mesh.h"
+#include "cmotion/render/texture.h"
+
+namespace cmotion {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Eigen::MatrixXd HistogramsOf(const cv::Mat& mask, int points, const std::string& what) {
+  ContourOptions co;
+  co.points = points;
+  return Describe(ExtractContour(mask, co, what)).histograms;
+}
+
+// D(frame, reference t) for every t (eq. 16).
+std::vector<double> DistancesToReference(const ClipFrame& frame, const RepairReference& reference,
+                                         int points) {
+  const Eigen::MatrixXd h =
+      HistogramsOf(frame.mask, points, "the mask of frame " + std::to_string(frame.index));
+  std::vector<double> d(reference.frames());
+  for (int t = 0; t < reference.frames(); ++t) {
+    d[t] = ShapeDistanceFromHistograms(h, reference.histograms(t));
+  }
+  return d;
+}
+
+// A distance table at fractional reference time `tau` (inside [0, m-1]).
+double At(const std::vector<double>& d, double tau) {
+  const int k = std::min(static_cast<int>(std::floor(tau)), static_cast<int>(d.size()) - 2);
+  const double w = tau - k;
+  return (1 - w) * d[k] + w * d[k + 1];
+}
+
+// The candidates best first, each at least 3 frames (start plus end) from
+// every better one kept, `keep` at most.
+std::vector<SpanChoice> Distinct(std::vector<SpanChoice> all, int keep) {
+  std::sort(all.begin(), all.end(),
+            [](const SpanChoice& a, const SpanChoice& b) { return a.cost < b.cost; });
+  std::vector<SpanChoice> kept;
+  for (const SpanChoice& c : all) {
+    if (static_cast<int>(kept.size()) >= keep) break;
+    bool near = false;
+    for (const SpanChoice& k : kept) {
+      near = near || std::abs(k.start - c.start) + std::abs(k.end - c.end) < 3;
+    }
+    if (!near) kept.push_back(c);
+  }
+  return kept;
+}
+
+cv::Point2d Centroid(const cv::Mat& mask) {
+  const cv::Moments mo = cv::moments(mask, true);
+  if (mo.m00 <= 0) return {0, 0};
+  return {mo.m10 / mo.m00, mo.m01 / mo.m00};
+}
+
+cv::Mat Alpha(const cv::Mat& layer) {
+  cv::Mat a;
+  cv::extractChannel(layer, a, 3);
+  return a;
+}
+
+// An RGBA layer moved by `shift` pixels (bilinear; transparent outside).
+cv::Mat Shifted(const cv::Mat& layer, cv::Point2d shift) {
+  if (std::abs(shift.x) < 1e-3 && std::abs(shift.y) < 1e-3) return layer;
+  const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, shift.x, 0, 1, shift.y);
+  cv::Mat out;
+  cv::warpAffine(layer, out, m, layer.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                 cv::Scalar(0, 0, 0, 0));
+  return out;
+}
+
+// Signed distance to the edge of `mask` (> 0 inside), pixels.
+cv::Mat SignedDistance(const cv::Mat& mask) {
+  cv::Mat inside = mask > 127, outside = mask <= 127, din, dout, out;
+  cv::distanceTransform(inside, din, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::distanceTransform(outside, dout, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  out = din - dout;
+  return out;
+}
+
+
+// Every gap frame the frame `from` repeated.
+void FillByHold(const ClipFrame& from, GapResult* result) {
+  for (int k = 0; k < result->gap.length(); ++k) {
+    result->frames.push_back(from.image.clone());
+    result->masks.push_back(from.mask > 127);
+  }
+}
+
+// The person of `from` carried along the contours interpolated from its own
+// to its partners on `to`, one RGBA layer per gap frame (k = 1..count).
+std::vector<cv::Mat> LinearLayers(const ClipFrame& from, const ClipFrame& to, int count,
+                                  int points) {
+  ContourOptions co;
+  co.points = points;
+  const Contour a = ExtractContour(from.mask, co, "the mask of frame " + std::to_string(from.index));
+  const Contour b = ExtractContour(to.mask, co, "the mask of frame " + std::to_string(to.index));
+  const Correspondence c = Correspond(Describe(a), Describe(b));
+  const TriangleMesh mesh = TriangulateContour(a);
+  std::vector<int> handles(mesh.boundary_handles);
+  for (int i = 0; i < mesh.boundary_handles; ++i) handles[i] = i;
+  const ArapDeformer arap(mesh, handles);
+  std::vector<cv::Mat> layers;
+  for (int k = 1; k <= count; ++k) {
+    const double w = static_cast<double>(k) / (count + 1);
+    const Points2 targets = (1 - w) * a + w * c.target_points;
+    layers.push_back(RenderTexture(from.image, mesh, arap.Solve(targets), from.image.size()));
+  }
+  return layers;
+}
+
+// The whole frames before[0] and after[0] interpolated along dense optical
+// flow (DIS) both ways, masks carried alike.
+void FillByFlow(const ClipFrame& s, const ClipFrame& e, GapResult* result) {
+  cv::Mat gs, ge, fse, fes;
+  cv::cvtColor(s.image, gs, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(e.image, ge, cv::COLOR_BGR2GRAY);
+  cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
+  dis->calc(gs, ge, fse);
+  dis->calc(ge, gs, fes);
+  const int count = result->gap.length();
+  cv::Mat ms, me;
+  s.mask.convertTo(ms, CV_32F);
+  e.mask.convertTo(me, CV_32F);
+  for (int k = 1; k <= count; ++k) {
+    const double w = static_cast<double>(k) / (count + 1);
+    cv::Mat map_s(s.image.size(), CV_32FC2), map_e(s.image.size(), CV_32FC2);
+    for (int y = 0; y < map_s.rows; ++y) {
+      const cv::Vec2f* a = fse.ptr<cv::Vec2f>(y);
+      const cv::Vec2f* b = fes.ptr<cv::Vec2f>(y);
+      cv::Vec2f* pa = map_s.ptr<cv::Vec2f>(y);
+      cv::Vec2f* pb = map_e.ptr<cv::Vec2f>(y);
+      for (int x = 0; x < map_s.cols; ++x) {
+        // The pixel at x at time w came from x - w F_se(x) in M_s and from
+        // x - (1 - w) F_es(x) in M_e (the flow taken as locally constant).
+        pa[x] = cv::Vec2f(static_cast<float>(x - w * static_cast<double>(a[x][0])),
+                          static_cast<float>(y - w * static_cast<double>(a[x][1])));
+        pb[x] = cv::Vec2f(static_cast<float>(x - (1 - w) * static_cast<double>(b[x][0])),
+                          static_cast<float>(y - (1 - w) * static_cast<double>(b[x][1])));
+      }
+    }
+    cv::Mat is, ie, wms, wme, frame, mask;
+    cv::remap(s.image, is, map_s, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::remap(e.image, ie, map_e, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::remap(ms, wms, map_s, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::remap(me, wme, map_e, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::addWeighted(is, 1 - w, ie, w, 0, frame);
+    cv::addWeighted(wms, 1 - w, wme, w, 0, mask);
+    result->frames.push_back(frame);
+    result->masks.push_back(mask > 127);
+  }
+}
+
+// The layers (one per gap frame) composited over the background.
+void Composite(const std::vector<cv::Mat>& layers, const cv::Mat& background,
+               GapResult* result) {
+  for (const cv::Mat& layer : layers) {
+    result->frames.push_back(CompositeOver(layer, background));
+    result->masks.push_back(Alpha(layer) > 127);
+  }
+}
+
+cv::Mat BackgroundFor(const GapContext& context) {
+  if (!context.background.empty()) return context.background;
+  const ClipFrame& f = context.before.empty() ? context.after[0] : context.before[0];
+  return InpaintBackground(f.image, f.mask);
+}
+
+// Both ends' persons carried along the interpolated contours, blended.
+void FillByLinear(const GapContext& context, int points, GapResult* result) {
+  const int count = context.gap.length();
+  std::vector<cv::Mat> b = LinearLayers(context.after[0], context.before[0], count, points);
+  std::reverse(b.begin(), b.end());
+  Composite(BlendAcrossGap(LinearLayers(context.before[0], context.after[0], count, points), b),
+            BackgroundFor(context), result);
+}
+
+// A gap with one side: held, and said so.
+void FillOneSided(const GapContext& context, GapResult* result) {
+  result->method = "hold";
+  result->note = "a gap at the clip's end has one side: held";
+  FillByHold(context.before.empty() ? context.after[0] : context.before[0], result);
+}
+
+// The person of `from` moved by the reference frames `first`..`last` (in
+// that order; last < first plays it backwards) at `times` after `first`.
+std::vector<cv::Mat> SynthesizedLayers(const ClipFrame& from, const RepairReference& reference,
+                                       int first, int last, const std::vector<double>& times,
+                                       const RepairOptions& options) {
+  std::vector<cv::Mat> masks, images;
+  const int step = last >= first ? 1 : -1;
+  for (int t = first;; t += step) {
+    masks.push_back(reference.masks()[t]);
+    if (!reference.images().empty()) images.push_back(reference.images()[t]);
+    if (t == last) break;
+  }
+  AnimateOptions a = options.animate;
+  a.points = options.points;
+  a.start = 0;
+  a.times = times;
+  a.background = BackgroundMode::kTransparent;
+  return Animate(from.image, from.mask, masks, images, a).frames;
+}
+
+void FillByPaper(const GapContext& context, const RepairReference& reference,
+                 const RepairOptions& options, GapResult* result) {
+  auto t0 = Clock::now();
+  std::vector<std::vector<double>> before, after;
+  std::vector<int> before_index, after_index;
+  const int sides = options.context + 1;
+  for (int k = 0; k < std::min<int>(sides, context.before.size()); ++k) {
+    before.push_back(DistancesToReference(context.before[k], reference, options.points));
+    before_index.push_back(context.before[k].index);
+  }
+  for (int k = 0; k < std::min<int>(sides, context.after.size()); ++k) {
+    after.push_back(DistancesToReference(context.after[k], reference, options.points));
+    after_index.push_back(context.after[k].index);
+  }
+  result->spans = FindSpans(before, before_index, after, after_index, context.gap,
+                            options.min_rate, options.max_rate);
+  result->search_seconds = Since(t0);
+  const bool two_sided = !context.before.empty() && !context.after.empty();
+  auto fall_back = [&](const std::string& why) {
+    result->note = why;
+    if (two_sided) {
+      result->method = "linear";
+      FillByLinear(context, options.points, result);
+    } else {
+      result->method = "hold";
+      FillByHold(context.before.empty() ? context.after[0] : context.before[0], result);
+    }
+  };
+  if (result->spans.empty()) {
+    fall_back("no reference span fits the gap at rates " + std::to_string(options.min_rate) +
+              "-" + std::to_string(options.max_rate));
+    return;
+  }
+  const SpanChoice& span = result->spans[0];
+  if (span.cost > options.max_cost) {
+    fall_back("the best reference span costs " + std::to_string(span.cost) + " > " +
+              std::to_string(options.max_cost));
+    return;
+  }
+  t0 = Clock::now();
+  result->method = "paper";
+  const int count = context.gap.length();
+  // Forward from M_s: the span from its start at `rate` reference frames a
+  // clip frame, to M_e's own time (one past the gap) when there is one.
+  std::vector<double> times;
+  for (int k = 0; k <= count + (two_sided ? 1 : 0); ++k) times.push_back(k * span.rate);
+  std::vector<cv::Mat> forward, backward;
+  if (!context.before.empty()) {
+    std::vector<cv::Mat> f =
+        SynthesizedLayers(context.before[0], reference, span.start, span.end, times, options);
+    if (two_sided) {
+      // Carry the end of the synthesis onto M_e: the offset between where
+      // it puts the person at M_e's time and where M_e has them, spread
+      // along the gap.
+      const cv::Point2d off = Centroid(context.after[0].mask) - Centroid(Alpha(f[count + 1]) > 127);
+      for (int k = 1; k <= count; ++k) forward.push_back(Shifted(f[k], off * (k / (count + 1.0))));
+    } else {
+      forward.assign(f.begin() + 1, f.begin() + 1 + count);
+    }
+  }
+  if (!context.after.empty() && (options.blend || context.before.empty())) {
+    std::vector<cv::Mat> b =
+        SynthesizedLayers(context.after[0], reference, span.end, span.start, times, options);
+    // b[j]: j clip frames before M_e, i.e. gap frame count - j.
+    for (int k = 1; k <= count; ++k) {
+      const int j = count + 1 - k;
+      cv::Point2d off(0, 0);
+      if (two_sided) {
+        off = (Centroid(context.before[0].mask) - Centroid(Alpha(b[count + 1]) > 127)) *
+              (j / (count + 1.0));
+      }
+      backward.push_back(Shifted(b[j], off));
+    }
+  }
+  std::vector<cv::Mat> layers;
+  if (!forward.empty() && !backward.empty())
+    layers = BlendAcrossGap(forward, backward);
+  else
+    layers = forward.empty() ? backward : forward;
+  Composite(layers, BackgroundFor(context), result);
+  result->synthesis_seconds = Since(t0);
+}
+
+}  // namespace
+
+std::vector<std::string> RepairMethodNames() { return {"paper", "hold", "linear", "flow"}; }
+
+RepairMethod RepairMethodByName(const std::string& name) {
+  if (name == "paper") return RepairMethod::kPaper;
+  if (name == "hold") return RepairMethod::kHold;
+  if (name == "linear") return RepairMethod::kLinear;
+  if (name == "flow") return RepairMethod::kFlow;
+  throw InputError("--method", "expected paper, hold, linear or flow, got '" + name + "'");
+}
+
+std::string RepairMethodName(RepairMethod method) {
+  switch (method) {
+    case RepairMethod::kPaper:
+      return "paper";
+    case RepairMethod::kHold:
+      return "hold";
+    case RepairMethod::kLinear:
+      return "linear";
+    case RepairMethod::kFlow:
+      return "flow";
+  }
+  return "?";
+}
+
+std::vector<FrameSpan> ParseMissing(const std::string& text, int frames) {
+  static const std::regex kRange(R"(\s*(\d{1,9})\s*(?:-\s*(\d{1,9}))?\s*)");
+  if (text.empty()) throw InputError("--missing", "is empty");
+  std::vector<FrameSpan> spans;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string part = text.substr(at, comma - at);
+    std::smatch m;
+    if (!std::regex_match(part, m, kRange)) {
+      throw InputError("--missing",
+                       "expected A-B[,C-D...] (inclusive, 0-based frame numbers), got '" + part +
+                           "'");
+    }
+    FrameSpan s;
+    s.first = std::stoi(m[1]);
+    s.last = m[2].matched ? std::stoi(m[2]) : s.first;
+    if (s.last < s.first) throw InputError("--missing", "range " + part + " is reversed");
+    if (s.last >= frames) {
+      throw InputError("--missing", "range " + part + " lies outside the clip's frames 0-" +
+                                        std::to_string(frames - 1));
+    }
+    spans.push_back(s);
+    at = comma + 1;
+  }
+  std::sort(spans.begin(), spans.end(),
+            [](const FrameSpan& a, const FrameSpan& b) { return a.first < b.first; });
+  std::vector<FrameSpan> joined;
+  for (const FrameSpan& s : spans) {
+    if (!joined.empty() && s.first <= joined.back().last) {
+      throw InputError("--missing", "ranges " + std::to_string(joined.back().first) + "-" +
+                                        std::to_string(joined.back().last) + " and " +
+                                        std::to_string(s.first) + "-" + std::to_string(s.last) +
+                                        " overlap");
+    }
+    if (!joined.empty() && s.first == joined.back().last + 1)
+      joined.back().last = s.last;
+    else
+      joined.push_back(s);
+  }
+  if (joined.size() == 1 && joined[0].first == 0 && joined[0].last == frames - 1) {
+    throw InputError("--missing",
+                     "covers every frame of the clip: no good frame is left to repair from");
+  }
+  return joined;
+}
+
+RepairReference::RepairReference(std::vector<cv::Mat> masks, std::vector<cv::Mat> images,
+                                 int points)
+    : masks_(std::move(masks)), images_(std::move(images)) {
+  if (masks_.size() < 2) throw InputError("--reference", "needs at least two frames");
+  CMOTION_CHECK(images_.empty() || images_.size() == masks_.size());
+  for (std::size_t t = 0; t < masks_.size(); ++t) {
+    histograms_.push_back(HistogramsOf(masks_[t], points, "reference frame " + std::to_string(t)));
+  }
+}
+
+void RepairOptions::Check() const {
+  CMOTION_CHECK(points >= 8 && points <= 5000) << "RepairOptions.points";
+  CMOTION_CHECK(context >= 0 && context <= 100) << "RepairOptions.context";
+  CMOTION_CHECK(min_rate > 0 && max_rate >= min_rate) << "RepairOptions rates";
+  CMOTION_CHECK(max_cost > 0) << "RepairOptions.max_cost";
+}
+
+std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before,
+                                  const std::vector<int>& before_index,
+                                  const std::vector<std::vector<double>>& after,
+                                  const std::vector<int>& after_index, const FrameSpan& gap,
+                                  double min_rate, double max_rate, int keep) {
+  CMOTION_CHECK(!before.empty() || !after.empty());
+  CMOTION_CHECK(before.size() == before_index.size() && after.size() == after_index.size());
+  const int m = static_cast<int>(before.empty() ? after[0].size() : before[0].size());
+  CMOTION_CHECK_GE(m, 2);
+  const int count = gap.length();
+  // Adds the distance of each context frame to the reference at its own
+  // time along the span: `tau0` at the frame nearest the gap, `direction`
+  // the way away from the gap.
+  auto side_cost = [m](const std::vector<std::vector<double>>& d, const std::vector<int>& index,
+                       double tau0, double rate, int direction, double* sum, int* n) {
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const double tau = tau0 + direction * std::abs(index[k] - index[0]) * rate;
+      if (tau < 0 || tau > m - 1) continue;
+      *sum += At(d[k], tau);
+      ++*n;
+    }
+  };
+  std::vector<SpanChoice> all;
+  if (!before.empty() && !after.empty()) {
+    const int s = before_index[0], e = after_index[0];
+    for (int ts = 0; ts < m; ++ts) {
+      for (int te = ts + 1; te < m; ++te) {
+        const double rate = static_cast<double>(te - ts) / (e - s);
+        if (rate < min_rate || rate > max_rate) continue;
+        double sum = 0;
+        int n = 0;
+        side_cost(before, before_index, ts, rate, -1, &sum, &n);
+        side_cost(after, after_index, te, rate, +1, &sum, &n);
+        all.push_back({ts, te, rate, sum / n});
+      }
+    }
+    return Distinct(std::move(all), keep);
+  }
+  // One side: the rate from the context's fit, on a geometric grid; with no
+  // context, or a tie, the one nearest 1 (a tiny cost per octave from it).
+  std::vector<double> rates = {1.0};
+  for (int k = 0; k <= 24; ++k) rates.push_back(min_rate * std::pow(max_rate / min_rate, k / 24.0));
+  const bool forward = !before.empty();
+  for (int t = 0; t < m; ++t) {
+    for (double rate : rates) {
+      if (rate < min_rate || rate > max_rate) continue;
+      const double reach = count * rate;  // the gap's far frame from the near one
+      if (forward ? t + reach > m - 1 : t - reach < 0) continue;
+      double sum = 0;
+      int n = 0;
+      if (forward)
+        side_cost(before, before_index, t, rate, -1, &sum, &n);
+      else
+        side_cost(after, after_index, t, rate, +1, &sum, &n);
+      const double cost = sum / n + 1e-6 * std::abs(std::log2(rate));
+      if (forward)
+        all.push_back({t, std::min(m - 1, static_cast<int>(std::ceil(t + reach))), rate, cost});
+      else
+        all.push_back({std::max(0, static_cast<int>(std::floor(t - reach))), t, rate, cost});
+    }
+  }
+  return Distinct(std::move(all), keep);
+}
+
+std::vector<cv::Mat> BlendAcrossGap(const std::vector<cv::Mat>& forward,
+                                    const std::vector<cv::Mat>& backward) {
+  CMOTION_CHECK_EQ(forward.size(), backward.size());
+  const int count = static_cast<int>(forward.size());
+  std::vector<cv::Mat> out;
+  for (int k = 0; k < count; ++k) {
+    const cv::Mat& f = forward[k];
+    const cv::Mat& b = backward[k];
+    CMOTION_CHECK(f.type() == CV_8UC4 && b.type() == CV_8UC4 && f.size() == b.size());
+    const double w = (k + 1.0) / (count + 1);
+    const cv::Mat af = Alpha(f), ab = Alpha(b);
+    const cv::Mat sdf = (1 - w) * SignedDistance(af) + w * SignedDistance(ab);
+    const cv::Mat inside = sdf > 0;
+    cv::Mat layer(f.size(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+    cv::Mat uncovered = cv::Mat::zeros(f.size(), CV_8UC1);
+    for (int y = 0; y < f.rows; ++y) {
+      const cv::Vec4b* pf = f.ptr<cv::Vec4b>(y);
+      const cv::Vec4b* pb = b.ptr<cv::Vec4b>(y);
+      const uchar* in = inside.ptr<uchar>(y);
+      cv::Vec4b* po = layer.ptr<cv::Vec4b>(y);
+      uchar* un = uncovered.ptr<uchar>(y);
+      for (int x = 0; x < f.cols; ++x) {
+        if (!in[x]) continue;
+        po[x][3] = 255;
+        const double wf = (1 - w) * pf[x][3], wb = w * pb[x][3];
+        if (wf + wb <= 0) {
+          un[x] = 255;
+          continue;
+        }
+        for (int c = 0; c < 3; ++c) {
+          po[x][c] = cv::saturate_cast<uchar>((wf * pf[x][c] + wb * pb[x][c]) / (wf + wb));
+        }
+      }
+    }
+    // Inside the blended shape but in neither rendering: from around.
+    if (cv::countNonZero(uncovered) > 0) {
+      cv::Mat bgr, filled;
+      cv::cvtColor(layer, bgr, cv::COLOR_BGRA2BGR);
+      cv::inpaint(bgr, uncovered, filled, 3, cv::INPAINT_TELEA);
+      const cv::Mat alpha = Alpha(layer);
+      cv::cvtColor(filled, layer, cv::COLOR_BGR2BGRA);
+      cv::insertChannel(alpha, layer, 3);
+    }
+    out.push_back(layer);
+  }
+  return out;
+}
+
+GapResult RepairGap(const GapContext& context, const RepairReference& reference,
+                    const RepairOptions& options) {
+  options.Check();
+  GapResult result;
+  result.gap = context.gap;
+  if (context.before.empty() && context.after.empty()) {
+    throw InputError("--missing", "gap " + std::to_string(context.gap.first) + "-" +
+                                      std::to_string(context.gap.last) +
+                                      " has no good frame on either side");
+  }
+  for (const auto* side : {&context.before, &context.after}) {
+    for (const ClipFrame& f : *side) {
+      CMOTION_CHECK(f.image.type() == CV_8UC3 && f.mask.type() == CV_8UC1 &&
+                    f.mask.size() == f.image.size());
+    }
+  }
+  if (!context.before.empty()) result.before = context.before[0].index;
+  if (!context.after.empty()) result.after = context.after[0].index;
+  const bool two_sided = result.before >= 0 && result.after >= 0;
+  result.method = RepairMethodName(options.method);
+  const auto t0 = Clock::now();
+  switch (options.method) {
+    case RepairMethod::kPaper:
+      FillByPaper(context, reference, options, &result);
+      return result;
+    case RepairMethod::kHold:
+      FillByHold(context.before.empty() ? context.after[0] : context.before[0], &result);
+      break;
+    case RepairMethod::kLinear:
+      if (two_sided)
+        FillByLinear(context, options.points, &result);
+      else
+        FillOneSided(context, &result);
+      break;
+    case RepairMethod::kFlow:
+      if (two_sided)
+        FillByFlow(context.before[0], context.after[0], &result);
+      else
+        FillOneSided(context, &result);
+      break;
+  }
+  result.synthesis_seconds = Since(t0);
+  return result;
+}
+
+}  // namespace cmotion

@@ -1,0 +1,398 @@
+#include "cmotion/pipeline/repair_clip.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/core/check.h"
+#include "cmotion/core/error.h"
+#include "cmotion/io/frame_folder.h"
+#include "cmotion/io/image_io.h"
+#include "cmotion/io/video_io.h"
+#include "cmotion/match/correspondence.h"
+#include "cmotion/match/shape_distance.h"
+#include "cmotion/segment/silhouettes.h"
+
+namespace cmotion {
+namespace fs = std::filesystem;
+namespace {
+
+cv::Mat AsBgr(cv::Mat image) {
+  if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
+  if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
+  return image;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// Where the person's masks come from, and each frame's.
+class Masks {
+ public:
+  Masks(const ClipSource& clip, const fs::path& folder, const cv::Mat& background)
+      : clip_(clip), background_(background) {
+    if (!folder.empty()) {
+      for (const FrameEntry& e : ListFrameFolder(folder)) {
+        if (e.index >= 0 && e.index < clip.frames()) {
+          paths_[e.index] = !e.mask.empty() ? e.mask : e.image;
+        }
+      }
+      from_ = "folder";
+    } else if (clip.has_own_masks()) {
+      for (int i = 0; i < clip.frames(); ++i) {
+        if (!clip.own_mask(i).empty()) paths_[i] = clip.own_mask(i);
+      }
+      from_ = "clip";
+    } else {
+      from_ = "extracted";
+    }
+  }
+  const std::string& from() const { return from_; }
+  bool extracted() const { return from_ == "extracted"; }
+  bool has(int index) const { return extracted() || paths_.count(index) > 0; }
+  /// The mask of frame `index` (its colours `image`); throws InputError when
+  /// a mask file is absent or of another size.
+  cv::Mat Of(int index, const cv::Mat& image) const {
+    if (extracted()) return LargestComponent(ForegroundAgainst(image, background_));
+    const auto it = paths_.find(index);
+    if (it == paths_.end()) {
+      throw InputError(from_ == "folder" ? "--masks" : "--video",
+                       "has no mask for frame " + std::to_string(index));
+    }
+    cv::Mat mask = ReadMask(it->second);
+    CheckSameSize(mask, image.size(), it->second, "the clip's frames");
+    return mask;
+  }
+
+ private:
+  const ClipSource& clip_;
+  cv::Mat background_;
+  std::string from_;
+  std::map<int, fs::path> paths_;
+};
+
+bool IsBlank(const cv::Mat& image, const ClipRepairOptions& o) {
+  cv::Scalar mean, spread;
+  cv::meanStdDev(image, mean, spread);
+  const double m = (mean[0] + mean[1] + mean[2]) / 3;
+  const double s = std::max({spread[0], spread[1], spread[2]});
+  return (m < o.blank_level && s < o.blank_spread) || s < 2;
+}
+
+// The frames found missing by `auto`.
+std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks,
+                                      const ClipRepairOptions& o) {
+  const int n = clip.frames();
+  std::vector<std::string> reason(n);
+  for (int i = 0; i < n; ++i) {
+    if (!clip.present(i)) reason[i] = "absent";
+  }
+  std::vector<double> area(n, 0), d_prev(n, -1);
+  std::vector<int> prev_of(n, -1);
+  ContourOptions co;
+  co.points = o.repair.points;
+  Eigen::MatrixXd last_histograms;
+  int last = -1;
+  clip.ForEach([&](int i, const cv::Mat& image) {
+    if (IsBlank(image, o)) {
+      reason[i] = "blank";
+      return true;
+    }
+    if (!masks.has(i)) {
+      reason[i] = "no mask";
+      return true;
+    }
+    const cv::Mat mask = masks.Of(i, image);
+    area[i] = cv::countNonZero(mask);
+    if (area[i] < 30) {
+      reason[i] = "no person";
+      return true;
+    }
+    const Eigen::MatrixXd h = Describe(ExtractContour(mask, co, "frame " + std::to_string(i)))
+                                  .histograms;
+    if (last >= 0) {
+      d_prev[i] = ShapeDistanceFromHistograms(last_histograms, h);
+      prev_of[i] = last;
+    }
+    last_histograms = h;
+    last = i;
+    return true;
+  });
+  // Areas against the clip's and the neighbours'.
+  std::vector<int> seen;
+  std::vector<double> areas, distances;
+  for (int i = 0; i < n; ++i) {
+    if (reason[i].empty()) {
+      seen.push_back(i);
+      areas.push_back(area[i]);
+      if (d_prev[i] >= 0) distances.push_back(d_prev[i]);
+    }
+  }
+  const double clip_area = Median(areas);
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    const int i = seen[k];
+    if (area[i] < o.min_area_fraction * clip_area) {
+      reason[i] = "no person";
+      continue;
+    }
+    std::vector<double> around;
+    for (int j = static_cast<int>(k) - 3; j <= static_cast<int>(k) + 3; ++j) {
+      if (j >= 0 && j < static_cast<int>(seen.size()) && j != static_cast<int>(k))
+        around.push_back(area[seen[j]]);
+    }
+    const double local = Median(around);
+    if (local > 0 && (area[i] > o.area_jump * local || area[i] * o.area_jump < local)) {
+      reason[i] = "area jump";
+    }
+  }
+  // A shape unlike both its neighbours.
+  const double limit = std::max(0.15, o.shape_factor * Median(distances));
+  for (std::size_t k = 0; k + 1 < seen.size(); ++k) {
+    const int i = seen[k], next = seen[k + 1];
+    if (!reason[i].empty() || d_prev[i] < 0 || prev_of[next] != i) continue;
+    if (d_prev[i] > limit && d_prev[next] > limit) reason[i] = "shape outlier";
+  }
+  std::vector<MissingFrame> found;
+  for (int i = 0; i < n; ++i) {
+    if (!reason[i].empty()) found.push_back({i, reason[i]});
+  }
+  return found;
+}
+
+}  // namespace
+
+ClipSource::ClipSource(fs::path path) : path_(std::move(path)) {
+  std::error_code ec;
+  if (fs::is_directory(path_, ec)) {
+    folder_ = true;
+    const std::vector<FrameEntry> entries = ListFrameFolder(path_);
+    int last = -1;
+    for (const FrameEntry& e : entries) {
+      if (!e.image.empty() || !e.mask.empty()) last = std::max(last, e.index);
+    }
+    frames_ = last + 1;
+    present_.assign(frames_, false);
+    images_.resize(frames_);
+    masks_.resize(frames_);
+    for (const FrameEntry& e : entries) {
+      if (e.index < 0 || e.index >= frames_) continue;
+      // An image with a mask of its own is the frame; one without is a
+      // frame when the folder names it frame_NNNN (a mask alone is not).
+      if (!e.image.empty() && e.image != e.mask) {
+        images_[e.index] = e.image;
+        present_[e.index] = true;
+      }
+      if (!e.mask.empty()) {
+        masks_[e.index] = e.mask;
+        own_masks_ = true;
+      }
+    }
+    int first = -1;
+    for (int i = 0; i < frames_ && first < 0; ++i) {
+      if (present_[i]) first = i;
+    }
+    if (first < 0) throw InputError(path_.string(), "holds no frame images");
+    size_ = Read(first).size();
+    return;
+  }
+  if (!fs::exists(path_, ec)) throw InputError(path_.string(), "does not exist");
+  if (!IsVideoPath(path_)) {
+    throw InputError(path_.string(), "is neither a frame folder nor a video file cmotion reads");
+  }
+  VideoReader reader(path_);
+  fps_ = reader.fps() > 0 ? reader.fps() : 25;
+  cv::Mat frame;
+  while (reader.Read(&frame)) {
+    if (frames_ == 0) size_ = frame.size();
+    ++frames_;
+  }
+  if (frames_ == 0) throw InputError(path_.string(), "has no decodable frame");
+  present_.assign(frames_, true);
+}
+
+fs::path ClipSource::own_mask(int index) const {
+  return folder_ ? masks_[index] : fs::path();
+}
+
+void ClipSource::ForEach(const std::function<bool(int, const cv::Mat&)>& f) const {
+  if (folder_) {
+    for (int i = 0; i < frames_; ++i) {
+      if (present_[i] && !f(i, Read(i))) return;
+    }
+    return;
+  }
+  VideoReader reader(path_);
+  cv::Mat frame;
+  for (int i = 0; i < frames_ && reader.Read(&frame); ++i) {
+    if (!f(i, frame)) return;
+  }
+}
+
+cv::Mat ClipSource::Read(int index) const {
+  CMOTION_CHECK(index >= 0 && index < frames_ && present_[index]);
+  if (folder_) {
+    cv::Mat image = AsBgr(ReadImage(images_[index]));
+    if (!size_.empty()) CheckSameSize(image, size_, images_[index], "the clip's first frame");
+    return image;
+  }
+  cv::Mat out;
+  ForEach([&](int i, const cv::Mat& frame) {
+    if (i < index) return true;
+    out = frame.clone();
+    return false;
+  });
+  return out;
+}
+
+void ClipRepairOptions::Check() const {
+  repair.Check();
+  CMOTION_CHECK(blank_level >= 0 && blank_spread >= 0) << "ClipRepairOptions blank";
+  CMOTION_CHECK(min_area_fraction >= 0 && area_jump > 1 && shape_factor > 0)
+      << "ClipRepairOptions auto thresholds";
+  CMOTION_CHECK_GE(background_samples, 1) << "ClipRepairOptions.background_samples";
+}
+
+ClipRepairReport RepairClip(
+    const ClipSource& clip, const RepairReference& reference, const ClipRepairOptions& options,
+    const std::function<void(int, const cv::Mat&, const cv::Mat&, bool)>& sink,
+    const std::function<void(int, int)>& progress) {
+  options.Check();
+  const int n = clip.frames();
+  ClipRepairReport report;
+  report.frames = n;
+
+  // The clip's median background, from frames sampled evenly over it.
+  std::vector<int> present;
+  for (int i = 0; i < n; ++i) {
+    if (clip.present(i)) present.push_back(i);
+  }
+  std::set<int> picks;
+  const int samples = std::min<int>(options.background_samples, present.size());
+  for (int k = 0; k < samples; ++k) picks.insert(present[k * present.size() / samples]);
+  std::vector<cv::Mat> sampled;
+  clip.ForEach([&](int i, const cv::Mat& image) {
+    if (picks.count(i)) sampled.push_back(image.clone());
+    return i < *picks.rbegin();
+  });
+  const cv::Mat background = MedianImage(sampled);
+  sampled.clear();
+
+  const Masks masks(clip, options.masks, background);
+  report.masks_from = masks.from();
+
+  // The missing frames: given (and any absent from the clip), or found.
+  std::vector<bool> missing(n, false);
+  if (options.missing == "auto") {
+    report.missing = FindMissing(clip, masks, options);
+  } else {
+    std::vector<bool> given(n, false);
+    for (const FrameSpan& s : ParseMissing(options.missing, n)) {
+      for (int i = s.first; i <= s.last; ++i) given[i] = true;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (given[i])
+        report.missing.push_back({i, "given"});
+      else if (!clip.present(i))
+        report.missing.push_back({i, "absent"});
+    }
+  }
+  for (const MissingFrame& f : report.missing) missing[f.index] = true;
+  if (static_cast<int>(report.missing.size()) == n) {
+    throw InputError("--missing", "every frame of the clip would be missing: nothing to repair from");
+  }
+  std::vector<FrameSpan> gaps;
+  for (int i = 0; i < n; ++i) {
+    if (!missing[i]) continue;
+    if (!gaps.empty() && gaps.back().last == i - 1)
+      gaps.back().last = i;
+    else
+      gaps.push_back({i, i});
+  }
+  if (options.repair.method == RepairMethod::kPaper) {
+    for (const FrameSpan& g : gaps) {
+      const int need = static_cast<int>(std::ceil(options.repair.min_rate * (g.length() + 1))) + 1;
+      if (reference.frames() < need) {
+        throw InputError("--reference", "has " + std::to_string(reference.frames()) +
+                                            " frames, too few for the gap " +
+                                            std::to_string(g.first) + "-" +
+                                            std::to_string(g.last) + " (at least " +
+                                            std::to_string(need) + ")");
+      }
+    }
+  }
+
+  // Each gap's context: the good frames nearest it on each side.
+  const int sides = options.repair.context + 1;
+  std::vector<GapContext> contexts(gaps.size());
+  std::map<int, std::vector<std::pair<std::size_t, bool>>> wanted;  // index -> (gap, before?)
+  for (std::size_t g = 0; g < gaps.size(); ++g) {
+    contexts[g].gap = gaps[g];
+    contexts[g].background = background;
+    int found = 0;
+    for (int i = gaps[g].first - 1; i >= 0 && found < sides; --i) {
+      if (!missing[i]) wanted[i].push_back({g, true}), ++found;
+    }
+    found = 0;
+    for (int i = gaps[g].last + 1; i < n && found < sides; ++i) {
+      if (!missing[i]) wanted[i].push_back({g, false}), ++found;
+    }
+  }
+  if (!wanted.empty()) {
+    clip.ForEach([&](int i, const cv::Mat& image) {
+      const auto it = wanted.find(i);
+      if (it != wanted.end()) {
+        const ClipFrame frame{i, image.clone(), masks.Of(i, image)};
+        for (const auto& [g, before] : it->second) {
+          (before ? contexts[g].before : contexts[g].after).push_back(frame);
+        }
+      }
+      return i < wanted.rbegin()->first;
+    });
+  }
+  for (GapContext& c : contexts) {
+    // Before: nearest first (collected in clip order).
+    std::reverse(c.before.begin(), c.before.end());
+    report.gaps.push_back(RepairGap(c, reference, options.repair));
+  }
+  contexts.clear();
+
+  // Every frame to the sink, in order.
+  std::size_t g = 0;
+  int next = 0;
+  auto emit_repaired_up_to = [&](int end) {  // frames next..end-1, all in gaps
+    for (; next < end; ++next) {
+      while (g < report.gaps.size() && report.gaps[g].gap.last < next) {
+        report.gaps[g].frames.clear();
+        report.gaps[g].masks.clear();
+        ++g;
+      }
+      CMOTION_CHECK(g < report.gaps.size() && report.gaps[g].gap.first <= next);
+      const int k = next - report.gaps[g].gap.first;
+      sink(next, report.gaps[g].frames[k], report.gaps[g].masks[k], true);
+      if (progress) progress(next + 1, n);
+    }
+  };
+  clip.ForEach([&](int i, const cv::Mat& image) {
+    emit_repaired_up_to(i);
+    if (missing[i]) {
+      emit_repaired_up_to(i + 1);
+    } else {
+      sink(i, image, masks.Of(i, image), false);
+      if (progress) progress(i + 1, n);
+      next = i + 1;
+    }
+    return true;
+  });
+  emit_repaired_up_to(n);
+  for (GapResult& r : report.gaps) r.frames.clear(), r.masks.clear();
+  return report;
+}
+
+}  // namespace cmotion

@@ -1,0 +1,96 @@
+// repair on a whole clip: a frame folder or a video file read in passes (so
+// that a long clip is never held in memory), the person's masks from a
+// folder, from the clip's own mask_NNNN.png or extracted against the
+// clip's median background, the missing frames given or found, every gap
+// filled (pipeline/repair.h), and every frame handed to a sink in order.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "cmotion/pipeline/repair.h"
+
+namespace cmotion {
+
+/// A clip's frames by index: a folder (`frame_NNNN.png`, the number its
+/// index, a number absent from the folder a missing frame; other images in
+/// natural order) or a video file (every frame present).
+class ClipSource {
+ public:
+  /// Throws InputError when `path` is missing, unreadable or has no frame.
+  explicit ClipSource(std::filesystem::path path);
+  /// Frames 0..frames()-1 (a folder: one past its largest index).
+  int frames() const { return frames_; }
+  bool present(int index) const { return present_[index]; }
+  double fps() const { return fps_; }
+  cv::Size size() const { return size_; }
+  /// The frame's own mask file in a folder (empty: none, or a video).
+  std::filesystem::path own_mask(int index) const;
+  bool has_own_masks() const { return own_masks_; }
+  /// Calls `f(index, image)` (CV_8UC3) for every present frame, in order:
+  /// one pass over the folder or one decoding of the video. `f` returns
+  /// false to stop early.
+  void ForEach(const std::function<bool(int, const cv::Mat&)>& f) const;
+  /// One frame (CV_8UC3); a folder reads it, a video seeks by decoding.
+  cv::Mat Read(int index) const;
+
+ private:
+  std::filesystem::path path_;
+  bool folder_ = false, own_masks_ = false;
+  int frames_ = 0;
+  double fps_ = 25;
+  cv::Size size_;
+  std::vector<bool> present_;
+  std::vector<std::filesystem::path> images_, masks_;
+};
+
+struct MissingFrame {
+  int index = 0;
+  std::string reason;  // "absent", "blank", "no person", "area jump", "shape outlier", "given"
+};
+
+struct ClipRepairOptions {
+  /// "A-B[,C-D...]" (ParseMissing) or "auto".
+  std::string missing = "auto";
+  /// The person's masks (`mask_NNNN.png` by index); empty: the clip's own,
+  /// else extracted against the median of the clip's frames.
+  std::filesystem::path masks;
+  RepairOptions repair;
+  /// auto: a frame is blank when the mean of its channels is under this
+  /// and their standard deviation under `blank_spread` (black, or one flat
+  /// colour at any level when its spread is under 2).
+  double blank_level = 12, blank_spread = 6;
+  /// auto: a silhouette whose area is under this fraction of the clip's
+  /// median, or jumps by this factor against the median of its neighbours
+  /// (3 each side), is abnormal; so is one whose eq. 16 distance to both
+  /// neighbours exceeds `shape_factor` times the clip's median distance
+  /// between neighbours (and 0.15).
+  double min_area_fraction = 0.3, area_jump = 1.8, shape_factor = 4;
+  /// Frames sampled over the clip for its median background.
+  int background_samples = 60;
+  void Check() const;
+};
+
+struct ClipRepairReport {
+  int frames = 0;
+  std::string masks_from;  // "folder", "clip", "extracted"
+  std::vector<MissingFrame> missing;
+  /// Per gap, with its frames and masks released once written.
+  std::vector<GapResult> gaps;
+};
+
+/// Repairs `clip` with `reference` and calls `sink(index, frame, mask,
+/// repaired)` for every index 0..frames-1 in order: good frames as they
+/// are with their masks, repaired ones filled. Nothing is handed to the sink
+/// before every gap is repaired, so bad input throws first. `progress` (may
+/// be empty): (done, total) over the frames written.
+ClipRepairReport RepairClip(
+    const ClipSource& clip, const RepairReference& reference, const ClipRepairOptions& options,
+    const std::function<void(int, const cv::Mat&, const cv::Mat&, bool)>& sink,
+    const std::function<void(int, int)>& progress = {});
+
+}  // namespace cmotion
