@@ -28,6 +28,7 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/animate_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/carve_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/perspective_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/repair_test.cc
 )
 add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
 target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold cmotion_render

@@ -249,6 +249,102 @@ assert lever[0] > disp[0] + 0.003, (lever, disp)
 assert abs(lever[1] - disp[1]) < 0.005, (lever, disp)
 PY
 
+# --- repair --------------------------------------------------------------------
+# A walk with frames 10-13 absent and 20-21 blacked out (their masks kept).
+"$bin" synth --motion walk --body stocky --frames 30 --output "$work/rclip" -q
+"$bin" synth --motion walk --body adult --frames 40 --travel 0.5 --size 720x300 --background plain --output "$work/rref" -q
+mkdir -p "$work/rdamaged"
+for i in $(seq 0 29); do
+  f=$(printf %04d "$i")
+  if [ "$i" -ge 10 ] && [ "$i" -le 13 ]; then continue; fi
+  cp "$work/rclip/mask_$f.png" "$work/rdamaged/"
+  if [ "$i" -eq 20 ] || [ "$i" -eq 21 ]; then cp "$work/blank.png" "$work/rdamaged/frame_$f.png.tmpl"; fi
+  cp "$work/rclip/frame_$f.png" "$work/rdamaged/"
+done
+python3 - "$work/rdamaged" <<'PY2'
+import sys, zlib, struct
+raw = b''.join(b'\x00' + bytes(3 * 360) for y in range(300))
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+png = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 360, 300, 8, 2, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b'')
+for i in (20, 21): open(sys.argv[1] + '/frame_%04d.png' % i, 'wb').write(png)
+PY2
+rm -f "$work"/rdamaged/*.tmpl
+"$bin" repair --video "$work/rdamaged" --missing auto --reference "$work/rref" --output "$work/rout" -q \
+  && pass || fail "repair --missing auto"
+n=$(ls "$work/rout" | grep -c '^frame_'); m=$(ls "$work/rout" | grep -c '^mask_')
+[ "$n" -eq 30 ] && [ "$m" -eq 30 ] && pass || fail "repair wrote $n frames, $m masks (want 30 each)"
+python3 - "$work/rout/run.json" <<'PY2' && pass || fail "repair run.json"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert [f["index"] for f in r["missing"]] == [10, 11, 12, 13, 20, 21], r["missing"]
+assert [f["reason"] for f in r["missing"]] == ["absent"] * 4 + ["blank"] * 2, r["missing"]
+g = r["gaps"]
+assert [(x["first"], x["last"], x["before"], x["after"]) for x in g] == [(10, 13, 9, 14), (20, 21, 19, 22)], g
+assert all(x["method"] == "paper" and len(x["spans"]) >= 1 for x in g), g
+assert r["masks_from"] == "clip"
+PY2
+# The repaired frames against the clip's own (walk, gaps of 4 and 2).
+mkdir -p "$work/rtruth" "$work/rpred"
+for i in 10 11 12 13 20 21; do f=$(printf %04d "$i"); cp "$work/rclip/mask_$f.png" "$work/rtruth/"; cp "$work/rout/mask_$f.png" "$work/rpred/"; done
+"$bin" eval --pred "$work/rpred" --truth "$work/rtruth" --json >"$work/reval.json" && pass || fail "repair eval"
+python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.85, e['mean']['iou']" \
+  "$work/reval.json" && pass || fail "repaired frames' IoU: $(head -c 300 "$work/reval.json")"
+# The good frames are as they were.
+python3 - "$work/rdamaged" "$work/rout" <<'PY2' && pass || fail "repair keeps the good frames"
+import sys, zlib, struct
+def pixels(path):
+    data = open(path, 'rb').read()
+    pos, idat, ihdr = 8, b'', None
+    while pos < len(data):
+        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        if kind == b'IHDR': ihdr = struct.unpack('>IIBBBBB', data[pos + 8:pos + 21])
+        if kind == b'IDAT': idat += data[pos + 8:pos + 8 + n]
+        pos += 12 + n
+    return ihdr, zlib.decompress(idat)
+# PNG rows may be filtered differently; compare the decoded rows by undoing
+# the filters of both.
+def unfilter(ihdr, raw):
+    w, h, depth, colour = ihdr[0], ihdr[1], ihdr[2], ihdr[3]
+    bpp = {0: 1, 2: 3, 4: 2, 6: 4}[colour]
+    stride = w * bpp
+    out, prev = [], bytearray(stride)
+    for y in range(h):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for x in range(stride):
+            a = line[x - bpp] if x >= bpp else 0
+            b = prev[x]
+            c = prev[x - bpp] if x >= bpp else 0
+            if f == 1: line[x] = (line[x] + a) & 255
+            elif f == 2: line[x] = (line[x] + b) & 255
+            elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        out.append(bytes(line)); prev = line
+    return colour, b''.join(out)
+for i in (0, 9, 14, 29):
+    a = unfilter(*pixels(sys.argv[1] + '/frame_%04d.png' % i))
+    b = unfilter(*pixels(sys.argv[2] + '/frame_%04d.png' % i))
+    assert a == b, i
+PY2
+for method in hold linear flow; do
+  "$bin" repair --video "$work/rdamaged" --missing 10-13,20-21 --reference "$work/rref" --method "$method" \
+    --output "$work/rout_$method.gif" -q && [ -s "$work/rout_$method.gif" ] && pass || fail "repair --method $method"
+done
+expect_bad_input "repair missing out of range" "$work/ro1" -- "$bin" repair --video "$work/rdamaged" --missing 28-35 --reference "$work/rref" --output "$work/ro1"
+expect_bad_input "repair missing reversed" "$work/ro2" -- "$bin" repair --video "$work/rdamaged" --missing 13-10 --reference "$work/rref" --output "$work/ro2"
+expect_bad_input "repair missing overlapping" "$work/ro3" -- "$bin" repair --video "$work/rdamaged" --missing 1-5,4-6 --reference "$work/rref" --output "$work/ro3"
+expect_bad_input "repair missing garbage" "$work/ro4" -- "$bin" repair --video "$work/rdamaged" --missing soon --reference "$work/rref" --output "$work/ro4"
+expect_bad_input "repair missing everything" "$work/ro5" -- "$bin" repair --video "$work/rdamaged" --missing 0-29 --reference "$work/rref" --output "$work/ro5"
+mkdir -p "$work/rblack"
+for i in 0 1 2; do cp "$work/rdamaged/frame_0020.png" "$work/rblack/frame_000$i.png"; done
+expect_bad_input "repair no good frame" "$work/ro6" -- "$bin" repair --video "$work/rblack" --missing auto --reference "$work/rref" --output "$work/ro6"
+mkdir -p "$work/rshort" && cp "$work/rref/mask_0000.png" "$work/rref/mask_0001.png" "$work/rshort/"
+expect_bad_input "repair reference too short" "$work/ro7" -- "$bin" repair --video "$work/rdamaged" --missing 10-13 --reference "$work/rshort" --output "$work/ro7"
+expect_bad_input "repair unknown method" "$work/ro8" -- "$bin" repair --video "$work/rdamaged" --missing 10-13 --reference "$work/rref" --output "$work/ro8" --method magic
+expect_bad_input "repair missing clip" "$work/ro9" -- "$bin" repair --video "$work/nope" --missing 1-2 --reference "$work/rref" --output "$work/ro9"
+
 # --- existing outputs -----------------------------------------------------------
 # A folder holding the user's own files, named as cmotion names its outputs,
 # is refused for every command that writes a folder and left byte-identical;

@@ -33,7 +33,9 @@ Rendered Render(const puppet::SequenceOptions& o) {
 std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
   CMOTION_CHECK(options.clip_frames >= 8) << "RepairStudyOptions.clip_frames";
   std::vector<RepairStudyRow> rows;
-  for (const std::string& motion : puppet::MotionNames()) {
+  const std::vector<std::string> motions =
+      options.motions.empty() ? puppet::MotionNames() : options.motions;
+  for (const std::string& motion : motions) {
     puppet::SequenceOptions ro;
     ro.motion = motion;
     ro.frames = options.reference_frames;
@@ -50,6 +52,7 @@ std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
       co.motion = motion;
       co.body = puppet::BodyPreset(body);
       co.frames = options.clip_frames;
+      co.render.size = cv::Size(720, 300);  // the run stays in the picture
       const Rendered clip = Render(co);
       for (int length : options.gaps) {
         CMOTION_CHECK(length + 2 * (options.repair.context + 1) <= options.clip_frames)
@@ -88,8 +91,8 @@ std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
             row.iou += s.iou / length;
             row.accuracy += s.accuracy / length;
             row.worst = std::min(row.worst, s.iou);
-            if (const auto e =
-                    TextureError(result.frames[k], clip.images[t], result.masks[k], clip.masks[t])) {
+            if (const auto e = TextureError(result.frames[k], clip.images[t], result.masks[k],
+                                            clip.masks[t])) {
               row.texture += *e;
               ++textured;
             }

@@ -17,6 +17,8 @@ struct RepairStudyOptions {
   std::vector<int> gaps = {4, 8, 16};
   /// Object bodies (the reference is the adult).
   std::vector<std::string> bodies = {"tall-slim", "stocky", "child", "long-legged"};
+  /// Motions (empty: every motion the generator has).
+  std::vector<std::string> motions;
   int clip_frames = 40;
   /// The reference: this many frames, cycles this much faster than the
   /// clip's, starting this far (cycles) into its cycle.

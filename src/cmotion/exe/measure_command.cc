@@ -39,7 +39,8 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--pca-tolerance", pca_tolerance,
                  "manifold: PCA variance cut-off of the truncated window rows")
       ->capture_default_str();
-  app.add_option("what", what, "what to measure: correspondence, trajectories, manifold, synthesis, repair")
+  app.add_option("what", what,
+                 "what to measure: correspondence, trajectories, manifold, synthesis, repair")
       ->required();
   app.add_option("--frames", frames, "frames per sequence (trajectories, manifold, synthesis)")
       ->capture_default_str();

@@ -12,6 +12,7 @@
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
 #include "cmotion/puppet/body.h"
+#include "cmotion/puppet/motion.h"
 
 namespace cmotion {
 
@@ -35,6 +36,9 @@ int RunMeasureRepair(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str()
       ->check(CLI::IsMember(puppet::BodyPresetNames()));
+  app.add_option("--motions", options.motions, "motions, comma-separated (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(puppet::MotionNames()));
   app.add_option("--clip-frames", options.clip_frames, "frames of each clip")
       ->capture_default_str()
       ->check(CLI::Range(8, 1000));
@@ -58,17 +62,39 @@ int RunMeasureRepair(int argc, char** argv) {
                  "paper: eq. 16 cost above which a gap falls back to linear")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--height-weight", options.repair.height_weight,
+                 "paper: weight of the span search's height-change term (0: eq. 16 alone)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  std::vector<double> mix_range;
+  app.add_option("--rate-weight", options.repair.rate_weight,
+                 "paper: cost per octave of a span's rate away from the clip's own pace")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--linear-mix", mix_range,
+                 "paper: FROM,TO: a best span costing between the two is mixed with linear's "
+                 "shapes, the more the costlier; above TO, linear's alone")
+      ->expected(2)
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 10.0));
   app.add_flag("--no-blend", no_blend, "paper: forward synthesis from the frame before only");
   app.add_flag("--manifold-resample", options.repair.animate.resample_on_manifold,
                "paper: resample the span on the contour manifold (else linearly)");
   app.add_flag("--json", json, "one JSON row per case on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  if (!mix_range.empty()) {
+    if (mix_range[1] < mix_range[0]) throw InputError("--linear-mix", "expected FROM <= TO");
+    options.repair.linear_mix_from = mix_range[0];
+    options.repair.linear_mix_to = mix_range[1];
+  }
   options.repair.blend = !no_blend;
   for (int g : options.gaps) {
     if (g + 2 * (options.repair.context + 1) > options.clip_frames) {
-      throw InputError("--gaps", "a gap of " + std::to_string(g) + " with its context does not fit "
-                                 "a clip of " + std::to_string(options.clip_frames) + " frames");
+      throw InputError("--gaps", "a gap of " + std::to_string(g) +
+                                     " with its context does not fit "
+                                     "a clip of " +
+                                     std::to_string(options.clip_frames) + " frames");
     }
   }
   const std::vector<RepairStudyRow> rows = RunRepairStudy(options);

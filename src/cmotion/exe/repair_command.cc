@@ -63,6 +63,26 @@ int RunRepair(int argc, char** argv) {
                  "and run.json says so")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--height-weight", options.repair.height_weight,
+                 "paper: weight of the span search's height-change term beside eq. 16 (0: eq. 16 "
+                 "alone)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  bool no_mirror = false;
+  app.add_flag("--no-mirror", no_mirror,
+               "paper: never use the reference mirrored left to right (by default it is when the "
+               "clip's person matches it better so: someone walking the other way)");
+  std::vector<double> mix_range;
+  app.add_option("--rate-weight", options.repair.rate_weight,
+                 "paper: cost per octave of a span's rate away from the clip's own pace")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--linear-mix", mix_range,
+                 "paper: FROM,TO: a best span costing between the two is mixed with linear's "
+                 "shapes, the more the costlier; above TO, linear's alone")
+      ->expected(2)
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 10.0));
   app.add_flag("--no-blend", no_blend,
                "paper: synthesize forward from the frame before a gap only (no backward "
                "synthesis blended in)");
@@ -77,10 +97,16 @@ int RunRepair(int argc, char** argv) {
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  if (!mix_range.empty()) {
+    if (mix_range[1] < mix_range[0]) throw InputError("--linear-mix", "expected FROM <= TO");
+    options.repair.linear_mix_from = mix_range[0];
+    options.repair.linear_mix_to = mix_range[1];
+  }
   options.missing = missing;
   options.masks = masks;
   options.repair.method = RepairMethodByName(method);
   options.repair.blend = !no_blend;
+  options.repair.allow_mirror = !no_mirror;
   if (IsVideoPath(reference)) {
     throw InputError(reference,
                      "is a video: extract the person's masks first with "
@@ -126,35 +152,43 @@ int RunRepair(int argc, char** argv) {
     for (const SpanChoice& s : g.spans) {
       spans.push_back({{"start", s.start}, {"end", s.end}, {"rate", s.rate}, {"cost", s.cost}});
     }
-    gaps.push_back({{"first", g.gap.first},
-                    {"last", g.gap.last},
-                    {"before", g.before},
-                    {"after", g.after},
-                    {"method", g.method},
-                    {"note", g.note},
-                    {"spans", spans},
-                    {"seconds", {{"search", g.search_seconds}, {"synthesis", g.synthesis_seconds}}}});
+    gaps.push_back(
+        {{"first", g.gap.first},
+         {"last", g.gap.last},
+         {"before", g.before},
+         {"after", g.after},
+         {"method", g.method},
+         {"note", g.note},
+         {"mirrored", g.mirrored},
+         {"linear_mix", g.linear_mix},
+         {"spans", spans},
+         {"seconds", {{"search", g.search_seconds}, {"synthesis", g.synthesis_seconds}}}});
   }
   nlohmann::json found = nlohmann::json::array();
   for (const MissingFrame& f : report.missing) {
     found.push_back({{"index", f.index}, {"reason", f.reason}});
   }
-  const nlohmann::json run = {{"command", "repair"},
-                              {"video", video},
-                              {"masks", masks},
-                              {"masks_from", report.masks_from},
-                              {"reference", reference},
-                              {"frames", report.frames},
-                              {"missing_asked", missing},
-                              {"missing", found},
-                              {"method", method},
-                              {"parameters",
-                               {{"points", options.repair.points},
-                                {"context", options.repair.context},
-                                {"blend", options.repair.blend},
-                                {"max_cost", options.repair.max_cost}}},
-                              {"gaps", gaps},
-                              {"seconds", {{"total", total}}}};
+  const nlohmann::json run = {
+      {"command", "repair"},
+      {"video", video},
+      {"masks", masks},
+      {"masks_from", report.masks_from},
+      {"reference", reference},
+      {"frames", report.frames},
+      {"missing_asked", missing},
+      {"missing", found},
+      {"method", method},
+      {"parameters",
+       {{"points", options.repair.points},
+        {"context", options.repair.context},
+        {"blend", options.repair.blend},
+        {"mirror", options.repair.allow_mirror},
+        {"height_weight", options.repair.height_weight},
+        {"rate_weight", options.repair.rate_weight},
+        {"linear_mix", {options.repair.linear_mix_from, options.repair.linear_mix_to}},
+        {"max_cost", options.repair.max_cost}}},
+      {"gaps", gaps},
+      {"seconds", {{"total", total}}}};
   if (writer) {
     writer->Finish();
   } else {

@@ -37,14 +37,19 @@ Eigen::MatrixXd HistogramsOf(const cv::Mat& mask, int points, const std::string&
 
 // D(frame, reference t) for every t (eq. 16).
 std::vector<double> DistancesToReference(const ClipFrame& frame, const RepairReference& reference,
-                                         int points) {
+                                         bool mirrored, int points) {
   const Eigen::MatrixXd h =
       HistogramsOf(frame.mask, points, "the mask of frame " + std::to_string(frame.index));
   std::vector<double> d(reference.frames());
   for (int t = 0; t < reference.frames(); ++t) {
-    d[t] = ShapeDistanceFromHistograms(h, reference.histograms(t));
+    d[t] = ShapeDistanceFromHistograms(h, reference.histograms(t, mirrored));
   }
   return d;
+}
+
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
 }
 
 // A distance table at fractional reference time `tau` (inside [0, m-1]).
@@ -70,6 +75,8 @@ std::vector<SpanChoice> Distinct(std::vector<SpanChoice> all, int keep) {
   }
   return kept;
 }
+
+double MaskHeight(const cv::Mat& mask) { return std::max(1, cv::boundingRect(mask > 127).height); }
 
 cv::Point2d Centroid(const cv::Mat& mask) {
   const cv::Moments mo = cv::moments(mask, true);
@@ -102,7 +109,6 @@ cv::Mat SignedDistance(const cv::Mat& mask) {
   return out;
 }
 
-
 // Every gap frame the frame `from` repeated.
 void FillByHold(const ClipFrame& from, GapResult* result) {
   for (int k = 0; k < result->gap.length(); ++k) {
@@ -117,7 +123,8 @@ std::vector<cv::Mat> LinearLayers(const ClipFrame& from, const ClipFrame& to, in
                                   int points) {
   ContourOptions co;
   co.points = points;
-  const Contour a = ExtractContour(from.mask, co, "the mask of frame " + std::to_string(from.index));
+  const Contour a =
+      ExtractContour(from.mask, co, "the mask of frame " + std::to_string(from.index));
   const Contour b = ExtractContour(to.mask, co, "the mask of frame " + std::to_string(to.index));
   const Correspondence c = Correspond(Describe(a), Describe(b));
   const TriangleMesh mesh = TriangulateContour(a);
@@ -176,8 +183,7 @@ void FillByFlow(const ClipFrame& s, const ClipFrame& e, GapResult* result) {
 }
 
 // The layers (one per gap frame) composited over the background.
-void Composite(const std::vector<cv::Mat>& layers, const cv::Mat& background,
-               GapResult* result) {
+void Composite(const std::vector<cv::Mat>& layers, const cv::Mat& background, GapResult* result) {
   for (const cv::Mat& layer : layers) {
     result->frames.push_back(CompositeOver(layer, background));
     result->masks.push_back(Alpha(layer) > 127);
@@ -191,12 +197,15 @@ cv::Mat BackgroundFor(const GapContext& context) {
 }
 
 // Both ends' persons carried along the interpolated contours, blended.
-void FillByLinear(const GapContext& context, int points, GapResult* result) {
+std::vector<cv::Mat> LinearGapLayers(const GapContext& context, int points) {
   const int count = context.gap.length();
   std::vector<cv::Mat> b = LinearLayers(context.after[0], context.before[0], count, points);
   std::reverse(b.begin(), b.end());
-  Composite(BlendAcrossGap(LinearLayers(context.before[0], context.after[0], count, points), b),
-            BackgroundFor(context), result);
+  return BlendAcrossGap(LinearLayers(context.before[0], context.after[0], count, points), b);
+}
+
+void FillByLinear(const GapContext& context, int points, GapResult* result) {
+  Composite(LinearGapLayers(context, points), BackgroundFor(context), result);
 }
 
 // A gap with one side: held, and said so.
@@ -206,16 +215,43 @@ void FillOneSided(const GapContext& context, GapResult* result) {
   FillByHold(context.before.empty() ? context.after[0] : context.before[0], result);
 }
 
+// The person's travel per frame forward in time over a side's context frames
+// (nearest first), from their mask centroids; none with one frame.
+cv::Point2d TravelPerFrame(const std::vector<ClipFrame>& side) {
+  if (side.size() < 2) return {0, 0};
+  const ClipFrame &near = side.front(), &far = side.back();
+  return (Centroid(near.mask) - Centroid(far.mask)) * (1.0 / (near.index - far.index));
+}
+
+// Layers 1..count of `layers` (layer 0: the person as in its frame) moved so
+// that their mean travel per frame is `travel` (a one-sided gap has no far
+// frame to carry the synthesis onto: the travel of the frames before it,
+// where the reference's own, scaled, would drift).
+std::vector<cv::Mat> WithTravel(const std::vector<cv::Mat>& layers, cv::Point2d travel, int count) {
+  const cv::Point2d c0 = Centroid(Alpha(layers[0]) > 127);
+  const cv::Point2d synth = (Centroid(Alpha(layers[count]) > 127) - c0) * (1.0 / count);
+  std::vector<cv::Mat> out;
+  for (int k = 1; k <= count; ++k) out.push_back(Shifted(layers[k], (travel - synth) * k));
+  return out;
+}
+
 // The person of `from` moved by the reference frames `first`..`last` (in
 // that order; last < first plays it backwards) at `times` after `first`.
 std::vector<cv::Mat> SynthesizedLayers(const ClipFrame& from, const RepairReference& reference,
-                                       int first, int last, const std::vector<double>& times,
+                                       bool mirrored, int first, int last,
+                                       const std::vector<double>& times,
                                        const RepairOptions& options) {
   std::vector<cv::Mat> masks, images;
   const int step = last >= first ? 1 : -1;
+  auto oriented = [mirrored](const cv::Mat& m) {
+    if (!mirrored) return m;
+    cv::Mat flipped;
+    cv::flip(m, flipped, 1);
+    return flipped;
+  };
   for (int t = first;; t += step) {
-    masks.push_back(reference.masks()[t]);
-    if (!reference.images().empty()) images.push_back(reference.images()[t]);
+    masks.push_back(oriented(reference.masks()[t]));
+    if (!reference.images().empty()) images.push_back(oriented(reference.images()[t]));
     if (t == last) break;
   }
   AnimateOptions a = options.animate;
@@ -232,16 +268,48 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
   std::vector<std::vector<double>> before, after;
   std::vector<int> before_index, after_index;
   const int sides = options.context + 1;
+  // The reference as it is or mirrored (a walker going the other way):
+  // whichever the frames beside the gap are nearer to, each at its best.
+  bool mirrored = false;
+  std::vector<double> near[2], far[2];
+  const ClipFrame* ends[2] = {context.before.empty() ? nullptr : &context.before[0],
+                              context.after.empty() ? nullptr : &context.after[0]};
+  double score[2] = {0, 0};
+  for (int flip = 0; flip < (options.allow_mirror ? 2 : 1); ++flip) {
+    for (int side = 0; side < 2; ++side) {
+      if (ends[side] == nullptr) continue;
+      std::vector<double> d =
+          DistancesToReference(*ends[side], reference, flip == 1, options.points);
+      score[flip] += *std::min_element(d.begin(), d.end());
+      (side == 0 ? near : far)[flip] = std::move(d);
+    }
+  }
+  mirrored = options.allow_mirror && score[1] < score[0];
+  result->mirrored = mirrored;
+  const int o = mirrored ? 1 : 0;
   for (int k = 0; k < std::min<int>(sides, context.before.size()); ++k) {
-    before.push_back(DistancesToReference(context.before[k], reference, options.points));
+    before.push_back(
+        k == 0 ? near[o]
+               : DistancesToReference(context.before[k], reference, mirrored, options.points));
     before_index.push_back(context.before[k].index);
   }
   for (int k = 0; k < std::min<int>(sides, context.after.size()); ++k) {
-    after.push_back(DistancesToReference(context.after[k], reference, options.points));
+    after.push_back(
+        k == 0 ? far[o]
+               : DistancesToReference(context.after[k], reference, mirrored, options.points));
     after_index.push_back(context.after[k].index);
   }
-  result->spans = FindSpans(before, before_index, after, after_index, context.gap,
-                            options.min_rate, options.max_rate);
+  SpanHeights heights;
+  heights.weight = options.height_weight;
+  heights.reference = reference.heights();
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    heights.before.push_back(MaskHeight(context.before[k].mask));
+  }
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    heights.after.push_back(MaskHeight(context.after[k].mask));
+  }
+  result->spans = FindSpans(before, before_index, after, after_index, context.gap, options.min_rate,
+                            options.max_rate, 4, &heights, options.rate_weight);
   result->search_seconds = Since(t0);
   const bool two_sided = !context.before.empty() && !context.after.empty();
   auto fall_back = [&](const std::string& why) {
@@ -255,8 +323,8 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
     }
   };
   if (result->spans.empty()) {
-    fall_back("no reference span fits the gap at rates " + std::to_string(options.min_rate) +
-              "-" + std::to_string(options.max_rate));
+    fall_back("no reference span fits the gap at rates " + std::to_string(options.min_rate) + "-" +
+              std::to_string(options.max_rate));
     return;
   }
   const SpanChoice& span = result->spans[0];
@@ -274,8 +342,8 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
   for (int k = 0; k <= count + (two_sided ? 1 : 0); ++k) times.push_back(k * span.rate);
   std::vector<cv::Mat> forward, backward;
   if (!context.before.empty()) {
-    std::vector<cv::Mat> f =
-        SynthesizedLayers(context.before[0], reference, span.start, span.end, times, options);
+    std::vector<cv::Mat> f = SynthesizedLayers(context.before[0], reference, mirrored, span.start,
+                                               span.end, times, options);
     if (two_sided) {
       // Carry the end of the synthesis onto M_e: the offset between where
       // it puts the person at M_e's time and where M_e has them, spread
@@ -283,13 +351,18 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
       const cv::Point2d off = Centroid(context.after[0].mask) - Centroid(Alpha(f[count + 1]) > 127);
       for (int k = 1; k <= count; ++k) forward.push_back(Shifted(f[k], off * (k / (count + 1.0))));
     } else {
-      forward.assign(f.begin() + 1, f.begin() + 1 + count);
+      forward = WithTravel(f, TravelPerFrame(context.before), count);
     }
   }
   if (!context.after.empty() && (options.blend || context.before.empty())) {
-    std::vector<cv::Mat> b =
-        SynthesizedLayers(context.after[0], reference, span.end, span.start, times, options);
+    std::vector<cv::Mat> b = SynthesizedLayers(context.after[0], reference, mirrored, span.end,
+                                               span.start, times, options);
     // b[j]: j clip frames before M_e, i.e. gap frame count - j.
+    if (!two_sided) {
+      // Backwards in time, the travel runs the other way.
+      b = WithTravel(b, -TravelPerFrame(context.after), count);
+      b.insert(b.begin(), cv::Mat());  // b[j] again at j = 1..count
+    }
     for (int k = 1; k <= count; ++k) {
       const int j = count + 1 - k;
       cv::Point2d off(0, 0);
@@ -305,6 +378,14 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
     layers = BlendAcrossGap(forward, backward);
   else
     layers = forward.empty() ? backward : forward;
+  const double mix = std::clamp((span.cost - options.linear_mix_from) /
+                                    std::max(1e-9, options.linear_mix_to - options.linear_mix_from),
+                                0.0, 1.0);
+  if (two_sided && mix > 0) {
+    const std::vector<cv::Mat> linear = LinearGapLayers(context, options.points);
+    for (int k = 0; k < count; ++k) layers[k] = BlendLayers(layers[k], linear[k], mix);
+    result->linear_mix = mix;
+  }
   Composite(layers, BackgroundFor(context), result);
   result->synthesis_seconds = Since(t0);
 }
@@ -345,9 +426,9 @@ std::vector<FrameSpan> ParseMissing(const std::string& text, int frames) {
     const std::string part = text.substr(at, comma - at);
     std::smatch m;
     if (!std::regex_match(part, m, kRange)) {
-      throw InputError("--missing",
-                       "expected A-B[,C-D...] (inclusive, 0-based frame numbers), got '" + part +
-                           "'");
+      throw InputError(
+          "--missing",
+          "expected A-B[,C-D...] (inclusive, 0-based frame numbers), got '" + part + "'");
     }
     FrameSpan s;
     s.first = std::stoi(m[1]);
@@ -388,7 +469,12 @@ RepairReference::RepairReference(std::vector<cv::Mat> masks, std::vector<cv::Mat
   if (masks_.size() < 2) throw InputError("--reference", "needs at least two frames");
   CMOTION_CHECK(images_.empty() || images_.size() == masks_.size());
   for (std::size_t t = 0; t < masks_.size(); ++t) {
-    histograms_.push_back(HistogramsOf(masks_[t], points, "reference frame " + std::to_string(t)));
+    const std::string what = "reference frame " + std::to_string(t);
+    histograms_.push_back(HistogramsOf(masks_[t], points, what));
+    cv::Mat flipped;
+    cv::flip(masks_[t], flipped, 1);
+    mirrored_histograms_.push_back(HistogramsOf(flipped, points, what));
+    heights_.push_back(MaskHeight(masks_[t]));
   }
 }
 
@@ -403,7 +489,8 @@ std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before
                                   const std::vector<int>& before_index,
                                   const std::vector<std::vector<double>>& after,
                                   const std::vector<int>& after_index, const FrameSpan& gap,
-                                  double min_rate, double max_rate, int keep) {
+                                  double min_rate, double max_rate, int keep,
+                                  const SpanHeights* heights, double rate_weight) {
   CMOTION_CHECK(!before.empty() || !after.empty());
   CMOTION_CHECK(before.size() == before_index.size() && after.size() == after_index.size());
   const int m = static_cast<int>(before.empty() ? after[0].size() : before[0].size());
@@ -411,13 +498,38 @@ std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before
   const int count = gap.length();
   // Adds the distance of each context frame to the reference at its own
   // time along the span: `tau0` at the frame nearest the gap, `direction`
-  // the way away from the gap.
-  auto side_cost = [m](const std::vector<std::vector<double>>& d, const std::vector<int>& index,
-                       double tau0, double rate, int direction, double* sum, int* n) {
+  // the way away from the gap. A frame whose time falls outside the
+  // reference costs the median of its distances (what a span cannot show
+  // is not taken for a match: else a span near an end of the reference,
+  // its context outside, would cost only its boundary frames).
+  std::vector<double> before_median, after_median;
+  for (const auto& row : before) before_median.push_back(Median(row));
+  for (const auto& row : after) after_median.push_back(Median(row));
+  auto side_cost = [m](const std::vector<std::vector<double>>& d, const std::vector<double>& median,
+                       const std::vector<int>& index, double tau0, double rate, int direction,
+                       double* sum, int* n) {
     for (std::size_t k = 0; k < d.size(); ++k) {
       const double tau = tau0 + direction * std::abs(index[k] - index[0]) * rate;
-      if (tau < 0 || tau > m - 1) continue;
-      *sum += At(d[k], tau);
+      *sum += tau < 0 || tau > m - 1 ? median[k] : At(d[k], tau);
+      ++*n;
+    }
+  };
+  if (heights != nullptr) {
+    CMOTION_CHECK(heights->before.size() == before.size() &&
+                  heights->after.size() == after.size() &&
+                  static_cast<int>(heights->reference.size()) == m);
+  }
+  // The height term: each context frame's height relative to that of the
+  // one nearest the gap (`h0` at reference time `tau0`) against the
+  // reference's at its own time.
+  auto height_cost = [&](const std::vector<double>& h, const std::vector<int>& index,
+                         double tau_near, double rate, int direction, double h0, double tau0,
+                         double* sum, int* n) {
+    const double r0 = std::log(At(heights->reference, tau0));
+    for (std::size_t k = 0; k < h.size(); ++k) {
+      const double tau = tau_near + direction * std::abs(index[k] - index[0]) * rate;
+      if (tau < 0 || tau > m - 1 || (tau == tau0 && h[k] == h0)) continue;
+      *sum += std::abs(std::log(h[k] / h0) - (std::log(At(heights->reference, tau)) - r0));
       ++*n;
     }
   };
@@ -430,9 +542,18 @@ std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before
         if (rate < min_rate || rate > max_rate) continue;
         double sum = 0;
         int n = 0;
-        side_cost(before, before_index, ts, rate, -1, &sum, &n);
-        side_cost(after, after_index, te, rate, +1, &sum, &n);
-        all.push_back({ts, te, rate, sum / n});
+        side_cost(before, before_median, before_index, ts, rate, -1, &sum, &n);
+        side_cost(after, after_median, after_index, te, rate, +1, &sum, &n);
+        double cost = sum / n + rate_weight * std::abs(std::log2(rate));
+        if (heights != nullptr && heights->weight > 0) {
+          double hs = 0;
+          int hn = 0;
+          const double h0 = heights->before[0];
+          height_cost(heights->before, before_index, ts, rate, -1, h0, ts, &hs, &hn);
+          height_cost(heights->after, after_index, te, rate, +1, h0, ts, &hs, &hn);
+          if (hn > 0) cost += heights->weight * hs / hn;
+        }
+        all.push_back({ts, te, rate, cost});
       }
     }
     return Distinct(std::move(all), keep);
@@ -450,10 +571,19 @@ std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before
       double sum = 0;
       int n = 0;
       if (forward)
-        side_cost(before, before_index, t, rate, -1, &sum, &n);
+        side_cost(before, before_median, before_index, t, rate, -1, &sum, &n);
       else
-        side_cost(after, after_index, t, rate, +1, &sum, &n);
-      const double cost = sum / n + 1e-6 * std::abs(std::log2(rate));
+        side_cost(after, after_median, after_index, t, rate, +1, &sum, &n);
+      double cost = sum / n + (rate_weight + 1e-6) * std::abs(std::log2(rate));
+      if (heights != nullptr && heights->weight > 0) {
+        double hs = 0;
+        int hn = 0;
+        if (forward)
+          height_cost(heights->before, before_index, t, rate, -1, heights->before[0], t, &hs, &hn);
+        else
+          height_cost(heights->after, after_index, t, rate, +1, heights->after[0], t, &hs, &hn);
+        if (hn > 0) cost += heights->weight * hs / hn;
+      }
       if (forward)
         all.push_back({t, std::min(m - 1, static_cast<int>(std::ceil(t + reach))), rate, cost});
       else
@@ -463,50 +593,57 @@ std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before
   return Distinct(std::move(all), keep);
 }
 
+cv::Mat BlendLayers(const cv::Mat& f, const cv::Mat& b, double w) {
+  CMOTION_CHECK(f.type() == CV_8UC4 && b.type() == CV_8UC4 && f.size() == b.size());
+  // Both moved to their weighted mean centroid first, so that a shape
+  // blended with a displaced copy of itself stays whole (the mean of two
+  // signed distances apart by more than a shape's width is empty).
+  const cv::Point2d cf = Centroid(Alpha(f) > 127), cb = Centroid(Alpha(b) > 127);
+  const cv::Point2d c = (1 - w) * cf + w * cb;
+  const cv::Mat fs = Shifted(f, c - cf), bs = Shifted(b, c - cb);
+  const cv::Mat af = Alpha(fs), ab = Alpha(bs);
+  const cv::Mat sdf = (1 - w) * SignedDistance(af) + w * SignedDistance(ab);
+  const cv::Mat inside = sdf > 0;
+  cv::Mat layer(f.size(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  cv::Mat uncovered = cv::Mat::zeros(f.size(), CV_8UC1);
+  for (int y = 0; y < f.rows; ++y) {
+    const cv::Vec4b* pf = fs.ptr<cv::Vec4b>(y);
+    const cv::Vec4b* pb = bs.ptr<cv::Vec4b>(y);
+    const uchar* in = inside.ptr<uchar>(y);
+    cv::Vec4b* po = layer.ptr<cv::Vec4b>(y);
+    uchar* un = uncovered.ptr<uchar>(y);
+    for (int x = 0; x < f.cols; ++x) {
+      if (!in[x]) continue;
+      po[x][3] = 255;
+      const double wf = (1 - w) * pf[x][3], wb = w * pb[x][3];
+      if (wf + wb <= 0) {
+        un[x] = 255;
+        continue;
+      }
+      for (int ch = 0; ch < 3; ++ch) {
+        po[x][ch] = cv::saturate_cast<uchar>((wf * pf[x][ch] + wb * pb[x][ch]) / (wf + wb));
+      }
+    }
+  }
+  // Inside the blended shape but in neither rendering: from around.
+  if (cv::countNonZero(uncovered) > 0) {
+    cv::Mat bgr, filled;
+    cv::cvtColor(layer, bgr, cv::COLOR_BGRA2BGR);
+    cv::inpaint(bgr, uncovered, filled, 3, cv::INPAINT_TELEA);
+    const cv::Mat alpha = Alpha(layer);
+    cv::cvtColor(filled, layer, cv::COLOR_BGR2BGRA);
+    cv::insertChannel(alpha, layer, 3);
+  }
+  return layer;
+}
+
 std::vector<cv::Mat> BlendAcrossGap(const std::vector<cv::Mat>& forward,
                                     const std::vector<cv::Mat>& backward) {
   CMOTION_CHECK_EQ(forward.size(), backward.size());
   const int count = static_cast<int>(forward.size());
   std::vector<cv::Mat> out;
   for (int k = 0; k < count; ++k) {
-    const cv::Mat& f = forward[k];
-    const cv::Mat& b = backward[k];
-    CMOTION_CHECK(f.type() == CV_8UC4 && b.type() == CV_8UC4 && f.size() == b.size());
-    const double w = (k + 1.0) / (count + 1);
-    const cv::Mat af = Alpha(f), ab = Alpha(b);
-    const cv::Mat sdf = (1 - w) * SignedDistance(af) + w * SignedDistance(ab);
-    const cv::Mat inside = sdf > 0;
-    cv::Mat layer(f.size(), CV_8UC4, cv::Scalar(0, 0, 0, 0));
-    cv::Mat uncovered = cv::Mat::zeros(f.size(), CV_8UC1);
-    for (int y = 0; y < f.rows; ++y) {
-      const cv::Vec4b* pf = f.ptr<cv::Vec4b>(y);
-      const cv::Vec4b* pb = b.ptr<cv::Vec4b>(y);
-      const uchar* in = inside.ptr<uchar>(y);
-      cv::Vec4b* po = layer.ptr<cv::Vec4b>(y);
-      uchar* un = uncovered.ptr<uchar>(y);
-      for (int x = 0; x < f.cols; ++x) {
-        if (!in[x]) continue;
-        po[x][3] = 255;
-        const double wf = (1 - w) * pf[x][3], wb = w * pb[x][3];
-        if (wf + wb <= 0) {
-          un[x] = 255;
-          continue;
-        }
-        for (int c = 0; c < 3; ++c) {
-          po[x][c] = cv::saturate_cast<uchar>((wf * pf[x][c] + wb * pb[x][c]) / (wf + wb));
-        }
-      }
-    }
-    // Inside the blended shape but in neither rendering: from around.
-    if (cv::countNonZero(uncovered) > 0) {
-      cv::Mat bgr, filled;
-      cv::cvtColor(layer, bgr, cv::COLOR_BGRA2BGR);
-      cv::inpaint(bgr, uncovered, filled, 3, cv::INPAINT_TELEA);
-      const cv::Mat alpha = Alpha(layer);
-      cv::cvtColor(filled, layer, cv::COLOR_BGR2BGRA);
-      cv::insertChannel(alpha, layer, 3);
-    }
-    out.push_back(layer);
+    out.push_back(BlendLayers(forward[k], backward[k], (k + 1.0) / (count + 1)));
   }
   return out;
 }

@@ -74,11 +74,17 @@ class RepairReference {
   int frames() const { return static_cast<int>(masks_.size()); }
   const std::vector<cv::Mat>& masks() const { return masks_; }
   const std::vector<cv::Mat>& images() const { return images_; }
-  const Eigen::MatrixXd& histograms(int t) const { return histograms_[t]; }
+  /// Frame t's shape contexts, of its mask as it is or mirrored left to right.
+  const Eigen::MatrixXd& histograms(int t, bool mirrored = false) const {
+    return mirrored ? mirrored_histograms_[t] : histograms_[t];
+  }
+  /// Each frame's silhouette height, pixels.
+  const std::vector<double>& heights() const { return heights_; }
 
  private:
   std::vector<cv::Mat> masks_, images_;
-  std::vector<Eigen::MatrixXd> histograms_;
+  std::vector<Eigen::MatrixXd> histograms_, mirrored_histograms_;
+  std::vector<double> heights_;
 };
 
 struct RepairOptions {
@@ -87,13 +93,30 @@ struct RepairOptions {
   /// K: good frames on each side of the gap, beyond M_s and M_e, whose
   /// postures join the span search (a bend's way down is then not taken
   /// for its way up).
-  int context = 2;
+  int context = 5;
   /// Synthesize forward from M_s and backward from M_e and blend the two
   /// along the gap (shapes by their signed distances, textures cross-faded,
   /// each end's position carried to the other's); off: forward only.
   bool blend = true;
   /// Reference frames per clip frame that a span may play at.
   double min_rate = 0.25, max_rate = 4.0;
+  /// Also try the reference mirrored left to right (someone walking the
+  /// other way): the orientation whose postures the frames beside the gap
+  /// are nearer to (eq. 16) is used.
+  bool allow_mirror = true;
+  /// The weight of the span search's height term (SpanHeights; 0: eq. 16
+  /// alone).
+  double height_weight = 1.0;
+  /// A cost per octave of a span's rate away from 1 (the reference at the
+  /// clip's own pace), beside eq. 16: where the shapes tell spans apart only
+  /// weakly (small, noisy silhouettes), a span is not slowed to a standstill.
+  double rate_weight = 0.0;
+  /// Where the best span's cost lies between these two, the synthesis is
+  /// mixed (BlendLayers) with the linear interpolation of the two ends, the
+  /// more so the higher the cost, and is linear's alone above the second:
+  /// a span that matches poorly (another person's small, noisy silhouettes)
+  /// says little about the gap's shapes.
+  double linear_mix_from = 0.30, linear_mix_to = 0.40;
   /// A gap whose best span costs more than this (eq. 16, the mean over the
   /// frames matched) is filled by kLinear instead, and the result says so.
   double max_cost = 0.6;
@@ -113,24 +136,42 @@ struct SpanChoice {
   double cost = 0;
 };
 
+/// The silhouettes' heights (pixels) for the span search's second term:
+/// how a candidate span's heights change from frame to frame against how
+/// the clip's do (a squat's depth, raised arms), which the shape distance
+/// across two bodies tells only weakly.
+struct SpanHeights {
+  std::vector<double> before, after;  // the context frames', as in FindSpans
+  std::vector<double> reference;      // every reference frame's
+  /// Its weight against the mean shape distance.
+  double weight = 1.0;
+};
+
 /// Eq. 16 with context: `before[k][t]` is the shape distance of the k-th
 /// good frame before the gap (clip index before_index[k], nearest first) to
 /// reference frame t; `after` likewise. Two-sided: every start < end within
 /// the rates, each context frame compared with the reference frame at its
 /// own time along the span (interpolated), cost the mean. One-sided (one of
 /// the two empty): the rate from the context's fit (1 when there is none).
-/// Returns the `keep` best, best first; empty when no span fits.
+/// With `heights`, each span's cost adds weight × the mean, over the
+/// context frames, of |log(h_c / h_0) − log(h_ref(τ_c) / h_ref(τ_0))|, the
+/// heights relative to those of the frame nearest the gap (M_s when there
+/// is one; M_e is then one of the c); and rate_weight × |log2 rate|. Returns the `keep` best, best
+/// first; empty when no span fits.
 std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before,
                                   const std::vector<int>& before_index,
                                   const std::vector<std::vector<double>>& after,
                                   const std::vector<int>& after_index, const FrameSpan& gap,
-                                  double min_rate, double max_rate, int keep = 4);
+                                  double min_rate, double max_rate, int keep = 4,
+                                  const SpanHeights* heights = nullptr, double rate_weight = 0);
 
 struct GapResult {
   FrameSpan gap;
-  int before = -1, after = -1;  // M_s and M_e (-1: none)
-  std::string method;           // what filled the gap
-  std::string note;             // why it differs from the one asked, if it does
+  int before = -1, after = -1;    // M_s and M_e (-1: none)
+  std::string method;             // what filled the gap
+  std::string note;               // why it differs from the one asked, if it does
+  bool mirrored = false;          // kPaper: the reference was used mirrored
+  double linear_mix = 0;          // kPaper: the weight of linear's shapes mixed in
   std::vector<SpanChoice> spans;  // kPaper: the best spans, best first
   std::vector<cv::Mat> frames;    // CV_8UC3, one per gap frame
   std::vector<cv::Mat> masks;     // CV_8UC1 0/255
@@ -142,11 +183,18 @@ struct GapResult {
 GapResult RepairGap(const GapContext& context, const RepairReference& reference,
                     const RepairOptions& options);
 
+/// Two RGBA layers (CV_8UC4, straight alpha) blended, `b` weighing `w`: both
+/// moved to their weighted mean centroid, the mask the weighted mean of
+/// their signed distances, colours cross-faded where both cover, else taken
+/// from the one that does (inpainted where neither does).
+cv::Mat BlendLayers(const cv::Mat& a, const cv::Mat& b, double w);
+
 /// Two renderings of the person across a gap blended: `forward[k]` and
 /// `backward[k]` (CV_8UC4, straight alpha) for gap frame k, the backward
-/// one weighing (k + 1) / (count + 1). Masks by the weighted mean of their
-/// signed distances; colours cross-faded where both cover, else taken from
-/// the one that does. Returns CV_8UC4 layers.
+/// one weighing (k + 1) / (count + 1). The two are moved to their weighted
+/// mean centroid, the mask is the weighted mean of their signed distances,
+/// colours are cross-faded where both cover, else taken from the one that
+/// does. Returns CV_8UC4 layers.
 std::vector<cv::Mat> BlendAcrossGap(const std::vector<cv::Mat>& forward,
                                     const std::vector<cv::Mat>& backward);
 

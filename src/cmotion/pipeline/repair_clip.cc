@@ -115,8 +115,8 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
       reason[i] = "no person";
       return true;
     }
-    const Eigen::MatrixXd h = Describe(ExtractContour(mask, co, "frame " + std::to_string(i)))
-                                  .histograms;
+    const Eigen::MatrixXd h =
+        Describe(ExtractContour(mask, co, "frame " + std::to_string(i))).histograms;
     if (last >= 0) {
       d_prev[i] = ShapeDistanceFromHistograms(last_histograms, h);
       prev_of[i] = last;
@@ -217,9 +217,7 @@ ClipSource::ClipSource(fs::path path) : path_(std::move(path)) {
   present_.assign(frames_, true);
 }
 
-fs::path ClipSource::own_mask(int index) const {
-  return folder_ ? masks_[index] : fs::path();
-}
+fs::path ClipSource::own_mask(int index) const { return folder_ ? masks_[index] : fs::path(); }
 
 void ClipSource::ForEach(const std::function<bool(int, const cv::Mat&)>& f) const {
   if (folder_) {
@@ -305,7 +303,8 @@ ClipRepairReport RepairClip(
   }
   for (const MissingFrame& f : report.missing) missing[f.index] = true;
   if (static_cast<int>(report.missing.size()) == n) {
-    throw InputError("--missing", "every frame of the clip would be missing: nothing to repair from");
+    throw InputError("--missing",
+                     "every frame of the clip would be missing: nothing to repair from");
   }
   std::vector<FrameSpan> gaps;
   for (int i = 0; i < n; ++i) {
@@ -321,9 +320,8 @@ ClipRepairReport RepairClip(
       if (reference.frames() < need) {
         throw InputError("--reference", "has " + std::to_string(reference.frames()) +
                                             " frames, too few for the gap " +
-                                            std::to_string(g.first) + "-" +
-                                            std::to_string(g.last) + " (at least " +
-                                            std::to_string(need) + ")");
+                                            std::to_string(g.first) + "-" + std::to_string(g.last) +
+                                            " (at least " + std::to_string(need) + ")");
       }
     }
   }

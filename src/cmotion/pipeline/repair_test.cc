@@ -1,0 +1,364 @@
+#include "cmotion/pipeline/repair.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/core/error.h"
+#include "cmotion/eval/metrics.h"
+#include "cmotion/io/frame_folder.h"
+#include "cmotion/io/image_io.h"
+#include "cmotion/pipeline/repair_clip.h"
+#include "cmotion/puppet/sequence.h"
+#include "cmotion/segment/silhouettes.h"
+
+namespace cmotion {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(ParseMissing, RangesSortedAndTouchingOnesJoined) {
+  const std::vector<FrameSpan> s = ParseMissing("12-15,3, 5-7,8-9", 20);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0], (FrameSpan{3, 3}));
+  EXPECT_EQ(s[1], (FrameSpan{5, 9}));
+  EXPECT_EQ(s[2], (FrameSpan{12, 15}));
+  EXPECT_EQ(s[1].length(), 5);
+}
+
+TEST(ParseMissing, BadRangesAreRefusedByName) {
+  for (const char* bad : {"", "5-3", "3-5,4-6", "x", "3-", "-2", "1-2,,4", "10-20", "0-19"}) {
+    try {
+      ParseMissing(bad, 20);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.subject(), "--missing") << bad;
+    }
+  }
+  EXPECT_NO_THROW(ParseMissing("0-18", 20));
+}
+
+// Distance tables of clip frames whose postures are those of reference
+// frames `truth_t` (a V-shaped distance around it, 0.05 per frame).
+std::vector<std::vector<double>> Tables(const std::vector<double>& truth_t, int m) {
+  std::vector<std::vector<double>> d;
+  for (double t0 : truth_t) {
+    std::vector<double> row(m);
+    for (int t = 0; t < m; ++t) row[t] = 0.05 * std::abs(t - t0);
+    d.push_back(row);
+  }
+  return d;
+}
+
+TEST(FindSpans, TwoSidedFindsTheSpanAndItsRate) {
+  // Clip frames 9, 8 before a gap 10..17 and 18, 19 after it; the reference
+  // plays 1.5 frames per clip frame, clip frame c at reference 20 + 1.5 (c - 9).
+  auto at = [](int c) { return 20 + 1.5 * (c - 9); };
+  const int m = 60;
+  const std::vector<SpanChoice> spans =
+      FindSpans(Tables({at(9), at(8)}, m), {9, 8}, Tables({at(18), at(19)}, m), {18, 19},
+                FrameSpan{10, 17}, 0.25, 4.0);
+  ASSERT_FALSE(spans.empty());
+  EXPECT_EQ(spans[0].start, 20);
+  EXPECT_TRUE(spans[0].end == 33 || spans[0].end == 34) << spans[0].end;  // true: 33.5
+  EXPECT_NEAR(spans[0].rate, 1.5, 0.06);
+  EXPECT_LT(spans[0].cost, 0.03);
+  for (std::size_t k = 1; k < spans.size(); ++k) EXPECT_GE(spans[k].cost, spans[k - 1].cost);
+}
+
+TEST(FindSpans, ContextTellsTheWayDownFromTheWayUp) {
+  // Two squats: the reference's depth is a triangle wave of period 40
+  // frames (down over 0..20, up over 20..40, again over 40..80), and D
+  // depends on the depth alone. The clip plays reference time 4 + c: the
+  // gap 13..19 lies around the bottom, M_s (frame 12, t 16) going down and
+  // M_e (frame 20, t 24) coming up share the depth 16. The span 24..56
+  // (standing up, then down again) matches both ends as well; only the
+  // context frames before the gap (going down: shallower) tell them apart.
+  const int m = 81;
+  auto table = [m](double depth) {
+    std::vector<double> row(m);
+    for (int t = 0; t < m; ++t) {
+      const double d = 20 - std::abs(20 - std::fmod(t, 40.0));
+      row[t] = 0.05 * std::abs(d - depth);
+    }
+    return row;
+  };
+  const std::vector<std::vector<double>> before = {table(16), table(15), table(14)};
+  const std::vector<std::vector<double>> after = {table(16), table(15), table(14)};
+  const std::vector<SpanChoice> with =
+      FindSpans(before, {12, 11, 10}, after, {20, 21, 22}, FrameSpan{13, 19}, 0.25, 4);
+  ASSERT_FALSE(with.empty());
+  EXPECT_TRUE(with[0].start == 16 || with[0].start == 56) << with[0].start;
+  EXPECT_EQ(with[0].end, with[0].start + 8);
+  EXPECT_LT(with[0].cost, 1e-9);
+  const std::vector<SpanChoice> without =
+      FindSpans({before[0]}, {12}, {after[0]}, {20}, FrameSpan{13, 19}, 0.25, 4, 50);
+  bool mirrored = false;
+  for (const SpanChoice& s : without) mirrored = mirrored || (s.cost < 1e-9 && s.start == 24);
+  EXPECT_TRUE(mirrored);
+}
+
+TEST(FindSpans, OneSidedPrefersTheContextsRate) {
+  // Only frames before the gap (a gap at the clip's end): clip frame c at
+  // reference 5 + 2 (c - 30); frames 30, 29, 28 before a gap 31..34.
+  auto at = [](int c) { return 5 + 2.0 * (c - 30) + 10; };
+  const std::vector<SpanChoice> spans = FindSpans(Tables({at(30), at(29), at(28)}, 40),
+                                                  {30, 29, 28}, {}, {}, FrameSpan{31, 34}, 0.25, 4);
+  ASSERT_FALSE(spans.empty());
+  EXPECT_EQ(spans[0].start, 15);
+  EXPECT_NEAR(spans[0].rate, 2.0, 0.15);
+  // No context: the rate is 1.
+  const std::vector<SpanChoice> bare =
+      FindSpans(Tables({at(30)}, 40), {30}, {}, {}, FrameSpan{31, 34}, 0.25, 4);
+  ASSERT_FALSE(bare.empty());
+  EXPECT_DOUBLE_EQ(bare[0].rate, 1.0);
+}
+
+cv::Mat DiscLayer(cv::Point centre, int radius, cv::Scalar colour) {
+  cv::Mat layer(100, 160, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  cv::circle(layer, centre, radius, colour, cv::FILLED);
+  return layer;
+}
+
+TEST(BlendAcrossGap, MovesAndFadesFromOneRenderingToTheOther) {
+  // Forward: a red disc at x 40; backward: a blue one at x 120. Gap of 3:
+  // weights 1/4, 1/2, 3/4 for the backward one. The disc travels 20 px a
+  // frame, whole, its colour fading from red to blue.
+  std::vector<cv::Mat> f(3, DiscLayer({40, 50}, 20, {0, 0, 240, 255}));
+  std::vector<cv::Mat> b(3, DiscLayer({120, 50}, 20, {240, 0, 0, 255}));
+  const std::vector<cv::Mat> out = BlendAcrossGap(f, b);
+  ASSERT_EQ(out.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    cv::Mat alpha;
+    cv::extractChannel(out[k], alpha, 3);
+    const cv::Moments mo = cv::moments(alpha, true);
+    EXPECT_NEAR(mo.m10 / mo.m00, 60 + 20 * k, 0.5) << k;
+    EXPECT_NEAR(mo.m00, CV_PI * 20 * 20, 0.05 * CV_PI * 20 * 20) << k;
+    const cv::Vec4b c = out[k].at<cv::Vec4b>(50, 60 + 20 * k);
+    EXPECT_NEAR(c[0], 240 * (k + 1) / 4.0, 2) << k;
+    EXPECT_NEAR(c[2], 240 * (3 - k) / 4.0, 2) << k;
+  }
+  // A disc and a square of the same centre: the blend lies between them.
+  std::vector<cv::Mat> f2(1, DiscLayer({80, 50}, 25, {0, 0, 200, 255}));
+  cv::Mat square(100, 160, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+  square(cv::Rect(60, 30, 41, 41)).setTo(cv::Scalar(200, 0, 0, 255));
+  const cv::Mat mid = BlendAcrossGap(f2, {square})[0];
+  cv::Mat alpha;
+  cv::extractChannel(mid, alpha, 3);
+  const double area = cv::countNonZero(alpha);
+  EXPECT_GT(area, 41 * 41 * 0.98);
+  EXPECT_LT(area, CV_PI * 25 * 25 * 1.02);
+  EXPECT_EQ(alpha.at<uchar>(50, 80), 255);
+  EXPECT_EQ(alpha.at<uchar>(50, 108), 0);  // outside both
+}
+
+struct Rendered {
+  std::vector<cv::Mat> images, masks;
+};
+
+Rendered Render(const puppet::SequenceOptions& o) {
+  const puppet::Sequence seq = puppet::GenerateSequence(o);
+  Rendered r;
+  for (const puppet::Pose& pose : seq.poses) {
+    cv::Mat image, mask;
+    puppet::RenderPose(pose, o.render, &image, &mask);
+    if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
+    r.images.push_back(image);
+    r.masks.push_back(mask);
+  }
+  return r;
+}
+
+// A stocky figure's walk with frames 16..23 cut out, the adult walking at
+// another speed and phase as the reference.
+struct WalkGap {
+  Rendered clip, ref;
+  GapContext context;
+  WalkGap() {
+    puppet::SequenceOptions co;
+    co.body = puppet::BodyPreset("stocky");
+    co.frames = 40;
+    clip = Render(co);
+    puppet::SequenceOptions ro;
+    ro.frames = 60;
+    ro.timing.speed = 0.8;
+    ro.timing.phase = 0.3;
+    ro.timing.travel = 0.5;
+    ro.render.size = cv::Size(720, 300);
+    ro.render.background = puppet::Background::kPlain;
+    ref = Render(ro);
+    context.gap = {16, 23};
+    std::vector<cv::Mat> good;
+    for (int t = 0; t < 40; ++t) {
+      if (t < 16 || t > 23) good.push_back(clip.images[t]);
+    }
+    context.background = MedianImage(good);
+    for (int k = 0; k < 3; ++k) {
+      context.before.push_back({15 - k, clip.images[15 - k], clip.masks[15 - k]});
+      context.after.push_back({24 + k, clip.images[24 + k], clip.masks[24 + k]});
+    }
+  }
+  double MeanIou(const GapResult& r) const {
+    double sum = 0;
+    for (int k = 0; k < 8; ++k) sum += CompareMasks(r.masks[k], clip.masks[16 + k]).iou;
+    return sum / 8;
+  }
+};
+
+TEST(RepairGap, ThePapersMethodBeatsLinearInterpolationOnAWalk) {
+  const WalkGap w;
+  const RepairReference reference(w.ref.masks, w.ref.images, 200);
+  RepairOptions options;
+  const GapResult paper = RepairGap(w.context, reference, options);
+  options.method = RepairMethod::kLinear;
+  const GapResult linear = RepairGap(w.context, reference, options);
+  options.method = RepairMethod::kHold;
+  const GapResult hold = RepairGap(w.context, reference, options);
+  ASSERT_EQ(paper.method, "paper");
+  ASSERT_EQ(paper.frames.size(), 8u);
+  ASSERT_EQ(paper.masks.size(), 8u);
+  EXPECT_EQ(paper.before, 15);
+  EXPECT_EQ(paper.after, 24);
+  // The span plays the reference at about its speed against the clip's
+  // (0.8: 1.25 frames per clip frame).
+  ASSERT_FALSE(paper.spans.empty());
+  EXPECT_NEAR(paper.spans[0].rate, 1.25, 0.2);
+  // Measured: paper 0.93, linear 0.78, hold 0.49 (this case).
+  const double p = w.MeanIou(paper), l = w.MeanIou(linear), h = w.MeanIou(hold);
+  EXPECT_GT(p, 0.88) << p;
+  EXPECT_GT(p, l + 0.08) << p << " vs " << l;
+  EXPECT_GT(l, h) << l << " vs " << h;
+}
+
+TEST(RepairGap, AGapAtTheClipsEndIsRepairedFromOneSide) {
+  WalkGap w;
+  w.context.after.clear();
+  const RepairReference reference(w.ref.masks, w.ref.images, 200);
+  const GapResult paper = RepairGap(w.context, reference, RepairOptions{});
+  EXPECT_EQ(paper.method, "paper");
+  EXPECT_EQ(paper.after, -1);
+  RepairOptions linear;
+  linear.method = RepairMethod::kLinear;
+  const GapResult held = RepairGap(w.context, reference, linear);
+  EXPECT_EQ(held.method, "hold");
+  EXPECT_FALSE(held.note.empty());
+  // Measured: 0.68 (the travel from the frames before the gap; 0.47 with
+  // the reference's own, which walks at half the clip's stride), hold 0.49.
+  EXPECT_GT(w.MeanIou(paper), 0.62);
+  EXPECT_GT(w.MeanIou(paper), w.MeanIou(held) + 0.1);
+}
+
+TEST(RepairGap, ASpanTooCostlyFallsBackToLinearAndSaysSo) {
+  const WalkGap w;
+  const RepairReference reference(w.ref.masks, w.ref.images, 200);
+  RepairOptions options;
+  options.max_cost = 1e-6;
+  const GapResult r = RepairGap(w.context, reference, options);
+  EXPECT_EQ(r.method, "linear");
+  EXPECT_NE(r.note.find("costs"), std::string::npos) << r.note;
+  GapContext none = w.context;
+  none.before.clear();
+  none.after.clear();
+  EXPECT_THROW(RepairGap(none, reference, options), InputError);
+}
+
+TEST(Animate, TimesAtTheReferencesOwnFramesGiveItsOwnFrames) {
+  puppet::SequenceOptions ro;
+  ro.motion = "wave";
+  ro.frames = 6;
+  ro.render.background = puppet::Background::kPlain;
+  const Rendered ref = Render(ro);
+  puppet::SequenceOptions po;
+  po.motion = "wave";
+  po.body = puppet::BodyPreset("child");
+  po.frames = 1;
+  const Rendered photo = Render(po);
+  AnimateOptions plain;
+  const AnimateResult a = Animate(photo.images[0], photo.masks[0], ref.masks, ref.images, plain);
+  AnimateOptions timed;
+  timed.times = {0, 1, 2, 3, 4, 5};
+  const AnimateResult b = Animate(photo.images[0], photo.masks[0], ref.masks, ref.images, timed);
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  for (std::size_t t = 0; t < a.frames.size(); ++t) {
+    EXPECT_EQ(cv::norm(a.frames[t], b.frames[t], cv::NORM_INF), 0) << t;
+  }
+  // Half speed: frame 2 at reference time 1, the same as frame 1 above;
+  // frame 1 between the reference's frames 0 and 1.
+  timed.times = {0, 0.5, 1, 1.5};
+  const AnimateResult half = Animate(photo.images[0], photo.masks[0], ref.masks, ref.images, timed);
+  ASSERT_EQ(half.frames.size(), 4u);
+  // (The root is tracked through the resampled frames, so not to the bit.)
+  EXPECT_GT(CompareMasks(half.masks[2], a.masks[1]).iou, 0.98);
+  const double area0 = cv::countNonZero(a.masks[0]), area1 = cv::countNonZero(a.masks[1]);
+  const double mid = cv::countNonZero(half.masks[1]);
+  EXPECT_NEAR(mid, 0.5 * (area0 + area1), 0.05 * area0);
+}
+
+class RepairClipTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("cmotion_repair_clip_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(RepairClipTest, AutoFindsAbsentAndBlackedFramesAndEveryIndexIsWritten) {
+  puppet::SequenceOptions co;
+  co.body = puppet::BodyPreset("child");
+  co.frames = 30;
+  const Rendered clip = Render(co);
+  // Frames 10-12 absent, 20 and 21 blacked out (their masks left as well:
+  // the frame's image says it is damaged).
+  for (int t = 0; t < 30; ++t) {
+    if (t >= 10 && t <= 12) continue;
+    cv::Mat image = clip.images[t];
+    if (t == 20 || t == 21) image = cv::Mat::zeros(image.size(), CV_8UC3);
+    WritePng(dir_ / FrameName(t), image);
+    WritePng(dir_ / MaskName(t), clip.masks[t]);
+  }
+  puppet::SequenceOptions ro;
+  ro.frames = 40;
+  ro.timing.travel = 0.5;
+  ro.render.size = cv::Size(720, 300);
+  ro.render.background = puppet::Background::kPlain;
+  const Rendered ref = Render(ro);
+  const RepairReference reference(ref.masks, ref.images, 120);
+  ClipRepairOptions options;
+  options.repair.points = 120;
+  const ClipSource source(dir_);
+  EXPECT_EQ(source.frames(), 30);
+  std::vector<int> order;
+  std::vector<bool> repaired;
+  const ClipRepairReport report = RepairClip(
+      source, reference, options, [&](int i, const cv::Mat& frame, const cv::Mat& mask, bool r) {
+        EXPECT_EQ(frame.type(), CV_8UC3);
+        EXPECT_EQ(mask.size(), frame.size());
+        order.push_back(i);
+        repaired.push_back(r);
+      });
+  std::set<int> found;
+  for (const MissingFrame& f : report.missing) {
+    found.insert(f.index);
+    EXPECT_EQ(f.reason, f.index <= 12 ? "absent" : "blank") << f.index;
+  }
+  EXPECT_EQ(found, (std::set<int>{10, 11, 12, 20, 21}));
+  EXPECT_EQ(report.masks_from, "clip");
+  ASSERT_EQ(report.gaps.size(), 2u);
+  EXPECT_EQ(report.gaps[0].gap, (FrameSpan{10, 12}));
+  EXPECT_EQ(report.gaps[1].gap, (FrameSpan{20, 21}));
+  ASSERT_EQ(order.size(), 30u);
+  for (int i = 0; i < 30; ++i) {
+    EXPECT_EQ(order[i], i);
+    EXPECT_EQ(repaired[i], found.count(i) == 1) << i;
+  }
+}
+
+}  // namespace
+}  // namespace cmotion
