@@ -185,6 +185,15 @@ python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["
   "$work/anim_masks/run.json" && pass || fail "animate masks alone run.json"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim.gif" -q && [ -s "$work/anim.gif" ] && pass || fail "animate gif"
+# --speed resamples the reference in time (measured on the stocky figure's
+# walk against `synth --speed`: IoU 0.896 at 0.5, 0.897 at 1, 0.902 at 2).
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refw" --output "$work/anim_slow" --speed 0.5 -q && pass || fail "animate --speed"
+n=$(ls "$work/anim_slow" | grep -c '^frame_'); [ "$n" -eq 15 ] && pass || fail "animate --speed 0.5 wrote $n frames (want 15)"
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refw" --output "$work/anim_long" --frames 11 -q && pass || fail "animate --frames"
+n=$(ls "$work/anim_long" | grep -c '^frame_'); [ "$n" -eq 11 ] && pass || fail "animate --frames 11 wrote $n frames"
+expect_bad_input "animate bad speed" "$work/an10" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an10" --speed 0
 expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"
 expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"
 expect_bad_input "animate empty mask" "$work/an3" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/blank.png" --reference "$work/refw" --output "$work/an3"

@@ -139,6 +139,16 @@ int RunAnimate(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--force", force,
                "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_option("--speed", options.speed,
+                 "play the motion this many times as fast as the reference (0.5: half speed; the "
+                 "frames between the reference's interpolated along its trajectories)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 20.0));
+  app.add_option("--frames", options.frames,
+                 "output frames (0: as many as the reference gives from the start at --speed; "
+                 "more: the motion extended past its end along its last step)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
@@ -240,7 +250,9 @@ int RunAnimate(int argc, char** argv) {
                             {"trajectory_smoothing", options.trajectory_smoothing},
                             {"width_turn", options.synthesis.width_turn},
                             {"reference_colours", colours},
-                            {"start", result.start}}},
+                            {"start", result.start},
+                            {"speed", options.speed},
+                            {"frames", options.frames}}},
                           {"seconds",
                            {{"contours", tm.contours},
                             {"correspondence", tm.correspondence},

@@ -62,6 +62,8 @@ void AnimateOptions::Check() const {
       << "AnimateOptions.carve_width_gain";
   perspective_options.Check();
   CMOTION_CHECK(times.empty() || times[0] == 0) << "AnimateOptions.times starts at 0";
+  CMOTION_CHECK(speed > 0 && speed <= 100) << "AnimateOptions.speed";
+  CMOTION_CHECK(frames >= 0) << "AnimateOptions.frames";
   for (double t : times) CMOTION_CHECK(std::isfinite(t)) << "AnimateOptions.times";
 }
 
@@ -171,11 +173,19 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   // Each output frame's nearest reference frame (for the carving).
   std::vector<int> nearest(traj.size());
   for (std::size_t t = 0; t < traj.size(); ++t) nearest[t] = static_cast<int>(t);
-  if (!options.times.empty()) {
-    traj = ResampleTrajectories(traj, options.times, options.resample_on_manifold);
+  std::vector<double> times = options.times;
+  if (times.empty() && (options.speed != 1.0 || options.frames > 0)) {
+    const int count =
+        options.frames > 0
+            ? options.frames
+            : static_cast<int>(std::floor((static_cast<double>(m.size()) - 1) / options.speed)) + 1;
+    for (int k = 0; k < count; ++k) times.push_back(k * options.speed);
+  }
+  if (!times.empty()) {
+    traj = ResampleTrajectories(traj, times, options.resample_on_manifold);
     const int last = static_cast<int>(m.size()) - 1;
     nearest.clear();
-    for (double t : options.times) {
+    for (double t : times) {
       nearest.push_back(std::clamp(static_cast<int>(std::lround(t)), 0, last));
     }
   }

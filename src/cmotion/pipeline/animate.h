@@ -71,6 +71,13 @@ struct AnimateOptions {
   /// (ResampleTrajectories), past either end extended along the motion of
   /// the end frames.
   std::vector<double> times;
+  /// Without `times`: the motion played `speed` times as fast as the
+  /// reference (0.5: half speed, every other output frame between two of
+  /// its frames), for `frames` output frames (0: as many as the reference
+  /// has from the start at that speed; more: extended past its end along
+  /// its last step).
+  double speed = 1.0;
+  int frames = 0;
   /// Resample on the contour manifold (its back-projected postures) rather
   /// than linearly between the trajectories' own frames.
   bool resample_on_manifold = false;
