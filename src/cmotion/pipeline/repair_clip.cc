@@ -94,7 +94,8 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
   for (int i = 0; i < n; ++i) {
     if (!clip.present(i)) reason[i] = "absent";
   }
-  std::vector<double> area(n, 0), d_prev(n, -1);
+  std::vector<double> area(n, 0), d_prev(n, -1), height(n, 0);
+  std::vector<cv::Point2d> centre(n);
   std::vector<int> prev_of(n, -1);
   ContourOptions co;
   co.points = o.repair.points;
@@ -111,6 +112,11 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
     }
     const cv::Mat mask = masks.Of(i, image);
     area[i] = cv::countNonZero(mask);
+    if (area[i] > 0) {
+      const cv::Moments mo = cv::moments(mask, true);
+      centre[i] = {mo.m10 / mo.m00, mo.m01 / mo.m00};
+      height[i] = cv::boundingRect(mask).height;
+    }
     if (area[i] < 30) {
       reason[i] = "no person";
       return true;
@@ -150,6 +156,21 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
     const double local = Median(around);
     if (local > 0 && (area[i] > o.area_jump * local || area[i] * o.area_jump < local)) {
       reason[i] = "area jump";
+    }
+  }
+  // A person far from where the neighbours either side put them (a frame
+  // spliced in from elsewhere).
+  std::vector<double> heights;
+  for (int i : seen) heights.push_back(height[i]);
+  const double clip_height = Median(heights);
+  for (std::size_t k = 1; k + 1 < seen.size(); ++k) {
+    const int a = seen[k - 1], i = seen[k], b = seen[k + 1];
+    if (!reason[i].empty() || !reason[a].empty() || !reason[b].empty()) continue;
+    const double w = static_cast<double>(i - a) / (b - a);
+    const cv::Point2d expected = (1 - w) * centre[a] + w * centre[b];
+    const double jump = cv::norm(centre[i] - expected);
+    if (jump > o.position_jump * clip_height && jump > 2 * cv::norm(centre[b] - centre[a])) {
+      reason[i] = "position jump";
     }
   }
   // A shape unlike both its neighbours.

@@ -50,7 +50,9 @@ class ClipSource {
 
 struct MissingFrame {
   int index = 0;
-  std::string reason;  // "absent", "blank", "no person", "area jump", "shape outlier", "given"
+  /// "absent", "blank", "no mask", "no person", "area jump", "position
+  /// jump", "shape outlier", "given".
+  std::string reason;
 };
 
 struct ClipRepairOptions {
@@ -70,6 +72,10 @@ struct ClipRepairOptions {
   /// neighbours exceeds `shape_factor` times the clip's median distance
   /// between neighbours (and 0.15).
   double min_area_fraction = 0.3, area_jump = 1.8, shape_factor = 4;
+  /// auto: a person whose centroid lies farther than this fraction of the
+  /// clip's median height from where its two neighbours put it (and twice
+  /// as far as they are apart) is abnormal.
+  double position_jump = 0.5;
   /// Frames sampled over the clip for its median background.
   int background_samples = 60;
   void Check() const;
