@@ -3,8 +3,8 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/cmotion/version.h @O
 # Layers, each depending only on those below it:
 #   core -> io, contour -> match -> puppet, eval -> exe
 cmotion_add_library(cmotion_core
-  SOURCES core/error.cc core/progress.cc
-  DEPS Eigen3::Eigen)
+  SOURCES core/error.cc core/progress.cc core/parallel.cc
+  DEPS Eigen3::Eigen Threads::Threads)
 
 cmotion_add_library(cmotion_io
   SOURCES io/atomic_output.cc io/image_io.cc io/frame_folder.cc io/video_io.cc

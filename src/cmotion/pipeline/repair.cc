@@ -13,6 +13,7 @@
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/match/correspondence.h"
 #include "cmotion/match/shape_distance.h"
@@ -275,30 +276,43 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
   const ClipFrame* ends[2] = {context.before.empty() ? nullptr : &context.before[0],
                               context.after.empty() ? nullptr : &context.after[0]};
   double score[2] = {0, 0};
+  ParallelFor(
+      options.allow_mirror ? 4 : 2,
+      [&](int job) {
+        const int flip = job / 2, side = job % 2;
+        if (ends[side] == nullptr) return;
+        (side == 0 ? near : far)[flip] =
+            DistancesToReference(*ends[side], reference, flip == 1, options.points);
+      },
+      options.threads);
   for (int flip = 0; flip < (options.allow_mirror ? 2 : 1); ++flip) {
-    for (int side = 0; side < 2; ++side) {
-      if (ends[side] == nullptr) continue;
-      std::vector<double> d =
-          DistancesToReference(*ends[side], reference, flip == 1, options.points);
-      score[flip] += *std::min_element(d.begin(), d.end());
-      (side == 0 ? near : far)[flip] = std::move(d);
+    for (const std::vector<double>* d : {&near[flip], &far[flip]}) {
+      if (!d->empty()) score[flip] += *std::min_element(d->begin(), d->end());
     }
   }
   mirrored = options.allow_mirror && score[1] < score[0];
   result->mirrored = mirrored;
   const int o = mirrored ? 1 : 0;
-  for (int k = 0; k < std::min<int>(sides, context.before.size()); ++k) {
-    before.push_back(
-        k == 0 ? near[o]
-               : DistancesToReference(context.before[k], reference, mirrored, options.points));
-    before_index.push_back(context.before[k].index);
-  }
-  for (int k = 0; k < std::min<int>(sides, context.after.size()); ++k) {
-    after.push_back(
-        k == 0 ? far[o]
-               : DistancesToReference(context.after[k], reference, mirrored, options.points));
-    after_index.push_back(context.after[k].index);
-  }
+  const int nb = std::min<int>(sides, context.before.size());
+  const int na = std::min<int>(sides, context.after.size());
+  before.resize(nb);
+  after.resize(na);
+  for (int k = 0; k < nb; ++k) before_index.push_back(context.before[k].index);
+  for (int k = 0; k < na; ++k) after_index.push_back(context.after[k].index);
+  if (nb > 0) before[0] = near[o];
+  if (na > 0) after[0] = far[o];
+  // The context frames' distances, one row a job.
+  const int more_before = std::max(0, nb - 1), more_after = std::max(0, na - 1);
+  ParallelFor(
+      more_before + more_after,
+      [&](int job) {
+        const bool is_before = job < more_before;
+        const int k = 1 + (is_before ? job : job - more_before);
+        const ClipFrame& frame = is_before ? context.before[k] : context.after[k];
+        (is_before ? before : after)[k] =
+            DistancesToReference(frame, reference, mirrored, options.points);
+      },
+      options.threads);
   SpanHeights heights;
   heights.weight = options.height_weight;
   heights.reference = reference.heights();
@@ -464,18 +478,25 @@ std::vector<FrameSpan> ParseMissing(const std::string& text, int frames) {
 }
 
 RepairReference::RepairReference(std::vector<cv::Mat> masks, std::vector<cv::Mat> images,
-                                 int points)
+                                 int points, int threads)
     : masks_(std::move(masks)), images_(std::move(images)) {
   if (masks_.size() < 2) throw InputError("--reference", "needs at least two frames");
   CMOTION_CHECK(images_.empty() || images_.size() == masks_.size());
-  for (std::size_t t = 0; t < masks_.size(); ++t) {
-    const std::string what = "reference frame " + std::to_string(t);
-    histograms_.push_back(HistogramsOf(masks_[t], points, what));
-    cv::Mat flipped;
-    cv::flip(masks_[t], flipped, 1);
-    mirrored_histograms_.push_back(HistogramsOf(flipped, points, what));
-    heights_.push_back(MaskHeight(masks_[t]));
-  }
+  const int m = static_cast<int>(masks_.size());
+  histograms_.resize(m);
+  mirrored_histograms_.resize(m);
+  heights_.resize(m);
+  ParallelFor(
+      m,
+      [&](int t) {
+        const std::string what = "reference frame " + std::to_string(t);
+        histograms_[t] = HistogramsOf(masks_[t], points, what);
+        cv::Mat flipped;
+        cv::flip(masks_[t], flipped, 1);
+        mirrored_histograms_[t] = HistogramsOf(flipped, points, what);
+        heights_[t] = MaskHeight(masks_[t]);
+      },
+      threads);
 }
 
 void RepairOptions::Check() const {
@@ -615,14 +636,20 @@ cv::Mat BlendLayers(const cv::Mat& f, const cv::Mat& b, double w) {
     for (int x = 0; x < f.cols; ++x) {
       if (!in[x]) continue;
       po[x][3] = 255;
-      const double wf = (1 - w) * pf[x][3], wb = w * pb[x][3];
-      if (wf + wb <= 0) {
+      // The colours of the rendering that weighs more wherever it covers,
+      // the other's elsewhere: a cross-fade of two renderings whose limbs
+      // lie apart shows both limbs, half transparent.
+      const bool f_first = w < 0.5;
+      const cv::Vec4b& first = f_first ? pf[x] : pb[x];
+      const cv::Vec4b& second = f_first ? pb[x] : pf[x];
+      const cv::Vec4b* from = first[3] >= 128 ? &first : second[3] >= 128 ? &second : nullptr;
+      if (from == nullptr && std::max(first[3], second[3]) > 0)
+        from = first[3] >= second[3] ? &first : &second;
+      if (from == nullptr) {
         un[x] = 255;
         continue;
       }
-      for (int ch = 0; ch < 3; ++ch) {
-        po[x][ch] = cv::saturate_cast<uchar>((wf * pf[x][ch] + wb * pb[x][ch]) / (wf + wb));
-      }
+      for (int ch = 0; ch < 3; ++ch) po[x][ch] = (*from)[ch];
     }
   }
   // Inside the blended shape but in neither rendering: from around.

@@ -70,7 +70,9 @@ struct GapContext {
 /// frame's contour shape contexts for eq. 16.
 class RepairReference {
  public:
-  RepairReference(std::vector<cv::Mat> masks, std::vector<cv::Mat> images, int points);
+  /// `threads`: for describing the frames (0: every core).
+  RepairReference(std::vector<cv::Mat> masks, std::vector<cv::Mat> images, int points,
+                  int threads = 0);
   int frames() const { return static_cast<int>(masks_.size()); }
   const std::vector<cv::Mat>& masks() const { return masks_; }
   const std::vector<cv::Mat>& images() const { return images_; }
@@ -120,6 +122,9 @@ struct RepairOptions {
   /// A gap whose best span costs more than this (eq. 16, the mean over the
   /// frames matched) is filled by kLinear instead, and the result says so.
   double max_cost = 0.6;
+  /// Threads for the span search's shape distances (0: every core); the
+  /// result is the same for any count.
+  int threads = 0;
   /// The synthesis and rendering (start, times and background are set per
   /// gap).
   AnimateOptions animate;
@@ -185,16 +190,15 @@ GapResult RepairGap(const GapContext& context, const RepairReference& reference,
 
 /// Two RGBA layers (CV_8UC4, straight alpha) blended, `b` weighing `w`: both
 /// moved to their weighted mean centroid, the mask the weighted mean of
-/// their signed distances, colours cross-faded where both cover, else taken
-/// from the one that does (inpainted where neither does).
+/// their signed distances, the colours those of the layer weighing more
+/// where it covers, else of the other (inpainted where neither does): a
+/// cross-fade of two renderings whose limbs lie apart shows both limbs.
 cv::Mat BlendLayers(const cv::Mat& a, const cv::Mat& b, double w);
 
 /// Two renderings of the person across a gap blended: `forward[k]` and
 /// `backward[k]` (CV_8UC4, straight alpha) for gap frame k, the backward
-/// one weighing (k + 1) / (count + 1). The two are moved to their weighted
-/// mean centroid, the mask is the weighted mean of their signed distances,
-/// colours are cross-faded where both cover, else taken from the one that
-/// does. Returns CV_8UC4 layers.
+/// one weighing (k + 1) / (count + 1) (BlendLayers). Returns CV_8UC4
+/// layers.
 std::vector<cv::Mat> BlendAcrossGap(const std::vector<cv::Mat>& forward,
                                     const std::vector<cv::Mat>& backward);
 

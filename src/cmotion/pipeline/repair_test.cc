@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/eval/metrics.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
@@ -125,7 +126,8 @@ cv::Mat DiscLayer(cv::Point centre, int radius, cv::Scalar colour) {
 TEST(BlendAcrossGap, MovesAndFadesFromOneRenderingToTheOther) {
   // Forward: a red disc at x 40; backward: a blue one at x 120. Gap of 3:
   // weights 1/4, 1/2, 3/4 for the backward one. The disc travels 20 px a
-  // frame, whole, its colour fading from red to blue.
+  // frame, whole, its colour that of the rendering weighing more (no
+  // cross-fade: two renderings' limbs would both show, half transparent).
   std::vector<cv::Mat> f(3, DiscLayer({40, 50}, 20, {0, 0, 240, 255}));
   std::vector<cv::Mat> b(3, DiscLayer({120, 50}, 20, {240, 0, 0, 255}));
   const std::vector<cv::Mat> out = BlendAcrossGap(f, b);
@@ -137,8 +139,9 @@ TEST(BlendAcrossGap, MovesAndFadesFromOneRenderingToTheOther) {
     EXPECT_NEAR(mo.m10 / mo.m00, 60 + 20 * k, 0.5) << k;
     EXPECT_NEAR(mo.m00, CV_PI * 20 * 20, 0.05 * CV_PI * 20 * 20) << k;
     const cv::Vec4b c = out[k].at<cv::Vec4b>(50, 60 + 20 * k);
-    EXPECT_NEAR(c[0], 240 * (k + 1) / 4.0, 2) << k;
-    EXPECT_NEAR(c[2], 240 * (3 - k) / 4.0, 2) << k;
+    const bool forward = k + 1 < 2;  // the weight (k + 1) / 4 under 1/2
+    EXPECT_EQ(c[0], forward ? 0 : 240) << k;
+    EXPECT_EQ(c[2], forward ? 240 : 0) << k;
   }
   // A disc and a square of the same centre: the blend lies between them.
   std::vector<cv::Mat> f2(1, DiscLayer({80, 50}, 25, {0, 0, 200, 255}));
@@ -230,6 +233,40 @@ TEST(RepairGap, ThePapersMethodBeatsLinearInterpolationOnAWalk) {
   EXPECT_GT(p, 0.88) << p;
   EXPECT_GT(p, l + 0.08) << p << " vs " << l;
   EXPECT_GT(l, h) << l << " vs " << h;
+}
+
+TEST(RepairGap, TheSameWhateverTheThreadCount) {
+  const WalkGap w;
+  const RepairReference one(w.ref.masks, w.ref.images, 120, 1),
+      two(w.ref.masks, w.ref.images, 120, 2);
+  RepairOptions options;
+  options.points = 120;
+  options.threads = 1;
+  const GapResult a = RepairGap(w.context, one, options);
+  options.threads = 2;
+  const GapResult b = RepairGap(w.context, two, options);
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  ASSERT_EQ(a.spans.size(), b.spans.size());
+  for (std::size_t k = 0; k < a.spans.size(); ++k) EXPECT_EQ(a.spans[k].cost, b.spans[k].cost);
+  for (std::size_t k = 0; k < a.frames.size(); ++k) {
+    EXPECT_EQ(cv::norm(a.frames[k], b.frames[k], cv::NORM_INF), 0) << k;
+    EXPECT_EQ(cv::norm(a.masks[k], b.masks[k], cv::NORM_INF), 0) << k;
+  }
+}
+
+TEST(ParallelFor, EveryIndexOnceAndTheFirstErrorRethrown) {
+  std::vector<int> hits(1000, 0);
+  ParallelFor(
+      1000, [&](int i) { ++hits[i]; }, 2);
+  for (int h : hits) EXPECT_EQ(h, 1);
+  EXPECT_THROW(ParallelFor(
+                   100,
+                   [](int i) {
+                     if (i == 37) throw InputError("x", "y");
+                   },
+                   2),
+               InputError);
+  ParallelFor(0, [](int) { FAIL(); });
 }
 
 TEST(RepairGap, AGapAtTheClipsEndIsRepairedFromOneSide) {
