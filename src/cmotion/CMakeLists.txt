@@ -65,7 +65,7 @@ add_executable(cmotion
   exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc
   exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc
   exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc
-  exe/measure_repair_command.cc exe/repair_command.cc)
+  exe/measure_repair_command.cc exe/repair_command.cc exe/repair_flags.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
   cmotion_render cmotion_pipeline cmotion_segment CLI11::CLI11

@@ -11,6 +11,7 @@
 #include "cmotion/eval/repair_study.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/exe/repair_flags.h"
 #include "cmotion/puppet/body.h"
 #include "cmotion/puppet/motion.h"
 
@@ -23,7 +24,7 @@ int RunMeasureRepair(int argc, char** argv) {
       "IoU, worst frame, the paper's accuracy and texture error per method and gap length.",
       "cmotion measure repair");
   RepairStudyOptions options;
-  bool json = false, no_blend = false;
+  bool json = false;
   app.add_option("--methods", options.methods, "methods, comma-separated")
       ->delimiter(',')
       ->capture_default_str()
@@ -52,43 +53,12 @@ int RunMeasureRepair(int argc, char** argv) {
   app.add_option("--reference-phase", options.reference_phase,
                  "where in its cycle the reference starts")
       ->capture_default_str();
-  app.add_option("--context", options.repair.context, "paper: context frames each side")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 20));
-  app.add_option("--points", options.repair.points, "contour points")
-      ->capture_default_str()
-      ->check(CLI::Range(8, 5000));
-  app.add_option("--max-cost", options.repair.max_cost,
-                 "paper: eq. 16 cost above which a gap falls back to linear")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--height-weight", options.repair.height_weight,
-                 "paper: weight of the span search's height-change term (0: eq. 16 alone)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
-  std::vector<double> mix_range;
-  app.add_option("--rate-weight", options.repair.rate_weight,
-                 "paper: cost per octave of a span's rate away from the clip's own pace")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
-  app.add_option("--linear-mix", mix_range,
-                 "paper: FROM,TO: a best span costing between the two is mixed with linear's "
-                 "shapes, the more the costlier; above TO, linear's alone")
-      ->expected(2)
-      ->delimiter(',')
-      ->check(CLI::Range(0.0, 10.0));
-  app.add_flag("--no-blend", no_blend, "paper: forward synthesis from the frame before only");
-  app.add_flag("--manifold-resample", options.repair.animate.resample_on_manifold,
-               "paper: resample the span on the contour manifold (else linearly)");
+  RepairFlags flags;
+  AddRepairFlags(app, &options.repair, &flags);
   app.add_flag("--json", json, "one JSON row per case on stdout");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
-  if (!mix_range.empty()) {
-    if (mix_range[1] < mix_range[0]) throw InputError("--linear-mix", "expected FROM <= TO");
-    options.repair.linear_mix_from = mix_range[0];
-    options.repair.linear_mix_to = mix_range[1];
-  }
-  options.repair.blend = !no_blend;
+  ApplyRepairFlags(flags, &options.repair);
   for (int g : options.gaps) {
     if (g + 2 * (options.repair.context + 1) > options.clip_frames) {
       throw InputError("--gaps", "a gap of " + std::to_string(g) +

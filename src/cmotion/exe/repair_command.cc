@@ -12,6 +12,7 @@
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/exe/repair_flags.h"
 #include "cmotion/io/atomic_output.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
@@ -29,7 +30,7 @@ int RunRepair(int argc, char** argv) {
   std::string video, masks, missing, reference, output, method = "paper";
   ClipRepairOptions options;
   double fps = 0;
-  bool quiet = false, force = false, no_blend = false;
+  bool quiet = false, force = false;
   app.add_option("--video", video,
                  "the clip: a frame folder (frame_NNNN.png; a number absent from it is a missing "
                  "frame) or a video file")
@@ -53,42 +54,8 @@ int RunRepair(int argc, char** argv) {
                  "interpolated along DIS optical flow)")
       ->capture_default_str()
       ->check(CLI::IsMember(RepairMethodNames()));
-  app.add_option("--context", options.repair.context,
-                 "paper: good frames each side of a gap, beyond the two beside it, matched in "
-                 "the span search")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 20));
-  app.add_option("--max-cost", options.repair.max_cost,
-                 "paper: a gap whose best reference span costs more (eq. 16) is filled by linear, "
-                 "and run.json says so")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--height-weight", options.repair.height_weight,
-                 "paper: weight of the span search's height-change term beside eq. 16 (0: eq. 16 "
-                 "alone)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
-  bool no_mirror = false;
-  app.add_flag("--no-mirror", no_mirror,
-               "paper: never use the reference mirrored left to right (by default it is when the "
-               "clip's person matches it better so: someone walking the other way)");
-  std::vector<double> mix_range;
-  app.add_option("--rate-weight", options.repair.rate_weight,
-                 "paper: cost per octave of a span's rate away from the clip's own pace")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
-  app.add_option("--linear-mix", mix_range,
-                 "paper: FROM,TO: a best span costing between the two is mixed with linear's "
-                 "shapes, the more the costlier; above TO, linear's alone")
-      ->expected(2)
-      ->delimiter(',')
-      ->check(CLI::Range(0.0, 10.0));
-  app.add_flag("--no-blend", no_blend,
-               "paper: synthesize forward from the frame before a gap only (no backward "
-               "synthesis blended in)");
-  app.add_option("--points", options.repair.points, "contour points")
-      ->capture_default_str()
-      ->check(CLI::Range(8, 5000));
+  RepairFlags flags;
+  AddRepairFlags(app, &options.repair, &flags);
   app.add_option("--fps", fps, "frame rate of a video output (0: the clip's, or 25)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 240.0));
@@ -97,16 +64,10 @@ int RunRepair(int argc, char** argv) {
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
-  if (!mix_range.empty()) {
-    if (mix_range[1] < mix_range[0]) throw InputError("--linear-mix", "expected FROM <= TO");
-    options.repair.linear_mix_from = mix_range[0];
-    options.repair.linear_mix_to = mix_range[1];
-  }
+  ApplyRepairFlags(flags, &options.repair);
   options.missing = missing;
   options.masks = masks;
   options.repair.method = RepairMethodByName(method);
-  options.repair.blend = !no_blend;
-  options.repair.allow_mirror = !no_mirror;
   if (IsVideoPath(reference)) {
     throw InputError(reference,
                      "is a video: extract the person's masks first with "
