@@ -347,6 +347,13 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
               std::to_string(options.max_cost));
     return;
   }
+  if (two_sided && span.cost >= options.linear_mix_to) {
+    // Mixed with linear at full weight: linear's alone.
+    fall_back("the best reference span costs " + std::to_string(span.cost) +
+              ", past the linear mix's " + std::to_string(options.linear_mix_to));
+    result->linear_mix = 1;
+    return;
+  }
   t0 = Clock::now();
   result->method = "paper";
   const int count = context.gap.length();

@@ -295,6 +295,19 @@ TEST(RepairGap, ASpanTooCostlyFallsBackToLinearAndSaysSo) {
   const GapResult r = RepairGap(w.context, reference, options);
   EXPECT_EQ(r.method, "linear");
   EXPECT_NE(r.note.find("costs"), std::string::npos) << r.note;
+  // Past the linear mix's upper end: linear's alone, said so; inside it:
+  // the synthesis mixed with linear by the cost's place in the range.
+  options.max_cost = 0.6;
+  options.linear_mix_from = 0;
+  options.linear_mix_to = 1e-6;
+  const GapResult past = RepairGap(w.context, reference, options);
+  EXPECT_EQ(past.method, "linear");
+  EXPECT_EQ(past.linear_mix, 1);
+  options.linear_mix_to = 10;
+  const GapResult mixed = RepairGap(w.context, reference, options);
+  EXPECT_EQ(mixed.method, "paper");
+  ASSERT_FALSE(mixed.spans.empty());
+  EXPECT_NEAR(mixed.linear_mix, mixed.spans[0].cost / 10, 1e-12);
   GapContext none = w.context;
   none.before.clear();
   none.after.clear();
