@@ -2,7 +2,9 @@
 # repair on real footage: two walkers of vtest.avi (frames 250-285, each
 # alone on the square), tracked with `cmotion silhouettes`; gaps of 4, 6
 # and 8 frames taken out of one walker's clip, the other walker as the
-# reference; every method scored against the walker's own masks there.
+# reference; every method scored against the walker's own masks there. The
+# row "self" is the paper's method with `--reference self` (the walker's own
+# motion in the good frames either side of the gap).
 # Usage: bash scripts/measure-repair-real.sh [BIN] [KEEP_DIR]
 # Prints per gap and method the mean mask IoU of the repaired frames, the
 # worst frame and the texture error, then the means over the gaps.
@@ -16,7 +18,7 @@ mkdir -p "$work"
 # The clip (walking away to the left) and the reference (away to the right).
 [ -d "$work/clip" ] || "$bin" silhouettes --input "$video" --track 612,290 --from 250 --to 285 --output "$work/clip" -q
 [ -d "$work/ref" ] || "$bin" silhouettes --input "$video" --track 398,280 --from 250 --to 285 --output "$work/ref" -q
-methods=${METHODS:-paper linear flow hold}
+methods=${METHODS:-paper self linear flow hold}
 printf '%-8s %-7s %7s %7s %8s\n' gap method iou worst texture
 for gap in 8-11 14-19 22-29 5-8 26-31; do
   first=${gap%-*} last=${gap#*-}
@@ -31,8 +33,12 @@ for gap in 8-11 14-19 22-29 5-8 26-31; do
     fi
   done
   for method in $methods; do
-    "$bin" repair --video "$d/damaged" --missing "$gap" --reference "$work/ref" --method "$method" \
-      --output "$d/$method" -q
+    if [ "$method" = self ]; then
+      "$bin" repair --video "$d/damaged" --missing "$gap" --reference self --output "$d/$method" -q
+    else
+      "$bin" repair --video "$d/damaged" --missing "$gap" --reference "$work/ref" --method "$method" \
+        --output "$d/$method" -q
+    fi
     "$bin" eval --pred "$d/$method" --truth "$d/truth" --json | python3 -c '
 import json, sys
 e = json.load(sys.stdin)

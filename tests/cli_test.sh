@@ -337,6 +337,11 @@ for i in (0, 9, 14, 29):
     b = unfilter(*pixels(sys.argv[2] + '/frame_%04d.png' % i))
     assert a == b, i
 PY2
+# Without a reference: the person's own motion either side of each gap.
+"$bin" repair --video "$work/rdamaged" --missing 10-13,20-21 --reference self --output "$work/rout_self" -q \
+  && pass || fail "repair --reference self"
+python3 -c 'import json,sys; g=json.load(open(sys.argv[1]))["gaps"]; assert all(x["reference_frames"] for x in g), g' \
+  "$work/rout_self/run.json" && pass || fail "repair --reference self run.json"
 for method in hold linear flow; do
   "$bin" repair --video "$work/rdamaged" --missing 10-13,20-21 --reference "$work/rref" --method "$method" \
     --output "$work/rout_$method.gif" -q && [ -s "$work/rout_$method.gif" ] && pass || fail "repair --method $method"

@@ -45,7 +45,8 @@ int RunRepair(int argc, char** argv) {
       ->required();
   app.add_option("--reference", reference,
                  "folder of the reference motion's masks (and its frames, whose colours help "
-                 "match them)")
+                 "match them), or self: the person's own motion in the runs of good frames either "
+                 "side of each gap")
       ->required();
   app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
   app.add_option("--method", method,
@@ -68,12 +69,14 @@ int RunRepair(int argc, char** argv) {
   options.missing = missing;
   options.masks = masks;
   options.repair.method = RepairMethodByName(method);
+  const bool self = reference == "self";
   if (IsVideoPath(reference)) {
     throw InputError(reference,
                      "is a video: extract the person's masks first with "
                      "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
   }
-  const std::vector<std::filesystem::path> inputs = {video, masks, reference};
+  const std::vector<std::filesystem::path> inputs = {video, masks,
+                                                     self ? std::string() : reference};
   const bool video_out = IsVideoPath(output);
   if (video_out)
     CheckOutputFile(output, inputs);
@@ -82,8 +85,11 @@ int RunRepair(int argc, char** argv) {
 
   const auto start = std::chrono::steady_clock::now();
   const ClipSource clip(video);
-  const MaskSequence ref = ReadMaskFolder(reference, true);
-  const RepairReference ref_motion(ref.masks, ref.images, options.repair.points);
+  std::optional<RepairReference> ref_motion;
+  if (!self) {
+    const MaskSequence ref = ReadMaskFolder(reference, true);
+    ref_motion.emplace(ref.masks, ref.images, options.repair.points);
+  }
 
   std::optional<OutputFolder> folder;
   std::optional<VideoWriter> writer;
@@ -93,7 +99,7 @@ int RunRepair(int argc, char** argv) {
     folder.emplace(output, inputs, force);
   Progress bar("repair", clip.frames(), quiet);
   const ClipRepairReport report = RepairClip(
-      clip, ref_motion, options,
+      clip, ref_motion ? &*ref_motion : nullptr, options,
       [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {
         if (writer) {
           writer->Write(frame);
@@ -122,6 +128,10 @@ int RunRepair(int argc, char** argv) {
          {"note", g.note},
          {"mirrored", g.mirrored},
          {"linear_mix", g.linear_mix},
+         {"reference_frames",
+          g.reference_frames.first < 0
+              ? nlohmann::json()
+              : nlohmann::json{g.reference_frames.first, g.reference_frames.second}},
          {"spans", spans},
          {"seconds", {{"search", g.search_seconds}, {"synthesis", g.synthesis_seconds}}}});
   }

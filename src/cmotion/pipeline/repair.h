@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -172,11 +173,14 @@ std::vector<SpanChoice> FindSpans(const std::vector<std::vector<double>>& before
 
 struct GapResult {
   FrameSpan gap;
-  int before = -1, after = -1;    // M_s and M_e (-1: none)
-  std::string method;             // what filled the gap
-  std::string note;               // why it differs from the one asked, if it does
-  bool mirrored = false;          // kPaper: the reference was used mirrored
-  double linear_mix = 0;          // kPaper: the weight of linear's shapes mixed in
+  int before = -1, after = -1;  // M_s and M_e (-1: none)
+  std::string method;           // what filled the gap
+  std::string note;             // why it differs from the one asked, if it does
+  bool mirrored = false;        // kPaper: the reference was used mirrored
+  double linear_mix = 0;        // kPaper: the weight of linear's shapes mixed in
+  /// The clip's frames that served as the reference (RepairClip without a
+  /// reference); -1: another clip.
+  std::pair<int, int> reference_frames{-1, -1};
   std::vector<SpanChoice> spans;  // kPaper: the best spans, best first
   std::vector<cv::Mat> frames;    // CV_8UC3, one per gap frame
   std::vector<cv::Mat> masks;     // CV_8UC1 0/255

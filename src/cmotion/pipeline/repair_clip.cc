@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <opencv2/imgproc.hpp>
@@ -279,7 +280,7 @@ void ClipRepairOptions::Check() const {
 }
 
 ClipRepairReport RepairClip(
-    const ClipSource& clip, const RepairReference& reference, const ClipRepairOptions& options,
+    const ClipSource& clip, const RepairReference* reference, const ClipRepairOptions& options,
     const std::function<void(int, const cv::Mat&, const cv::Mat&, bool)>& sink,
     const std::function<void(int, int)>& progress) {
   options.Check();
@@ -335,11 +336,11 @@ ClipRepairReport RepairClip(
     else
       gaps.push_back({i, i});
   }
-  if (options.repair.method == RepairMethod::kPaper) {
+  if (options.repair.method == RepairMethod::kPaper && reference != nullptr) {
     for (const FrameSpan& g : gaps) {
       const int need = static_cast<int>(std::ceil(options.repair.min_rate * (g.length() + 1))) + 1;
-      if (reference.frames() < need) {
-        throw InputError("--reference", "has " + std::to_string(reference.frames()) +
+      if (reference->frames() < need) {
+        throw InputError("--reference", "has " + std::to_string(reference->frames()) +
                                             " frames, too few for the gap " +
                                             std::to_string(g.first) + "-" + std::to_string(g.last) +
                                             " (at least " + std::to_string(need) + ")");
@@ -347,20 +348,36 @@ ClipRepairReport RepairClip(
     }
   }
 
-  // Each gap's context: the good frames nearest it on each side.
+  // Each gap's context: the good frames nearest it on each side; without a
+  // reference, also the runs of good frames on each side up to the next
+  // missing one (the person's own motion, their reference).
+  const bool self = reference == nullptr;
   const int sides = options.repair.context + 1;
+  const int reach = self ? std::max(sides, options.self_window) : sides;
+  struct Wanted {
+    std::size_t gap;
+    bool before, context, run;
+  };
   std::vector<GapContext> contexts(gaps.size());
-  std::map<int, std::vector<std::pair<std::size_t, bool>>> wanted;  // index -> (gap, before?)
+  std::vector<std::vector<ClipFrame>> runs[2];  // [before/after][gap], nearest first
+  runs[0].resize(gaps.size());
+  runs[1].resize(gaps.size());
+  std::map<int, std::vector<Wanted>> wanted;
   for (std::size_t g = 0; g < gaps.size(); ++g) {
     contexts[g].gap = gaps[g];
     contexts[g].background = background;
-    int found = 0;
-    for (int i = gaps[g].first - 1; i >= 0 && found < sides; --i) {
-      if (!missing[i]) wanted[i].push_back({g, true}), ++found;
-    }
-    found = 0;
-    for (int i = gaps[g].last + 1; i < n && found < sides; ++i) {
-      if (!missing[i]) wanted[i].push_back({g, false}), ++found;
+    for (const int dir : {-1, +1}) {
+      bool unbroken = true;
+      int found = 0;
+      for (int i = dir < 0 ? gaps[g].first - 1 : gaps[g].last + 1; i >= 0 && i < n && found < reach;
+           i += dir) {
+        if (missing[i]) {
+          unbroken = false;
+          continue;
+        }
+        wanted[i].push_back({g, dir < 0, found < sides, self && unbroken});
+        ++found;
+      }
     }
   }
   if (!wanted.empty()) {
@@ -368,17 +385,45 @@ ClipRepairReport RepairClip(
       const auto it = wanted.find(i);
       if (it != wanted.end()) {
         const ClipFrame frame{i, image.clone(), masks.Of(i, image)};
-        for (const auto& [g, before] : it->second) {
-          (before ? contexts[g].before : contexts[g].after).push_back(frame);
+        for (const Wanted& w : it->second) {
+          if (w.context)
+            (w.before ? contexts[w.gap].before : contexts[w.gap].after).push_back(frame);
+          if (w.run) runs[w.before ? 0 : 1][w.gap].push_back(frame);
         }
       }
       return i < wanted.rbegin()->first;
     });
   }
-  for (GapContext& c : contexts) {
+  for (std::size_t g = 0; g < contexts.size(); ++g) {
+    GapContext& c = contexts[g];
     // Before: nearest first (collected in clip order).
     std::reverse(c.before.begin(), c.before.end());
-    report.gaps.push_back(RepairGap(c, reference, options.repair));
+    if (!self) {
+      report.gaps.push_back(RepairGap(c, *reference, options.repair));
+      continue;
+    }
+    // The person's own motion on either side as the reference; the run
+    // whose best span costs less.
+    std::optional<GapResult> best;
+    for (auto& run : runs) {
+      if (static_cast<int>(run[g].size()) < options.self_min_frames) continue;
+      std::vector<cv::Mat> run_masks, run_images;
+      for (const ClipFrame& f : run[g]) run_masks.push_back(f.mask), run_images.push_back(f.image);
+      GapResult r = RepairGap(
+          c, RepairReference(run_masks, run_images, options.repair.points, options.repair.threads),
+          options.repair);
+      r.reference_frames = {run[g].front().index, run[g].back().index};
+      const double cost = r.spans.empty() ? 1e9 : r.spans[0].cost;
+      if (!best || cost < (best->spans.empty() ? 1e9 : best->spans[0].cost)) best = std::move(r);
+      run[g].clear();
+    }
+    if (!best) {
+      throw InputError("--reference", "self: gap " + std::to_string(c.gap.first) + "-" +
+                                          std::to_string(c.gap.last) + " has fewer than " +
+                                          std::to_string(options.self_min_frames) +
+                                          " good frames in a row on either side");
+    }
+    report.gaps.push_back(std::move(*best));
   }
   contexts.clear();
 

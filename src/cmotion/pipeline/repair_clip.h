@@ -76,6 +76,11 @@ struct ClipRepairOptions {
   /// clip's median height from where its two neighbours put it (and twice
   /// as far as they are apart) is abnormal.
   double position_jump = 0.5;
+  /// Without a reference (RepairClip's `reference` null): the runs of good
+  /// frames either side of each gap, up to this many frames each, are the
+  /// reference (the person's own motion); a run needs `self_min_frames`.
+  int self_window = 60;
+  int self_min_frames = 8;
   /// Frames sampled over the clip for its median background.
   int background_samples = 60;
   void Check() const;
@@ -89,13 +94,14 @@ struct ClipRepairReport {
   std::vector<GapResult> gaps;
 };
 
-/// Repairs `clip` with `reference` and calls `sink(index, frame, mask,
+/// Repairs `clip` with `reference` (null: the person's own motion either
+/// side of each gap, ClipRepairOptions::self_window) and calls `sink(index, frame, mask,
 /// repaired)` for every index 0..frames-1 in order: good frames as they
 /// are with their masks, repaired ones filled. Nothing is handed to the sink
 /// before every gap is repaired, so bad input throws first. `progress` (may
 /// be empty): (done, total) over the frames written.
 ClipRepairReport RepairClip(
-    const ClipSource& clip, const RepairReference& reference, const ClipRepairOptions& options,
+    const ClipSource& clip, const RepairReference* reference, const ClipRepairOptions& options,
     const std::function<void(int, const cv::Mat&, const cv::Mat&, bool)>& sink,
     const std::function<void(int, int)>& progress = {});
 

@@ -387,7 +387,7 @@ TEST_F(RepairClipTest, AutoFindsAbsentAndBlackedFramesAndEveryIndexIsWritten) {
   std::vector<int> order;
   std::vector<bool> repaired;
   const ClipRepairReport report = RepairClip(
-      source, reference, options, [&](int i, const cv::Mat& frame, const cv::Mat& mask, bool r) {
+      source, &reference, options, [&](int i, const cv::Mat& frame, const cv::Mat& mask, bool r) {
         EXPECT_EQ(frame.type(), CV_8UC3);
         EXPECT_EQ(mask.size(), frame.size());
         order.push_back(i);
@@ -408,6 +408,39 @@ TEST_F(RepairClipTest, AutoFindsAbsentAndBlackedFramesAndEveryIndexIsWritten) {
     EXPECT_EQ(order[i], i);
     EXPECT_EQ(repaired[i], found.count(i) == 1) << i;
   }
+}
+
+TEST_F(RepairClipTest, WithoutAReferenceThePersonsOwnMotionServes) {
+  // A 40-frame walk with frames 18-23 absent: the good runs either side
+  // (frames 0-17 and 24-39, each most of a 24-frame cycle) are the
+  // reference candidates. Measured: IoU 0.96 over the gap; hold 0.37.
+  puppet::SequenceOptions co;
+  co.body = puppet::BodyPreset("stocky");
+  co.frames = 40;
+  const Rendered clip = Render(co);
+  for (int t = 0; t < 40; ++t) {
+    if (t >= 18 && t <= 23) continue;
+    WritePng(dir_ / FrameName(t), clip.images[t]);
+    WritePng(dir_ / MaskName(t), clip.masks[t]);
+  }
+  ClipRepairOptions options;
+  options.repair.points = 120;
+  std::vector<cv::Mat> masks(40);
+  const ClipRepairReport report = RepairClip(
+      ClipSource(dir_), nullptr, options,
+      [&](int i, const cv::Mat&, const cv::Mat& mask, bool) { masks[i] = mask.clone(); });
+  ASSERT_EQ(report.gaps.size(), 1u);
+  const GapResult& g = report.gaps[0];
+  EXPECT_EQ(g.method, "paper");
+  EXPECT_TRUE(g.reference_frames == std::make_pair(0, 17) ||
+              g.reference_frames == std::make_pair(24, 39));
+  double iou = 0, hold = 0;
+  for (int t = 18; t <= 23; ++t) {
+    iou += CompareMasks(masks[t], clip.masks[t]).iou / 6;
+    hold += CompareMasks(clip.masks[17], clip.masks[t]).iou / 6;
+  }
+  EXPECT_GT(iou, hold + 0.2) << iou << " vs hold " << hold;
+  EXPECT_GT(iou, 0.8) << iou;
 }
 
 }  // namespace
