@@ -75,6 +75,13 @@ mkdir -p "$work/a3" && cp "$work/a/mask_000"[0-2].png "$work/a3/"
 expect_bad_input "no arguments" "" -- "$bin"
 expect_bad_input "unknown command" "" -- "$bin" frobnicate
 expect_bad_input "unknown flag" "$work/o1" -- "$bin" synth --motion walk --output "$work/o1" --bogus
+# A misspelt flag is named (with the flag meant), before a required one is
+# missed; the command is named once.
+expect_bad_input "misspelt flag" "" -- "$bin" animate --image x.png --refrence y --output "$work/o1b"
+grep -q "^cmotion animate: error: --refrence: unknown flag (did you mean --reference?)" "$work/stderr" \
+  && pass || fail "misspelt flag message: $(cat "$work/stderr")"
+expect_bad_input "bad choice" "" -- "$bin" animate --image x.png --reference y --output "$work/o1c" --synthesis rigid
+[ "$(grep -o 'cmotion animate' "$work/stderr" | wc -l)" -eq 1 ] && pass || fail "prefix twice: $(cat "$work/stderr")"
 expect_bad_input "missing --output" "" -- "$bin" synth --motion walk
 expect_bad_input "unknown motion" "$work/o2" -- "$bin" synth --motion moonwalk --output "$work/o2"
 expect_bad_input "unknown body" "$work/o3" -- "$bin" synth --body giant --output "$work/o3"

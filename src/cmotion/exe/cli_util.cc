@@ -1,7 +1,11 @@
 #include "cmotion/exe/cli_util.h"
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <regex>
+#include <string>
+#include <vector>
 
 #include "cmotion/core/error.h"
 
@@ -20,6 +24,38 @@ cv::Size ParseSize(const std::string& text, const std::string& flag) {
   return size;
 }
 
+namespace {
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean --x?)" for the app's long flag nearest `name`, if near.
+std::string Suggestion(const CLI::App& app, const std::string& name) {
+  std::string best;
+  int best_distance = 3;
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& long_name : option->get_lnames()) {
+      const int d = EditDistance(name, "--" + long_name);
+      if (d < best_distance) best_distance = d, best = "--" + long_name;
+    }
+  }
+  return best.empty() ? "" : " (did you mean " + best + "?)";
+}
+
+}  // namespace
+
 bool ParseOrExit(CLI::App& app, int argc, char** argv, int* exit_code) {
   try {
     app.parse(argc, argv);
@@ -31,7 +67,31 @@ bool ParseOrExit(CLI::App& app, int argc, char** argv, int* exit_code) {
     *exit_code = 0;
     return true;
   } catch (const CLI::ParseError& e) {
-    throw InputError(app.get_name(), e.what());
+    // A misspelt flag is named first: CLI11 checks the required flags
+    // before it looks at the ones it does not know.
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg.size() < 2 || arg[0] != '-' || std::isdigit(static_cast<unsigned char>(arg[1])) ||
+          arg == "--") {
+        continue;
+      }
+      const std::string name = arg.substr(0, arg.find('='));
+      if (app.get_option_no_throw(name) != nullptr) continue;
+      throw InputError(
+          name, "unknown flag" + Suggestion(app, name) + " (see " + app.get_name() + " --help)");
+    }
+    // CLI11's message names the flag first ("--x: ..."): it becomes the
+    // subject, so that the command is not named twice.
+    const std::string what = e.what();
+    const std::size_t colon = what.find(": ");
+    if (what.rfind("--", 0) == 0 && colon != std::string::npos) {
+      throw InputError(what.substr(0, colon), what.substr(colon + 2));
+    }
+    const std::size_t space = what.find(' ');
+    if (what.rfind("--", 0) == 0 && space != std::string::npos) {
+      throw InputError(what.substr(0, space), what.substr(space + 1));  // "--x is required"
+    }
+    throw InputError("command line", what);
   }
   return false;
 }
