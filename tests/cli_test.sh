@@ -200,6 +200,11 @@ n=$(ls "$work/anim_slow" | grep -c '^frame_'); [ "$n" -eq 15 ] && pass || fail "
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim_long" --frames 11 -q && pass || fail "animate --frames"
 n=$(ls "$work/anim_long" | grep -c '^frame_'); [ "$n" -eq 11 ] && pass || fail "animate --frames 11 wrote $n frames"
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refw" --output "$work/anim_still" --travel 0 -q && pass || fail "animate --travel 0"
+python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["travel"] == 0' \
+  "$work/anim_still/run.json" && pass || fail "animate --travel run.json"
+expect_bad_input "animate bad travel" "$work/an11" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an11" --travel -1
 expect_bad_input "animate bad speed" "$work/an10" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an10" --speed 0
 expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"
 expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"

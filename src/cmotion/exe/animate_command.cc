@@ -139,6 +139,11 @@ int RunAnimate(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--force", force,
                "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_option("--travel", options.travel,
+                 "how much of the reference's travel the person follows (1: as the reference, "
+                 "scaled by the height ratio; 0: in place; its up-and-down motion is kept)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   app.add_option("--speed", options.speed,
                  "play the motion this many times as fast as the reference (0.5: half speed; the "
                  "frames between the reference's interpolated along its trajectories)")
@@ -252,6 +257,7 @@ int RunAnimate(int argc, char** argv) {
                             {"reference_colours", colours},
                             {"start", result.start},
                             {"speed", options.speed},
+                            {"travel", options.travel},
                             {"frames", options.frames}}},
                           {"seconds",
                            {{"contours", tm.contours},

@@ -63,6 +63,7 @@ void AnimateOptions::Check() const {
   perspective_options.Check();
   CMOTION_CHECK(times.empty() || times[0] == 0) << "AnimateOptions.times starts at 0";
   CMOTION_CHECK(speed > 0 && speed <= 100) << "AnimateOptions.speed";
+  CMOTION_CHECK(travel >= 0 && travel <= 10) << "AnimateOptions.travel";
   CMOTION_CHECK(frames >= 0) << "AnimateOptions.frames";
   for (double t : times) CMOTION_CHECK(std::isfinite(t)) << "AnimateOptions.times";
 }
@@ -197,7 +198,18 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   const Eigen::VectorXd partner = photo_to_ref.target_arc / perimeter0 * n_ref;
   const double ratio = ContourHeight(s1) / std::max(1.0, ContourHeight(m[0]));
   const ShapeSynthesizer synthesizer(s1, partner, n_ref, ratio, options.synthesis);
-  const std::vector<Eigen::Vector2d> root = TrackRoot(traj);
+  std::vector<Eigen::Vector2d> root = TrackRoot(traj);
+  // Less of the reference's travel: each frame moved back by the rest of
+  // its root's horizontal motion (put back for the carving's reference
+  // mask, which stays where the reference is).
+  std::vector<Eigen::Vector2d> untravelled(traj.size(), Eigen::Vector2d::Zero());
+  if (options.travel != 1.0) {
+    for (std::size_t t = 0; t < traj.size(); ++t) {
+      untravelled[t].x() = (1.0 - options.travel) * (root[t].x() - root[0].x());
+      traj[t].colwise() -= untravelled[t];
+      root[t] -= untravelled[t];
+    }
+  }
   // Where the sides of the carved gaps lie, from the two bodies' widths: a
   // slimmer photo's gaps are widened (by at most 5% of its height); a
   // stouter one's are not narrowed, which closes the narrow gaps between a
@@ -267,7 +279,8 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
             cv::Rect(0, 0, alpha.cols, alpha.rows);
         const cv::Mat carried = CarryReferenceMask(
             reference[start + nearest[t]], targets,
-            RestorePerspective(result.perspective, nearest[t], synthesizer.PartnerPoints(traj[t])),
+            RestorePerspective(result.perspective, nearest[t],
+                               synthesizer.PartnerPoints(traj[t]).colwise() + untravelled[t]),
             roi, alpha.size(), 4);
         keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);

@@ -78,6 +78,11 @@ struct AnimateOptions {
   /// its last step).
   double speed = 1.0;
   int frames = 0;
+  /// How much of the reference's travel (its root's horizontal motion) the
+  /// person follows: 1 as the reference (scaled by the height ratio), 0 in
+  /// place, 0.5 half as far. Its vertical motion (a squat's hips going
+  /// down, a jump) is kept whatever the travel.
+  double travel = 1.0;
   /// Resample on the contour manifold (its back-projected postures) rather
   /// than linearly between the trajectories' own frames.
   bool resample_on_manifold = false;

@@ -1,7 +1,11 @@
 #include "cmotion/pipeline/animate.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+
+#include "cmotion/puppet/sequence.h"
 
 namespace cmotion {
 namespace {
@@ -35,6 +39,43 @@ TEST(Animate, CarvingMarginFollowsTheLimbWidthDifference) {
   EXPECT_NEAR(InnerMargin(6, gain), margin - gain * 3, 0.75);
   EXPECT_DOUBLE_EQ(InnerMargin(18, gain), margin);
   EXPECT_DOUBLE_EQ(InnerMargin(6, 0), margin);
+}
+
+// A walking figure's photo driven by the adult's walk: with --travel 0 it
+// walks on the spot (its centroid within a tenth of its height of where it
+// starts), with 1 it travels as the reference does, scaled (measured over
+// the 12 frames: 0.4 px and 52.9 px for a figure 184 px tall).
+TEST(Animate, TravelZeroWalksOnTheSpot) {
+  puppet::SequenceOptions ro;
+  ro.frames = 12;
+  ro.timing.travel = 1;
+  ro.render.size = cv::Size(480, 300);
+  ro.render.background = puppet::Background::kPlain;
+  const puppet::Sequence ref = puppet::GenerateSequence(ro);
+  std::vector<cv::Mat> masks;
+  for (const puppet::Pose& pose : ref.poses) {
+    cv::Mat mask;
+    puppet::RenderPose(pose, ro.render, nullptr, &mask);
+    masks.push_back(mask);
+  }
+  puppet::SequenceOptions po = ro;
+  po.body = puppet::BodyPreset("stocky");
+  po.frames = 1;
+  cv::Mat image, mask;
+  puppet::RenderPose(puppet::GenerateSequence(po).poses[0], po.render, &image, &mask);
+  cv::cvtColor(image, image, cv::COLOR_BGRA2BGR, 3);
+  auto drift = [&](double travel) {
+    AnimateOptions options;
+    options.travel = travel;
+    options.background = BackgroundMode::kTransparent;
+    const AnimateResult r = Animate(image, mask, masks, {}, options);
+    const cv::Moments a = cv::moments(r.masks.front(), true), b = cv::moments(r.masks.back(), true);
+    return b.m10 / b.m00 - a.m10 / a.m00;
+  };
+  const double height = cv::boundingRect(mask).height;
+  const double still = drift(0), moving = drift(1);
+  EXPECT_LT(std::abs(still), 0.1 * height) << still;
+  EXPECT_GT(std::abs(moving), 0.2 * height) << moving;
 }
 
 }  // namespace
