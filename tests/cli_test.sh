@@ -204,6 +204,18 @@ n=$(ls "$work/anim_long" | grep -c '^frame_'); [ "$n" -eq 11 ] && pass || fail "
   --reference "$work/refw" --output "$work/anim_still" --travel 0 -q && pass || fail "animate --travel 0"
 python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["travel"] == 0' \
   "$work/anim_still/run.json" && pass || fail "animate --travel run.json"
+# Leaving the picture is warned of, quiet or not, and run.json says where.
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/a" --output "$work/anim_far" --travel 5 -q 2>"$work/warn" && pass || fail "animate --travel 5"
+python3 - "$work/anim_far/run.json" "$work/warn" <<'PY2' && pass || fail "animate leaving the picture: $(cat "$work/warn")"
+import json, sys
+at = json.load(open(sys.argv[1]))["leaves_picture_at"]
+warn = open(sys.argv[2]).read()
+assert at >= 1, at
+assert "warning: the person leaves the picture at frame %d" % at in warn, warn
+PY2
+python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["leaves_picture_at"] == -1' "$work/anim_still/run.json" \
+  && pass || fail "animate --travel 0 stays in the picture"
 expect_bad_input "animate bad travel" "$work/an11" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an11" --travel -1
 expect_bad_input "animate bad speed" "$work/an10" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an10" --speed 0
 expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"

@@ -267,6 +267,7 @@ int RunAnimate(int argc, char** argv) {
                             {"frames", tm.frames},
                             {"total", total}}}};
     if (!result.start_distances.empty()) run["start_distances"] = result.start_distances;
+    run["leaves_picture_at"] = result.leaves_picture_at;
     if (options.carve) run["carve_inner_margin"] = result.carve_inner_margin;
     if (options.perspective) {
       run["perspective"] = {{"applied", result.perspective.applied},
@@ -277,6 +278,11 @@ int RunAnimate(int argc, char** argv) {
     const std::string text = run.dump(1) + "\n";
     WriteFileAtomically(out / "run.json", text.data(), text.size());
     out.Commit();
+  }
+  if (result.leaves_picture_at >= 0) {
+    // A warning, quiet or not: the frames are written, but the person is cut.
+    std::cerr << "cmotion animate: warning: the person leaves the picture at frame "
+              << result.leaves_picture_at << " (--travel 0 keeps them in place)\n";
   }
   if (!quiet) {
     std::cerr << "cmotion animate: " << result.frames.size() << " frames in " << total << " s -> "

@@ -256,6 +256,12 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   for (int t = 0; t < frames; ++t) {
     const Points2 targets = synthesizer.Synthesize(traj[0], traj[t], root[t] - root[0]);
     const Points2 vertices = t == 0 ? mesh.vertices : arap.Solve(targets);
+    if (result.leaves_picture_at < 0 && vertices.cols() > 0 &&
+        (vertices.row(0).minCoeff() < -2 || vertices.row(1).minCoeff() < -2 ||
+         vertices.row(0).maxCoeff() > photo.cols + 1 ||
+         vertices.row(1).maxCoeff() > photo.rows + 1)) {
+      result.leaves_picture_at = t;
+    }
     cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
     cv::Mat alpha;
     cv::extractChannel(person, alpha, 3);

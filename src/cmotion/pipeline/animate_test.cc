@@ -64,18 +64,27 @@ TEST(Animate, TravelZeroWalksOnTheSpot) {
   cv::Mat image, mask;
   puppet::RenderPose(puppet::GenerateSequence(po).poses[0], po.render, &image, &mask);
   cv::cvtColor(image, image, cv::COLOR_BGRA2BGR, 3);
-  auto drift = [&](double travel) {
+  auto run = [&](double travel) {
     AnimateOptions options;
     options.travel = travel;
     options.background = BackgroundMode::kTransparent;
-    const AnimateResult r = Animate(image, mask, masks, {}, options);
+    return Animate(image, mask, masks, {}, options);
+  };
+  auto drift = [](const AnimateResult& r) {
     const cv::Moments a = cv::moments(r.masks.front(), true), b = cv::moments(r.masks.back(), true);
     return b.m10 / b.m00 - a.m10 / a.m00;
   };
   const double height = cv::boundingRect(mask).height;
-  const double still = drift(0), moving = drift(1);
-  EXPECT_LT(std::abs(still), 0.1 * height) << still;
-  EXPECT_GT(std::abs(moving), 0.2 * height) << moving;
+  const AnimateResult still = run(0), moving = run(1);
+  EXPECT_LT(std::abs(drift(still)), 0.1 * height) << drift(still);
+  EXPECT_GT(std::abs(drift(moving)), 0.2 * height) << drift(moving);
+  EXPECT_EQ(still.leaves_picture_at, -1);
+  EXPECT_EQ(moving.leaves_picture_at, -1);
+  // Ten times the travel takes the person out of the 480 px picture
+  // (52.9 px in 12 frames at 1, from x = 106): from about frame 8 on.
+  const AnimateResult far = run(10);
+  EXPECT_GE(far.leaves_picture_at, 4);
+  EXPECT_LE(far.leaves_picture_at, 11);
 }
 
 }  // namespace
