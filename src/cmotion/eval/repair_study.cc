@@ -10,25 +10,7 @@
 #include "cmotion/segment/silhouettes.h"
 
 namespace cmotion {
-namespace {
-
-struct Rendered {
-  std::vector<cv::Mat> images, masks;
-};
-
-Rendered Render(const puppet::SequenceOptions& o) {
-  const puppet::Sequence seq = puppet::GenerateSequence(o);
-  Rendered r;
-  r.images.resize(seq.poses.size());
-  r.masks.resize(seq.poses.size());
-  for (std::size_t t = 0; t < seq.poses.size(); ++t) {
-    puppet::RenderPose(seq.poses[t], o.render, &r.images[t], &r.masks[t]);
-    if (r.images[t].channels() == 4) cv::cvtColor(r.images[t], r.images[t], cv::COLOR_BGRA2BGR);
-  }
-  return r;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
   CMOTION_CHECK(options.clip_frames >= 8) << "RepairStudyOptions.clip_frames";
@@ -45,7 +27,7 @@ std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
     // Wide enough that the walk and the run stay in the picture.
     ro.render.size = cv::Size(720, 300);
     ro.timing.travel = 0.5;
-    const Rendered ref = Render(ro);
+    const puppet::RenderedSequence ref = puppet::RenderSequence(ro, true);
     const RepairReference reference(ref.masks, ref.images, options.repair.points);
     for (const std::string& body : options.bodies) {
       puppet::SequenceOptions co;
@@ -53,7 +35,7 @@ std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
       co.body = puppet::BodyPreset(body);
       co.frames = options.clip_frames;
       co.render.size = cv::Size(720, 300);  // the run stays in the picture
-      const Rendered clip = Render(co);
+      const puppet::RenderedSequence clip = puppet::RenderSequence(co, true);
       for (int length : options.gaps) {
         CMOTION_CHECK(length + 2 * (options.repair.context + 1) <= options.clip_frames)
             << "gap of " << length << " in a clip of " << options.clip_frames;

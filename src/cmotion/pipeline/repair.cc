@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <regex>
 
 #include <opencv2/imgproc.hpp>
@@ -13,6 +12,7 @@
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
+#include "cmotion/core/median.h"
 #include "cmotion/core/parallel.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/match/correspondence.h"
@@ -36,21 +36,18 @@ Eigen::MatrixXd HistogramsOf(const cv::Mat& mask, int points, const std::string&
   return Describe(ExtractContour(mask, co, what)).histograms;
 }
 
-// D(frame, reference t) for every t (eq. 16).
-std::vector<double> DistancesToReference(const ClipFrame& frame, const RepairReference& reference,
-                                         bool mirrored, int points) {
-  const Eigen::MatrixXd h =
-      HistogramsOf(frame.mask, points, "the mask of frame " + std::to_string(frame.index));
+Eigen::MatrixXd HistogramsOf(const ClipFrame& frame, int points) {
+  return HistogramsOf(frame.mask, points, "the mask of frame " + std::to_string(frame.index));
+}
+
+// D(frame, reference t) for every t (eq. 16), from the frame's histograms.
+std::vector<double> DistancesToReference(const Eigen::MatrixXd& h, const RepairReference& reference,
+                                         bool mirrored) {
   std::vector<double> d(reference.frames());
   for (int t = 0; t < reference.frames(); ++t) {
     d[t] = ShapeDistanceFromHistograms(h, reference.histograms(t, mirrored));
   }
   return d;
-}
-
-double Median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 // A distance table at fractional reference time `tau` (inside [0, m-1]).
@@ -118,24 +115,20 @@ void FillByHold(const ClipFrame& from, GapResult* result) {
   }
 }
 
-// The person of `from` carried along the contours interpolated from its own
-// to its partners on `to`, one RGBA layer per gap frame (k = 1..count).
-std::vector<cv::Mat> LinearLayers(const ClipFrame& from, const ClipFrame& to, int count,
-                                  int points) {
-  ContourOptions co;
-  co.points = points;
-  const Contour a =
-      ExtractContour(from.mask, co, "the mask of frame " + std::to_string(from.index));
-  const Contour b = ExtractContour(to.mask, co, "the mask of frame " + std::to_string(to.index));
-  const Correspondence c = Correspond(Describe(a), Describe(b));
-  const TriangleMesh mesh = TriangulateContour(a);
+// The person of `from` (its contour described as `a`) carried along the
+// contours interpolated from its own to its partners on `b`, one RGBA layer
+// per gap frame (k = 1..count).
+std::vector<cv::Mat> LinearLayers(const ClipFrame& from, const DescribedContour& a,
+                                  const DescribedContour& b, int count) {
+  const Correspondence c = Correspond(a, b);
+  const TriangleMesh mesh = TriangulateContour(a.points);
   std::vector<int> handles(mesh.boundary_handles);
   for (int i = 0; i < mesh.boundary_handles; ++i) handles[i] = i;
   const ArapDeformer arap(mesh, handles);
   std::vector<cv::Mat> layers;
   for (int k = 1; k <= count; ++k) {
     const double w = static_cast<double>(k) / (count + 1);
-    const Points2 targets = (1 - w) * a + w * c.target_points;
+    const Points2 targets = (1 - w) * a.points + w * c.target_points;
     layers.push_back(RenderTexture(from.image, mesh, arap.Solve(targets), from.image.size()));
   }
   return layers;
@@ -200,20 +193,27 @@ cv::Mat BackgroundFor(const GapContext& context) {
 // Both ends' persons carried along the interpolated contours, blended.
 std::vector<cv::Mat> LinearGapLayers(const GapContext& context, int points) {
   const int count = context.gap.length();
-  std::vector<cv::Mat> b = LinearLayers(context.after[0], context.before[0], count, points);
+  ContourOptions co;
+  co.points = points;
+  const ClipFrame &s = context.before[0], &e = context.after[0];
+  const DescribedContour ds =
+      Describe(ExtractContour(s.mask, co, "the mask of frame " + std::to_string(s.index)));
+  const DescribedContour de =
+      Describe(ExtractContour(e.mask, co, "the mask of frame " + std::to_string(e.index)));
+  std::vector<cv::Mat> b = LinearLayers(e, de, ds, count);
   std::reverse(b.begin(), b.end());
-  return BlendAcrossGap(LinearLayers(context.before[0], context.after[0], count, points), b);
+  return BlendAcrossGap(LinearLayers(s, ds, de, count), b);
 }
 
-void FillByLinear(const GapContext& context, int points, GapResult* result) {
-  Composite(LinearGapLayers(context, points), BackgroundFor(context), result);
-}
-
-// A gap with one side: held, and said so.
-void FillOneSided(const GapContext& context, GapResult* result) {
-  result->method = "hold";
-  result->note = "a gap at the clip's end has one side: held";
-  FillByHold(context.before.empty() ? context.after[0] : context.before[0], result);
+// Linear between the two ends; a gap with one side held. `method` says which.
+void FillByLinearOrHold(const GapContext& context, int points, GapResult* result) {
+  if (!context.before.empty() && !context.after.empty()) {
+    result->method = "linear";
+    Composite(LinearGapLayers(context, points), BackgroundFor(context), result);
+  } else {
+    result->method = "hold";
+    FillByHold(context.before.empty() ? context.after[0] : context.before[0], result);
+  }
 }
 
 // The person's travel per frame forward in time over a side's context frames
@@ -276,13 +276,17 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
   const ClipFrame* ends[2] = {context.before.empty() ? nullptr : &context.before[0],
                               context.after.empty() ? nullptr : &context.after[0]};
   double score[2] = {0, 0};
+  Eigen::MatrixXd end_histograms[2];
+  for (int side = 0; side < 2; ++side) {
+    if (ends[side] != nullptr) end_histograms[side] = HistogramsOf(*ends[side], options.points);
+  }
   ParallelFor(
       options.allow_mirror ? 4 : 2,
       [&](int job) {
         const int flip = job / 2, side = job % 2;
         if (ends[side] == nullptr) return;
         (side == 0 ? near : far)[flip] =
-            DistancesToReference(*ends[side], reference, flip == 1, options.points);
+            DistancesToReference(end_histograms[side], reference, flip == 1);
       },
       options.threads);
   for (int flip = 0; flip < (options.allow_mirror ? 2 : 1); ++flip) {
@@ -310,7 +314,7 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
         const int k = 1 + (is_before ? job : job - more_before);
         const ClipFrame& frame = is_before ? context.before[k] : context.after[k];
         (is_before ? before : after)[k] =
-            DistancesToReference(frame, reference, mirrored, options.points);
+            DistancesToReference(HistogramsOf(frame, options.points), reference, mirrored);
       },
       options.threads);
   SpanHeights heights;
@@ -328,13 +332,7 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
   const bool two_sided = !context.before.empty() && !context.after.empty();
   auto fall_back = [&](const std::string& why) {
     result->note = why;
-    if (two_sided) {
-      result->method = "linear";
-      FillByLinear(context, options.points, result);
-    } else {
-      result->method = "hold";
-      FillByHold(context.before.empty() ? context.after[0] : context.before[0], result);
-    }
+    FillByLinearOrHold(context, options.points, result);
   };
   if (result->spans.empty()) {
     fall_back("no reference span fits the gap at rates " + std::to_string(options.min_rate) + "-" +
@@ -711,16 +709,13 @@ GapResult RepairGap(const GapContext& context, const RepairReference& reference,
       FillByHold(context.before.empty() ? context.after[0] : context.before[0], &result);
       break;
     case RepairMethod::kLinear:
-      if (two_sided)
-        FillByLinear(context, options.points, &result);
-      else
-        FillOneSided(context, &result);
-      break;
     case RepairMethod::kFlow:
-      if (two_sided)
+      if (two_sided && options.method == RepairMethod::kFlow) {
         FillByFlow(context.before[0], context.after[0], &result);
-      else
-        FillOneSided(context, &result);
+      } else {
+        FillByLinearOrHold(context, options.points, &result);
+        if (!two_sided) result.note = "a gap at the clip's end has one side: held";
+      }
       break;
   }
   result.synthesis_seconds = Since(t0);

@@ -11,6 +11,7 @@
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
+#include "cmotion/core/median.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
@@ -26,12 +27,6 @@ cv::Mat AsBgr(cv::Mat image) {
   if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
   if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
   return image;
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 // Where the person's masks come from, and each frame's.

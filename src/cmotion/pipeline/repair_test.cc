@@ -157,22 +157,7 @@ TEST(BlendAcrossGap, MovesAndFadesFromOneRenderingToTheOther) {
   EXPECT_EQ(alpha.at<uchar>(50, 108), 0);  // outside both
 }
 
-struct Rendered {
-  std::vector<cv::Mat> images, masks;
-};
-
-Rendered Render(const puppet::SequenceOptions& o) {
-  const puppet::Sequence seq = puppet::GenerateSequence(o);
-  Rendered r;
-  for (const puppet::Pose& pose : seq.poses) {
-    cv::Mat image, mask;
-    puppet::RenderPose(pose, o.render, &image, &mask);
-    if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
-    r.images.push_back(image);
-    r.masks.push_back(mask);
-  }
-  return r;
-}
+using Rendered = puppet::RenderedSequence;
 
 // A stocky figure's walk with frames 16..23 cut out, the adult walking at
 // another speed and phase as the reference.
@@ -183,7 +168,7 @@ struct WalkGap {
     puppet::SequenceOptions co;
     co.body = puppet::BodyPreset("stocky");
     co.frames = 40;
-    clip = Render(co);
+    clip = puppet::RenderSequence(co, true);
     puppet::SequenceOptions ro;
     ro.frames = 60;
     ro.timing.speed = 0.8;
@@ -191,7 +176,7 @@ struct WalkGap {
     ro.timing.travel = 0.5;
     ro.render.size = cv::Size(720, 300);
     ro.render.background = puppet::Background::kPlain;
-    ref = Render(ro);
+    ref = puppet::RenderSequence(ro, true);
     context.gap = {16, 23};
     std::vector<cv::Mat> good;
     for (int t = 0; t < 40; ++t) {
@@ -319,12 +304,12 @@ TEST(Animate, TimesAtTheReferencesOwnFramesGiveItsOwnFrames) {
   ro.motion = "wave";
   ro.frames = 6;
   ro.render.background = puppet::Background::kPlain;
-  const Rendered ref = Render(ro);
+  const Rendered ref = puppet::RenderSequence(ro, true);
   puppet::SequenceOptions po;
   po.motion = "wave";
   po.body = puppet::BodyPreset("child");
   po.frames = 1;
-  const Rendered photo = Render(po);
+  const Rendered photo = puppet::RenderSequence(po, true);
   AnimateOptions plain;
   const AnimateResult a = Animate(photo.images[0], photo.masks[0], ref.masks, ref.images, plain);
   AnimateOptions timed;
@@ -363,7 +348,7 @@ TEST_F(RepairClipTest, AutoFindsAbsentAndBlackedFramesAndEveryIndexIsWritten) {
   puppet::SequenceOptions co;
   co.body = puppet::BodyPreset("child");
   co.frames = 30;
-  const Rendered clip = Render(co);
+  const Rendered clip = puppet::RenderSequence(co, true);
   // Frames 10-12 absent, 20 and 21 blacked out (their masks left as well:
   // the frame's image says it is damaged).
   for (int t = 0; t < 30; ++t) {
@@ -378,7 +363,7 @@ TEST_F(RepairClipTest, AutoFindsAbsentAndBlackedFramesAndEveryIndexIsWritten) {
   ro.timing.travel = 0.5;
   ro.render.size = cv::Size(720, 300);
   ro.render.background = puppet::Background::kPlain;
-  const Rendered ref = Render(ro);
+  const Rendered ref = puppet::RenderSequence(ro, true);
   const RepairReference reference(ref.masks, ref.images, 120);
   ClipRepairOptions options;
   options.repair.points = 120;
@@ -417,7 +402,7 @@ TEST_F(RepairClipTest, WithoutAReferenceThePersonsOwnMotionServes) {
   puppet::SequenceOptions co;
   co.body = puppet::BodyPreset("stocky");
   co.frames = 40;
-  const Rendered clip = Render(co);
+  const Rendered clip = puppet::RenderSequence(co, true);
   for (int t = 0; t < 40; ++t) {
     if (t >= 18 && t <= 23) continue;
     WritePng(dir_ / FrameName(t), clip.images[t]);

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
@@ -207,6 +208,20 @@ void ValidateSequenceMeta(const nlohmann::json& meta, const std::string& source)
     if (parts.size() != kPartCount) fail(where + ".parts: expected 16 parts");
     require(f, "angles", vt::object, where);
   }
+}
+
+RenderedSequence RenderSequence(const SequenceOptions& options, bool bgr) {
+  const Sequence sequence = GenerateSequence(options);
+  RenderedSequence out;
+  out.images.resize(sequence.poses.size());
+  out.masks.resize(sequence.poses.size());
+  for (std::size_t t = 0; t < sequence.poses.size(); ++t) {
+    RenderPose(sequence.poses[t], options.render, &out.images[t], &out.masks[t]);
+    if (bgr && out.images[t].channels() == 4) {
+      cv::cvtColor(out.images[t], out.images[t], cv::COLOR_BGRA2BGR);
+    }
+  }
+  return out;
 }
 
 void WriteSequenceFolder(const Sequence& sequence, const SequenceOptions& options,

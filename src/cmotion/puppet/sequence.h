@@ -58,6 +58,14 @@ nlohmann::json SequenceMeta(const Sequence& sequence, const SequenceOptions& opt
 /// first problem.
 void ValidateSequenceMeta(const nlohmann::json& meta, const std::string& source);
 
+/// Every frame of `options`' sequence rendered in memory: colours as
+/// RenderPose gives them (BGR, or BGRA on a transparent background; with
+/// `bgr`, always BGR) and masks.
+struct RenderedSequence {
+  std::vector<cv::Mat> images, masks;
+};
+RenderedSequence RenderSequence(const SequenceOptions& options, bool bgr = false);
+
 /// Renders every frame of `sequence` and writes the frame folder `output`
 /// atomically: frame_NNNN.png, mask_NNNN.png, meta.json.
 void WriteSequenceFolder(const Sequence& sequence, const SequenceOptions& options,
