@@ -24,6 +24,8 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/manifold/contour_manifold_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/synth/shape_synthesis_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/segment/silhouettes_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/segment/tracks_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/segment/vibe_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/render/render_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/animate_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/carve_test.cc

@@ -163,14 +163,42 @@ expect_bad_input "manifold one frame" "$work/m3.png" -- "$bin" manifold --refere
 expect_bad_input "manifold mixed sizes" "$work/m4.png" -- "$bin" manifold --reference "$work/pp" --output "$work/m4.png"
 
 # --- silhouettes ----------------------------------------------------------------
-# The figure walking over its textured scene, as a folder of frames: the
-# median background recovers its masks (measured IoU 0.992).
+# The figure walking over its textured scene, as a folder of frames: ViBe
+# (the default) recovers its masks at IoU 0.945 (measured), the median of
+# the 20 frames at 0.973 (MOG2 takes this slow walker for background).
 "$bin" synth --motion walk --body adult --frames 20 --output "$work/sil_in" -q
 "$bin" silhouettes --input "$work/sil_in" --output "$work/sil" --track 85,184 -q && pass || fail "silhouettes"
 n=$(ls "$work/sil" | grep -c '^mask_'); [ "$n" -eq 20 ] && pass || fail "silhouettes wrote $n masks"
 "$bin" eval --pred "$work/sil" --truth "$work/sil_in" --json >"$work/sil_eval.json" && pass || fail "silhouettes eval"
-python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.95, e['mean']['iou']" \
+python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.93, e['mean']['iou']" \
   "$work/sil_eval.json" && pass || fail "silhouettes IoU"
+"$bin" silhouettes --input "$work/sil_in" --output "$work/sil_med" --track 85,184 --method median -q \
+  && "$bin" eval --pred "$work/sil_med" --truth "$work/sil_in" --json >"$work/sil_med.json" && pass || fail "silhouettes median"
+python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.96, e['mean']['iou']" \
+  "$work/sil_med.json" && pass || fail "silhouettes median IoU"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["method"] == "vibe" and j["first"] == 0 and j["last"] == 19 and j["stopped_at"] == -1 and j["track"]["clean"], j' \
+  "$work/sil/run.json" && pass || fail "silhouettes run.json"
+# Every person: the figure's track, at the video's frame numbers.
+"$bin" silhouettes --input "$work/sil_in" --output "$work/sil_all" --all --from 2 --overlay "$work/sil_all.mp4" -q \
+  && pass || fail "silhouettes --all"
+python3 - "$work/sil_all/tracks.json" <<'PY' && pass || fail "silhouettes --all tracks.json"
+import json, sys
+t = json.load(open(sys.argv[1]))["tracks"]
+best = max(t, key=lambda r: r["clean_frames"])
+assert best["first"] == 2 and best["last"] == 19 and best["clean"], best
+assert set(best) >= {"id", "first", "last", "frames", "clean", "box"}, best
+PY
+[ -f "$work/sil_all/track_000/mask_0002.png" ] && [ -f "$work/sil_all/track_000/frame_0019.png" ] \
+  && [ ! -e "$work/sil_all/track_000/mask_0001.png" ] && pass || fail "silhouettes --all numbering"
+[ -s "$work/sil_all.mp4" ] && pass || fail "silhouettes --overlay"
+"$bin" silhouettes --input "$work/sil_in" --output "$work/sil_list" --all --list -q && [ -f "$work/sil_list/tracks.json" ] \
+  && [ ! -e "$work/sil_list/track_000" ] && pass || fail "silhouettes --list"
+expect_bad_input "silhouettes --list alone" "$work/sil6" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil6" --list
+expect_bad_input "silhouettes --all with --track" "$work/sil7" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil7" --all --track 85,184
+expect_bad_input "silhouettes unknown method" "$work/sil8" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil8" --method vibes
+expect_bad_input "silhouettes no such track" "$work/sil9" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil9" --track-id 40
+printf 'not a video' >"$work/broken.mp4"
+expect_bad_input "silhouettes unreadable video" "$work/sil10" -- "$bin" silhouettes --input "$work/broken.mp4" --output "$work/sil10"
 expect_bad_input "silhouettes seed off the person" "$work/sil2" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil2" --track 5,5
 expect_bad_input "silhouettes seed outside" "$work/sil3" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil3" --track 5000,5
 expect_bad_input "silhouettes bad seed" "$work/sil4" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil4" --track here
@@ -184,6 +212,34 @@ expect_bad_input "silhouettes bad range" "$work/sil5" -- "$bin" silhouettes --in
 n=$(ls "$work/anim" | grep -c '^frame_'); [ "$n" -eq 8 ] && pass || fail "animate wrote $n frames"
 python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever" and j["parameters"]["reference_colours"] == 3 and j["perspective"]["applied"] is False' \
   "$work/anim/run.json" && pass || fail "animate run.json"
+# A reference video, and a folder of its frames without masks: the person
+# is extracted (ViBe) and tracked first, and run.json says which and how.
+# (A walker: a person who stands still, waving, is part of any background
+# model learnt from the video itself.)
+"$bin" synth --motion walk --body adult --frames 24 --output "$work/refv.avi" -q
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refv.avi" --reference-range 2-21 --output "$work/anim_v" -q && pass || fail "animate video reference"
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["from"] == "extracted" and r["segmentation"] == "vibe" and r["range"] == [2, 21] and r["frames"] == [2, 21] and r["tracks"] >= 1, r' \
+  "$work/anim_v/run.json" && pass || fail "animate video reference run.json"
+n=$(ls "$work/anim_v" | grep -c '^frame_'); [ "$n" -eq 20 ] && pass || fail "animate video reference wrote $n frames (want 20)"
+"$bin" synth --motion walk --body adult --frames 20 --output "$work/refwalk" -q --background plain
+mkdir -p "$work/refonly" && cp "$work"/refwalk/frame_*.png "$work/refonly/"
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refonly" --output "$work/anim_f" -q --segmentation median && pass || fail "animate frames-only reference"
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["from"] == "extracted" and r["segmentation"] == "median", r' \
+  "$work/anim_f/run.json" && pass || fail "animate frames-only run.json"
+expect_bad_input "animate unreadable reference video" "$work/anim_b1" -- "$bin" animate --image "$work/photo/frame_0000.png" \
+  --mask "$work/photo/mask_0000.png" --reference "$work/broken.mp4" --output "$work/anim_b1"
+expect_bad_input "animate range outside the video" "$work/anim_b2" -- "$bin" animate --image "$work/photo/frame_0000.png" \
+  --mask "$work/photo/mask_0000.png" --reference "$work/refv.avi" --reference-range 10-99 --output "$work/anim_b2"
+expect_bad_input "animate range reversed" "$work/anim_b3" -- "$bin" animate --image "$work/photo/frame_0000.png" \
+  --mask "$work/photo/mask_0000.png" --reference "$work/refv.avi" --reference-range 9-3 --output "$work/anim_b3"
+expect_bad_input "animate track nowhere" "$work/anim_b4" -- "$bin" animate --image "$work/photo/frame_0000.png" \
+  --mask "$work/photo/mask_0000.png" --reference "$work/refv.avi" --track 2,2 --output "$work/anim_b4"
+expect_bad_input "animate no such track id" "$work/anim_b5" -- "$bin" animate --image "$work/photo/frame_0000.png" \
+  --mask "$work/photo/mask_0000.png" --reference "$work/refv.avi" --track-id 9 --output "$work/anim_b5"
+expect_bad_input "animate range on a mask folder" "$work/anim_b6" -- "$bin" animate --image "$work/photo/frame_0000.png" \
+  --mask "$work/photo/mask_0000.png" --reference "$work/refw" --reference-range 0-3 --output "$work/anim_b6"
 # A reference of masks alone: matched by shape, and run.json says so.
 mkdir -p "$work/refmasks" && cp "$work"/refw/mask_*.png "$work/refmasks/"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \

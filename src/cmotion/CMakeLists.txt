@@ -42,7 +42,7 @@ cmotion_add_library(cmotion_render
   DEPS cmotion_mesh_cgal opencv_core)
 
 cmotion_add_library(cmotion_segment
-  SOURCES segment/silhouettes.cc
+  SOURCES segment/silhouettes.cc segment/vibe.cc segment/tracks.cc
   DEPS cmotion_core opencv_core opencv_imgproc opencv_video)
 
 cmotion_add_library(cmotion_synth
@@ -51,13 +51,14 @@ cmotion_add_library(cmotion_synth
 
 cmotion_add_library(cmotion_pipeline
   SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc pipeline/repair.cc
-          pipeline/repair_clip.cc
+          pipeline/repair_clip.cc pipeline/video_person.cc
   DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth cmotion_segment
        opencv_photo opencv_video)
 
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
           eval/manifold_study.cc eval/synthesis_study.cc eval/repair_study.cc
+          eval/segmentation_study.cc
   DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet cmotion_synth
        cmotion_pipeline cmotion_segment)
 
@@ -65,7 +66,8 @@ add_executable(cmotion
   exe/cmotion.cc exe/cli_util.cc exe/synth_command.cc exe/eval_command.cc
   exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc
   exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc
-  exe/measure_repair_command.cc exe/repair_command.cc exe/repair_flags.cc)
+  exe/measure_repair_command.cc exe/repair_command.cc exe/repair_flags.cc
+  exe/reference_input.cc exe/measure_segmentation_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
   cmotion_render cmotion_pipeline cmotion_segment CLI11::CLI11
@@ -75,9 +77,10 @@ if(CMOTION_BUILD_BENCHMARKS)
   # The benchmarks are linked whole into the binary so `cmotion bench` finds
   # their static registrations.
   add_library(cmotion_bench OBJECT ${PROJECT_SOURCE_DIR}/bench/correspondence_bench.cc
-    ${PROJECT_SOURCE_DIR}/bench/manifold_bench.cc ${PROJECT_SOURCE_DIR}/bench/render_bench.cc)
+    ${PROJECT_SOURCE_DIR}/bench/manifold_bench.cc ${PROJECT_SOURCE_DIR}/bench/render_bench.cc
+    ${PROJECT_SOURCE_DIR}/bench/segment_bench.cc)
   target_link_libraries(cmotion_bench PRIVATE cmotion_match cmotion_puppet cmotion_manifold
-    cmotion_eval cmotion_render benchmark::benchmark
+    cmotion_eval cmotion_render cmotion_segment benchmark::benchmark
     cmotion_build_flags)
   target_include_directories(cmotion_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_sources(cmotion PRIVATE $<TARGET_OBJECTS:cmotion_bench>)

@@ -12,6 +12,7 @@
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/exe/reference_input.h"
 #include "cmotion/io/atomic_output.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
@@ -65,9 +66,12 @@ int RunAnimate(int argc, char** argv) {
   app.add_option("--mask", mask_path, "the person's mask in the photo");
   app.add_option("--bbox", bbox, "X,Y,W,H around the person (GrabCut finds the mask)");
   app.add_option("--reference", reference,
-                 "folder of the reference motion's masks (and its frames, whose colours help "
-                 "match them)")
+                 "the reference motion: a folder of masks (and its frames, whose colours help "
+                 "match them), or a video file or folder of frames whose person is extracted "
+                 "and tracked first")
       ->required();
+  ReferenceFlags ref_flags;
+  AddReferenceFlags(app, &ref_flags);
   app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
   app.add_option("--background", background, "inpaint, transparent, original, or #RRGGBB")
       ->capture_default_str();
@@ -193,11 +197,6 @@ int RunAnimate(int argc, char** argv) {
   } else {
     throw InputError("--background", "expected inpaint, transparent, original or #RRGGBB");
   }
-  if (IsVideoPath(reference)) {
-    throw InputError(reference,
-                     "is a video: extract the person's masks first with "
-                     "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
-  }
   const bool video_out = IsVideoPath(output);
   const std::vector<std::filesystem::path> inputs = {image_path, mask_path, reference};
   if (video_out)
@@ -207,7 +206,8 @@ int RunAnimate(int argc, char** argv) {
 
   const cv::Mat image = ReadImage(image_path);
   const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox);
-  const MaskSequence ref = ReadMaskFolder(reference, options.reference_colour_weight > 0);
+  const ReferenceMotion ref =
+      LoadReference(reference, ref_flags, options.reference_colour_weight > 0, quiet);
   const std::vector<cv::Mat>& ref_images = ref.images;
   const double colours = ref_images.empty() ? 0.0 : options.reference_colour_weight;
 
@@ -235,6 +235,7 @@ int RunAnimate(int argc, char** argv) {
                           {"mask", mask_path},
                           {"bbox", bbox},
                           {"reference", reference},
+                          {"reference_source", ref.info},
                           {"frames", result.frames.size()},
                           {"parameters",
                            {{"points", options.points},

@@ -14,6 +14,7 @@ int RunManifold(int argc, char** argv);
 int RunAnimate(int argc, char** argv);
 int RunSilhouettes(int argc, char** argv);
 int RunMeasureRepair(int argc, char** argv);
+int RunMeasureSegmentation(int argc, char** argv);
 int RunRepair(int argc, char** argv);
 
 }  // namespace cmotion

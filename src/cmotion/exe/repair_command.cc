@@ -12,6 +12,7 @@
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/exe/reference_input.h"
 #include "cmotion/exe/repair_flags.h"
 #include "cmotion/io/atomic_output.h"
 #include "cmotion/io/frame_folder.h"
@@ -45,9 +46,12 @@ int RunRepair(int argc, char** argv) {
       ->required();
   app.add_option("--reference", reference,
                  "folder of the reference motion's masks (and its frames, whose colours help "
-                 "match them), or self: the person's own motion in the runs of good frames either "
-                 "side of each gap")
+                 "match them), a video file or folder of frames whose person is extracted and "
+                 "tracked first, or self: the person's own motion in the runs of good frames "
+                 "either side of each gap")
       ->required();
+  ReferenceFlags ref_flags;
+  AddReferenceFlags(app, &ref_flags);
   app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
   app.add_option("--method", method,
                  "paper (eq. 16 span search, synthesis from both ends), hold, linear "
@@ -70,11 +74,8 @@ int RunRepair(int argc, char** argv) {
   options.masks = masks;
   options.repair.method = RepairMethodByName(method);
   const bool self = reference == "self";
-  if (IsVideoPath(reference)) {
-    throw InputError(reference,
-                     "is a video: extract the person's masks first with "
-                     "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
-  }
+  if (self && (!ref_flags.range.empty() || !ref_flags.track.empty() || ref_flags.track_id >= 0))
+    throw InputError("--reference", "self takes no --reference-range, --track or --track-id");
   const std::vector<std::filesystem::path> inputs = {video, masks,
                                                      self ? std::string() : reference};
   const bool video_out = IsVideoPath(output);
@@ -86,8 +87,10 @@ int RunRepair(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const ClipSource clip(video);
   std::optional<RepairReference> ref_motion;
+  nlohmann::json reference_info = {{"from", self ? "self" : "masks"}};
   if (!self) {
-    const MaskSequence ref = ReadMaskFolder(reference, true);
+    const ReferenceMotion ref = LoadReference(reference, ref_flags, true, quiet);
+    reference_info = ref.info;
     ref_motion.emplace(ref.masks, ref.images, options.repair.points);
   }
 
@@ -145,6 +148,7 @@ int RunRepair(int argc, char** argv) {
       {"masks", masks},
       {"masks_from", report.masks_from},
       {"reference", reference},
+      {"reference_source", reference_info},
       {"frames", report.frames},
       {"missing_asked", missing},
       {"missing", found},

@@ -1,6 +1,8 @@
-// cmotion silhouettes: one person's masks from a static-camera video (or a
-// folder of frames): a background model, the foreground of every frame, and
-// the person under --track followed through it.
+// cmotion silhouettes: people's masks from a static-camera video (or a
+// folder of frames): a background model, the foreground of every frame,
+// every person tracked, and one person (--track, --track-id, else the
+// longest clean track) or all of them (--all) written out.
+#include <filesystem>
 #include <iostream>
 #include <regex>
 
@@ -16,26 +18,71 @@
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
-#include "cmotion/segment/silhouettes.h"
+#include "cmotion/pipeline/video_person.h"
 
 namespace cmotion {
+namespace {
+
+// A track's flaws as runs: [{"from", "to", "why"}].
+nlohmann::json FlawRuns(const PersonTrack& t) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (int i = t.first; i <= t.last(); ++i) {
+    const std::string& why = t.at(i).flaw;
+    if (why.empty()) continue;
+    if (!runs.empty() && runs.back()["to"] == i - 1 && runs.back()["why"] == why)
+      runs.back()["to"] = i;
+    else
+      runs.push_back({{"from", i}, {"to", i}, {"why", why}});
+  }
+  return runs;
+}
+
+nlohmann::json TrackJson(const PersonTrack& t) {
+  const cv::Rect b = t.Box();
+  const auto run = t.LongestCleanRun();
+  return {{"id", t.id},
+          {"first", t.first},
+          {"last", t.last()},
+          {"frames", t.frames.size()},
+          {"clean", t.clean()},
+          {"clean_frames", t.clean_frames()},
+          {"longest_clean", {run.first, run.second}},
+          {"box", {b.x, b.y, b.width, b.height}},
+          {"flaws", FlawRuns(t)}};
+}
+
+cv::Scalar TrackColour(int id) {
+  static const cv::Scalar kColours[] = {
+      {230, 25, 75},  {60, 180, 75},  {255, 225, 25}, {0, 130, 200},  {245, 130, 48},
+      {145, 30, 180}, {70, 240, 240}, {240, 50, 230}, {210, 245, 60}, {250, 190, 212}};
+  return kColours[id % 10];
+}
+
+}  // namespace
 
 int RunSilhouettes(int argc, char** argv) {
   CLI::App app(
-      "Extract one person's silhouettes from a static-camera video or frame folder. "
-      "Writes mask_NNNN.png (and frame_NNNN.png) from frame --from on, numbered from 0.",
+      "Extract people's silhouettes from a static-camera video or frame folder. Every person is "
+      "tracked; one is written (--track X,Y, --track-id N, else the longest clean track: "
+      "mask_NNNN.png and frame_NNNN.png numbered from 0 at its first frame) or all of them "
+      "(--all: track_NNN/ at the video's frame numbers, and tracks.json).",
       "cmotion silhouettes");
-  std::string input, output, method = "median", track;
-  int first = 0, last = -1;
-  bool quiet = false, force = false;
-  SilhouetteOptions so;
-  TrackOptions to;
+  std::string input, output, method = "vibe", track, overlay;
+  int first = 0, last = -1, track_id = -1;
+  bool quiet = false, force = false, all = false, list_only = false;
+  VideoTrackOptions vo;
+  SilhouetteOptions& so = vo.silhouettes;
+  TrackAllOptions& to = vo.tracks;
   app.add_option("--input", input, "video file or folder of frames")->required();
   app.add_option("--output", output, "output folder")->required();
-  app.add_option("--method", method, "background model: median, mog2 or knn")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"median", "mog2", "knn"}));
-  app.add_option("--track", track, "X,Y: a point on the person in frame --from")->required();
+  app.add_option("--method", method, "background model: median, mog2, knn or vibe")
+      ->capture_default_str();
+  app.add_option("--track", track, "X,Y: a point on the person in frame --from");
+  app.add_option("--track-id", track_id, "the track to write (the ids of --all's tracks.json)");
+  app.add_flag("--all", all, "write every person's track and tracks.json");
+  app.add_flag("--list", list_only,
+               "with --all: write tracks.json (and run.json) only, no track folders");
+  app.add_option("--overlay", overlay, "also draw the tracks on the frames into this .mp4/.gif");
   app.add_option("--from", first, "first frame")->capture_default_str();
   app.add_option("--to", last, "last frame, inclusive (-1: the end)")->capture_default_str();
   app.add_option("--threshold", so.threshold,
@@ -53,61 +100,138 @@ int RunSilhouettes(int argc, char** argv) {
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
-  static const std::regex kPoint(R"((\d+),(\d+))");
-  std::smatch m;
-  if (!std::regex_match(track, m, kPoint)) throw InputError("--track", "expected X,Y");
-  to.seed = cv::Point(std::stoi(m[1]), std::stoi(m[2]));
+  cv::Point seed(-1, -1);
+  if (!track.empty()) {
+    static const std::regex kPoint(R"((\d+),(\d+))");
+    std::smatch m;
+    if (!std::regex_match(track, m, kPoint)) throw InputError("--track", "expected X,Y");
+    seed = cv::Point(std::stoi(m[1]), std::stoi(m[2]));
+  }
+  if (list_only && !all) throw InputError("--list", "goes with --all");
+  if (all && (seed.x >= 0 || track_id >= 0))
+    throw InputError("--all", "writes every track; leave out --track and --track-id");
   if (first < 0) throw InputError("--from", "must be >= 0");
-  to.first = first;
-  to.last = last;
-  so.method = method == "median" ? BackgroundMethod::kMedian
-              : method == "mog2" ? BackgroundMethod::kMog2
-                                 : BackgroundMethod::kKnn;
+  so.method = BackgroundMethodByName(method);
+  vo.from = first;
+  vo.to = last;
+  vo.range_flag = last >= 0 ? "--to" : "--from";
   CheckOutputFolder(output, {input}, force);
-
-  std::vector<cv::Mat> frames;
-  if (IsVideoPath(input)) {
-    frames = ReadVideo(input);
-  } else {
-    for (const FrameEntry& e : ListFrameFolder(input)) {
-      if (e.image.empty()) continue;
-      cv::Mat f = ReadImage(e.image);
-      if (f.channels() == 4) cv::cvtColor(f, f, cv::COLOR_BGRA2BGR);
-      if (f.channels() == 1) cv::cvtColor(f, f, cv::COLOR_GRAY2BGR);
-      if (!frames.empty()) CheckSameSize(f, frames[0].size(), e.image.string());
-      frames.push_back(f);
-    }
+  if (!overlay.empty()) {
+    if (!IsVideoPath(overlay)) throw InputError("--overlay", "must name an .mp4, .avi or .gif");
+    CheckOutputFile(overlay, {input});
   }
-  if (frames.size() < 2) throw InputError(input, "needs at least two frames");
-  if (!to.seed.inside(cv::Rect(0, 0, frames[0].cols, frames[0].rows))) {
-    throw InputError("--track", "point is outside the " + std::to_string(frames[0].cols) + "x" +
-                                    std::to_string(frames[0].rows) + " frames");
-  }
-  const std::vector<cv::Mat> foreground = ForegroundMasks(frames, so);
-  const Track person = TrackPerson(foreground, to);
 
+  const ClipSource clip(input);
+  if (clip.frames() < 2) throw InputError(input, "needs at least two frames");
+  if (seed.x >= 0 && !seed.inside(cv::Rect(0, 0, clip.size().width, clip.size().height))) {
+    throw InputError("--track", "point is outside the " + std::to_string(clip.size().width) + "x" +
+                                    std::to_string(clip.size().height) + " frames");
+  }
+  const int to_frame = last < 0 ? clip.frames() - 1 : last;
+  Progress seg_bar("silhouettes", std::max(1, to_frame - first + 1), quiet);
+  const VideoTracks tracks = TrackVideo(clip, vo, [&](int done, int) { seg_bar.Update(done); });
+  seg_bar.Finish();
+
+  nlohmann::json run = {{"command", "silhouettes"}, {"input", input},
+                        {"method", method},         {"from", tracks.from},
+                        {"to", tracks.to},          {"tracks", tracks.tracks.size()}};
   OutputFolder out(output, {input}, force);
-  Progress bar("silhouettes", static_cast<int>(person.masks.size()), quiet);
-  nlohmann::json areas = nlohmann::json::array();
-  for (std::size_t k = 0; k < person.masks.size(); ++k) {
-    WritePng(out / MaskName(static_cast<int>(k)), person.masks[k]);
-    WritePng(out / FrameName(static_cast<int>(k)), frames[person.first + k]);
-    areas.push_back(cv::countNonZero(person.masks[k]));
-    bar.Update(static_cast<int>(k + 1));
+  if (all) {
+    nlohmann::json track_list = nlohmann::json::array();
+    for (const PersonTrack& t : tracks.tracks) track_list.push_back(TrackJson(t));
+    int written = 0, total = 0;
+    for (const PersonTrack& t : tracks.tracks) total += t.frames.size();
+    Progress bar("writing", list_only ? 0 : total, quiet || list_only);
+    for (const PersonTrack& t : tracks.tracks) {
+      char name[32];
+      std::snprintf(name, sizeof name, "track_%03d", t.id);
+      if (!list_only) std::filesystem::create_directory(out / name);
+    }
+    if (!list_only)
+      clip.ForEach([&](int i, const cv::Mat& f) {
+        if (i < tracks.from) return true;
+        for (const PersonTrack& t : tracks.tracks) {
+          if (i < t.first || i > t.last() || t.at(i).mask.empty()) continue;
+          char name[32];
+          std::snprintf(name, sizeof name, "track_%03d", t.id);
+          WritePng(out / name / MaskName(i), t.FullMask(i, clip.size()));
+          WritePng(out / name / FrameName(i), f);
+          bar.Update(++written);
+        }
+        return i < tracks.to;
+      });
+    bar.Finish();
+    const nlohmann::json doc = {{"tracks", track_list}};
+    const std::string text = doc.dump(1) + "\n";
+    WriteFileAtomically(out / "tracks.json", text.data(), text.size());
+    run["tracks_file"] = "tracks.json";
+  } else {
+    const VideoPerson p = ChoosePerson(clip, tracks, track_id, seed);
+    nlohmann::json areas = nlohmann::json::array();
+    for (std::size_t k = 0; k < p.masks.size(); ++k) {
+      WritePng(out / MaskName(static_cast<int>(k)), p.masks[k]);
+      WritePng(out / FrameName(static_cast<int>(k)), p.frames[k]);
+      areas.push_back(cv::countNonZero(p.masks[k]));
+    }
+    run["track"] = TrackJson(tracks.tracks[p.track_id]);
+    run["chosen"] = p.why;
+    run["first"] = p.first;
+    run["last"] = p.last;
+    run["frames"] = p.masks.size();
+    // The first frame after the run where the person is not whole (-1: none).
+    const PersonTrack& t = tracks.tracks[p.track_id];
+    run["stopped_at"] = p.last < std::min(tracks.to, t.last()) ? p.last + 1 : -1;
+    run["stopped_because"] =
+        p.last < std::min(tracks.to, t.last()) ? t.at(p.last + 1).flaw : std::string();
+    run["areas"] = areas;
   }
-  bar.Finish();
-  const nlohmann::json run = {{"command", "silhouettes"},  {"input", input},
-                              {"method", method},          {"track", {to.seed.x, to.seed.y}},
-                              {"first", person.first},     {"frames", person.masks.size()},
-                              {"lost_at", person.lost_at}, {"areas", areas}};
+  if (!overlay.empty()) {
+    VideoWriter writer(overlay, tracks.fps, {input});
+    clip.ForEach([&](int i, const cv::Mat& f) {
+      if (i < tracks.from) return true;
+      cv::Mat canvas = f.clone();
+      for (const PersonTrack& t : tracks.tracks) {
+        if (i < t.first || i > t.last() || t.at(i).mask.empty()) continue;
+        const TrackFrame& tf = t.at(i);
+        const cv::Scalar c = TrackColour(t.id);
+        cv::Mat roi = canvas(tf.box), tint(roi.size(), CV_8UC3, c);
+        cv::Mat mixed;
+        cv::addWeighted(roi, 0.5, tint, 0.5, 0, mixed);
+        mixed.copyTo(roi, tf.mask);
+        cv::rectangle(canvas, tf.box, c, tf.clean() ? 2 : 1);
+        const std::string label = std::to_string(t.id) + (tf.clean() ? "" : " " + tf.flaw);
+        cv::putText(canvas, label, tf.box.tl() + cv::Point(0, -3), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                    c, 1, cv::LINE_AA);
+      }
+      cv::putText(canvas, "frame " + std::to_string(i), cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX,
+                  0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+      writer.Write(canvas);
+      return i < tracks.to;
+    });
+    writer.Finish();
+    run["overlay"] = overlay;
+  }
   const std::string text = run.dump(1) + "\n";
   WriteFileAtomically(out / "run.json", text.data(), text.size());
   out.Commit();
   if (!quiet) {
-    std::cerr << "cmotion silhouettes: " << person.masks.size() << " frames from frame "
-              << person.first << " -> " << output;
-    if (person.lost_at >= 0) std::cerr << " (person lost at frame " << person.lost_at << ")";
-    std::cerr << "\n";
+    if (all) {
+      int clean25 = 0;
+      for (const PersonTrack& t : tracks.tracks) {
+        const auto r = t.LongestCleanRun();
+        if (r.second - r.first + 1 >= 25) ++clean25;
+      }
+      std::cerr << "cmotion silhouettes: " << tracks.tracks.size() << " tracks (" << clean25
+                << " with 25 or more clean frames in a row) -> " << output << "\n";
+    } else {
+      std::cerr << "cmotion silhouettes: track " << run["track"]["id"] << ", frames "
+                << run["first"] << "-" << run["last"] << " -> " << output << "\n";
+    }
+  }
+  if (!all && run["stopped_at"] != -1) {
+    std::cerr << "cmotion silhouettes: warning: the person is not whole from frame "
+              << run["stopped_at"].get<int>() << " (" << run["stopped_because"].get<std::string>()
+              << "); stopped there\n";
   }
   return 0;
 }

@@ -9,6 +9,7 @@
 
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
+#include "cmotion/segment/vibe.h"
 
 namespace cmotion {
 namespace {
@@ -32,13 +33,6 @@ cv::Mat MedianOf(const std::vector<const cv::Mat*>& picked) {
     }
   }
   return bg;
-}
-
-cv::Mat MedianBackground(const std::vector<cv::Mat>& frames, int samples) {
-  const int count = std::min<int>(samples, static_cast<int>(frames.size()));
-  std::vector<const cv::Mat*> picked;
-  for (int k = 0; k < count; ++k) picked.push_back(&frames[k * frames.size() / count]);
-  return MedianOf(picked);
 }
 
 // The median of a CV_8UC1 image's values (the element at total / 2 in
@@ -67,15 +61,51 @@ cv::Mat Clean(const cv::Mat& mask, const SilhouetteOptions& o) {
 
 }  // namespace
 
+std::vector<std::string> BackgroundMethodNames() { return {"median", "mog2", "knn", "vibe"}; }
+
+BackgroundMethod BackgroundMethodByName(const std::string& name) {
+  if (name == "median") return BackgroundMethod::kMedian;
+  if (name == "mog2") return BackgroundMethod::kMog2;
+  if (name == "knn") return BackgroundMethod::kKnn;
+  if (name == "vibe") return BackgroundMethod::kVibe;
+  throw InputError("--method", "'" + name + "' is not one of median, mog2, knn, vibe");
+}
+
+std::string BackgroundMethodName(BackgroundMethod method) {
+  return BackgroundMethodNames()[static_cast<int>(method)];
+}
+
+cv::Mat SuppressShadows(const cv::Mat& mask, const cv::Mat& frame, const cv::Mat& background,
+                        const SilhouetteOptions& o) {
+  CMOTION_CHECK(mask.type() == CV_8UC1 && frame.type() == CV_8UC3 && background.type() == CV_8UC3 &&
+                mask.size() == frame.size() && background.size() == frame.size());
+  cv::Mat out = mask.clone();
+  if (o.shadow_high <= 0) return out;
+  for (int y = 0; y < mask.rows; ++y) {
+    const uchar* f = frame.ptr<uchar>(y);
+    const uchar* b = background.ptr<uchar>(y);
+    uchar* m = out.ptr<uchar>(y);
+    for (int x = 0; x < mask.cols; ++x) {
+      if (!m[x]) continue;
+      const double sf = f[3 * x] + f[3 * x + 1] + f[3 * x + 2] + 1.0;
+      const double sb = b[3 * x] + b[3 * x + 1] + b[3 * x + 2] + 1.0;
+      const double ratio = sf / sb;
+      if (ratio < o.shadow_low || ratio > o.shadow_high) continue;
+      bool same = true;
+      for (int c = 0; c < 3 && same; ++c) {
+        same = std::abs(f[3 * x + c] / sf - b[3 * x + c] / sb) <= o.shadow_chroma;
+      }
+      if (same) m[x] = 0;
+    }
+  }
+  return out;
+}
+
 void SilhouetteOptions::Check() const {
   CMOTION_CHECK_GE(median_samples, 1) << "SilhouetteOptions.median_samples";
   CMOTION_CHECK(threshold >= 0) << "SilhouetteOptions.threshold";
   CMOTION_CHECK(open_radius >= 0 && close_radius >= 0) << "SilhouetteOptions radii";
-}
-
-void TrackOptions::Check() const {
-  CMOTION_CHECK_GE(first, 0) << "TrackOptions.first";
-  CMOTION_CHECK(min_area >= 1 && max_jump > 0) << "TrackOptions";
+  CMOTION_CHECK(warmup_frames >= 0 && shadow_low >= 0 && shadow_chroma >= 0) << "SilhouetteOptions";
 }
 
 cv::Mat MedianImage(const std::vector<cv::Mat>& frames) {
@@ -126,6 +156,101 @@ cv::Mat LargestComponent(const cv::Mat& mask) {
   return out;
 }
 
+struct ForegroundStream::Impl {
+  SilhouetteOptions o;
+  int frames = 0;
+  bool learnt = false;
+  std::vector<cv::Mat> kept;  // kMedian: the samples; kVibe: the warm-up frames
+  std::vector<int> wanted;    // kMedian: the frames sampled
+  cv::Mat background;
+  cv::Ptr<cv::BackgroundSubtractor> model;
+  std::unique_ptr<Vibe> vibe;
+
+  void FinishLearning() {
+    if (learnt) return;
+    learnt = true;
+    if (o.method == BackgroundMethod::kMedian && background.empty()) {
+      CMOTION_CHECK(!kept.empty()) << "ForegroundStream: nothing learnt";
+      std::vector<const cv::Mat*> picked;
+      for (const cv::Mat& f : kept) picked.push_back(&f);
+      background = MedianOf(picked);
+    }
+    if (o.method == BackgroundMethod::kVibe && !kept.empty()) {
+      // Initialized (as published, from a frame's 8-neighbourhoods) from the
+      // median of the first frames rather than from the first frame itself,
+      // so that the people in it leave no ghost; then warmed up on them.
+      std::vector<const cv::Mat*> picked;
+      for (const cv::Mat& f : kept) picked.push_back(&f);
+      vibe->Apply(MedianOf(picked));
+      for (const cv::Mat& f : kept) vibe->Apply(f);
+    }
+    kept.clear();
+  }
+};
+
+ForegroundStream::ForegroundStream(const SilhouetteOptions& options, int frames)
+    : impl_(std::make_unique<Impl>()) {
+  options.Check();
+  CMOTION_CHECK_GE(frames, 1);
+  impl_->o = options;
+  impl_->frames = frames;
+  impl_->background = options.background;
+  const int count = std::min(options.median_samples, frames);
+  for (int k = 0; k < count; ++k) {
+    impl_->wanted.push_back(static_cast<int>(static_cast<long>(k) * frames / count));
+  }
+  if (options.method == BackgroundMethod::kMog2)
+    impl_->model = cv::createBackgroundSubtractorMOG2(500, 16, true);
+  else if (options.method == BackgroundMethod::kKnn)
+    impl_->model = cv::createBackgroundSubtractorKNN(500, 400, true);
+  else if (options.method == BackgroundMethod::kVibe)
+    impl_->vibe = std::make_unique<Vibe>();
+}
+
+ForegroundStream::~ForegroundStream() = default;
+
+void ForegroundStream::Learn(int k, const cv::Mat& frame) {
+  CMOTION_CHECK(!impl_->learnt && frame.type() == CV_8UC3);
+  Impl& m = *impl_;
+  switch (m.o.method) {
+    case BackgroundMethod::kMedian:
+      if (m.background.empty() && std::binary_search(m.wanted.begin(), m.wanted.end(), k))
+        m.kept.push_back(frame.clone());
+      break;
+    case BackgroundMethod::kMog2:
+    case BackgroundMethod::kKnn: {
+      cv::Mat fg;
+      m.model->apply(frame, fg);
+      break;
+    }
+    case BackgroundMethod::kVibe:
+      if (k <= m.o.warmup_frames && k < m.frames) m.kept.push_back(frame.clone());
+      break;
+  }
+}
+
+cv::Mat ForegroundStream::Apply(const cv::Mat& frame) {
+  Impl& m = *impl_;
+  m.FinishLearning();
+  CMOTION_CHECK(frame.type() == CV_8UC3);
+  switch (m.o.method) {
+    case BackgroundMethod::kMedian:
+      CMOTION_CHECK(m.background.size() == frame.size());
+      return ForegroundAgainst(frame, m.background, m.o);
+    case BackgroundMethod::kMog2:
+    case BackgroundMethod::kKnn: {
+      cv::Mat fg;
+      m.model->apply(frame, fg, 0.0);
+      return Clean(fg > 200, m.o);  // shadows are 127
+    }
+    case BackgroundMethod::kVibe: {
+      const cv::Mat raw = m.vibe->Apply(frame);
+      return Clean(SuppressShadows(raw, frame, m.vibe->BackgroundAt(raw), m.o), m.o);
+    }
+  }
+  return {};
+}
+
 std::vector<cv::Mat> ForegroundMasks(const std::vector<cv::Mat>& frames,
                                      const SilhouetteOptions& options) {
   options.Check();
@@ -134,95 +259,10 @@ std::vector<cv::Mat> ForegroundMasks(const std::vector<cv::Mat>& frames,
   for (const cv::Mat& f : frames) {
     CMOTION_CHECK(f.type() == CV_8UC3 && f.size() == frames[0].size());
   }
-  if (options.method == BackgroundMethod::kMedian) {
-    const cv::Mat bg = MedianBackground(frames, options.median_samples);
-    for (const cv::Mat& f : frames) out.push_back(ForegroundAgainst(f, bg, options));
-    return out;
-  }
-  cv::Ptr<cv::BackgroundSubtractor> model;
-  if (options.method == BackgroundMethod::kMog2)
-    model = cv::createBackgroundSubtractorMOG2(500, 16, true);
-  else
-    model = cv::createBackgroundSubtractorKNN(500, 400, true);
-  // The model learns from the whole video first, then classifies every
-  // frame with learning off (so the first frames are not all foreground).
-  cv::Mat fg;
-  for (const cv::Mat& f : frames) model->apply(f, fg);
-  for (const cv::Mat& f : frames) {
-    model->apply(f, fg, 0.0);
-    out.push_back(Clean(fg > 200, options));  // shadows are 127
-  }
+  ForegroundStream stream(options, static_cast<int>(frames.size()));
+  for (std::size_t k = 0; k < frames.size(); ++k) stream.Learn(static_cast<int>(k), frames[k]);
+  for (const cv::Mat& f : frames) out.push_back(stream.Apply(f));
   return out;
-}
-
-Track TrackPerson(const std::vector<cv::Mat>& foreground, const TrackOptions& options) {
-  options.Check();
-  const int frames = static_cast<int>(foreground.size());
-  const int last = options.last < 0 ? frames - 1 : options.last;
-  if (options.first >= frames) {
-    throw InputError("--from",
-                     "frame " + std::to_string(options.first) + " of " + std::to_string(frames));
-  }
-  if (last < options.first || last >= frames) {
-    throw InputError("--to", "frame " + std::to_string(last) + " is outside " +
-                                 std::to_string(options.first) + ".." + std::to_string(frames - 1));
-  }
-  Track track;
-  track.first = options.first;
-  cv::Mat previous;
-  cv::Point2d centre(options.seed.x, options.seed.y);
-  for (int t = options.first; t <= last; ++t) {
-    cv::Mat labels, stats, centroids;
-    const int count = cv::connectedComponentsWithStats(foreground[t], labels, stats, centroids, 8);
-    int best = -1;
-    double best_score = 0;
-    // Each component's overlap with the previous mask (grown), in one pass.
-    std::vector<int> overlaps(count, 0);
-    if (!previous.empty()) {
-      cv::Mat grown;
-      cv::dilate(previous, grown, Disc(5));
-      for (int y = 0; y < labels.rows; ++y) {
-        const int* l = labels.ptr<int>(y);
-        const uchar* g = grown.ptr<uchar>(y);
-        for (int x = 0; x < labels.cols; ++x) {
-          if (g[x]) ++overlaps[l[x]];
-        }
-      }
-    }
-    for (int c = 1; c < count; ++c) {
-      if (stats.at<int>(c, cv::CC_STAT_AREA) < options.min_area) continue;
-      const cv::Point2d at(centroids.at<double>(c, 0), centroids.at<double>(c, 1));
-      double score = 0;
-      if (previous.empty()) {
-        // The first frame: the component under the seed, else the nearest.
-        const bool under = options.seed.inside(cv::Rect(0, 0, labels.cols, labels.rows)) &&
-                           labels.at<int>(options.seed) == c;
-        const double jump = cv::norm(at - centre);
-        if (!under && jump > options.max_jump) continue;
-        score = under ? 1e9 : 1.0 / (1.0 + jump);
-      } else {
-        const double overlap = overlaps[c];
-        const double jump = cv::norm(at - centre);
-        if (overlap == 0 && jump > options.max_jump) continue;
-        score = overlap > 0 ? 1e3 + overlap : 1.0 / (1.0 + jump);
-      }
-      if (score > best_score) best_score = score, best = c;
-    }
-    if (best < 0) {
-      if (previous.empty()) {
-        throw InputError("--track", "no person near " + std::to_string(options.seed.x) + "," +
-                                        std::to_string(options.seed.y) + " in frame " +
-                                        std::to_string(t));
-      }
-      track.lost_at = t;
-      break;
-    }
-    cv::Mat mask = labels == best;
-    track.masks.push_back(mask);
-    previous = mask;
-    centre = cv::Point2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
-  }
-  return track;
 }
 
 }  // namespace cmotion

@@ -40,42 +40,53 @@ double Iou(const cv::Mat& p, const cv::Mat& t) {
   return static_cast<double>(cv::countNonZero(p & t)) / cv::countNonZero(p | t);
 }
 
-TEST(Silhouettes, MedianBackgroundFindsBothWalkersAndTheTrackFollowsOne) {
+TEST(Silhouettes, EveryBackgroundModelFindsBothWalkers) {
   const Scene s = MakeScene(30);
-  const std::vector<cv::Mat> fg = ForegroundMasks(s.frames);
-  ASSERT_EQ(fg.size(), 30u);
-  for (int t = 0; t < 30; ++t) EXPECT_GT(Iou(fg[t], s.truth_a[t] | s.truth_b[t]), 0.95);
-  TrackOptions o;
-  o.seed = cv::Point(290, 140);  // walker b in frame 0
-  const Track b = TrackPerson(fg, o);
-  ASSERT_EQ(b.masks.size(), 30u);
-  EXPECT_EQ(b.lost_at, -1);
-  for (int t = 0; t < 30; ++t) EXPECT_GT(Iou(b.masks[t], s.truth_b[t]), 0.95) << "frame " << t;
-  // From frame 10 to 20 only, seeded on walker a.
-  o.seed = cv::Point(30 + 80, 60);
-  o.first = 10;
-  o.last = 20;
-  const Track a = TrackPerson(fg, o);
-  ASSERT_EQ(a.masks.size(), 11u);
-  EXPECT_GT(Iou(a.masks[5], s.truth_a[15]), 0.95);
+  for (BackgroundMethod m : {BackgroundMethod::kMedian, BackgroundMethod::kMog2,
+                             BackgroundMethod::kKnn, BackgroundMethod::kVibe}) {
+    SilhouetteOptions o;
+    o.method = m;
+    const std::vector<cv::Mat> fg = ForegroundMasks(s.frames, o);
+    ASSERT_EQ(fg.size(), 30u);
+    // The median and ViBe find both on every frame (IoU 0.97-1.0). MOG2
+    // and KNN, which learn the whole clip before they classify, take the
+    // walkers' first places for background (a pixel covered in a tenth of
+    // the frames is one of their mixture's background modes): MOG2's IoU
+    // is 0 at frame 0 and rises above 0.9 by frame 6; KNN's lies between
+    // 0.87 and 0.92 from frame 10 on.
+    const bool learns_all = m == BackgroundMethod::kMog2 || m == BackgroundMethod::kKnn;
+    for (int t = learns_all ? 10 : 0; t < 30; ++t) {
+      EXPECT_GT(Iou(fg[t], s.truth_a[t] | s.truth_b[t]), m == BackgroundMethod::kKnn ? 0.85 : 0.9)
+          << BackgroundMethodName(m) << " frame " << t;
+    }
+  }
 }
 
-TEST(Silhouettes, TrackEndsWhereThePersonLeaves) {
-  Scene s = MakeScene(20);
-  std::vector<cv::Mat> fg = ForegroundMasks(s.frames);
-  for (int t = 12; t < 20; ++t) fg[t].setTo(0);  // gone from frame 12
-  TrackOptions o;
-  o.seed = cv::Point(30, 60);
-  const Track a = TrackPerson(fg, o);
-  EXPECT_EQ(a.masks.size(), 12u);
-  EXPECT_EQ(a.lost_at, 12);
+TEST(Silhouettes, MethodNamesRoundTripAndAnUnknownOneIsBadInput) {
+  for (const std::string& name : BackgroundMethodNames()) {
+    EXPECT_EQ(BackgroundMethodName(BackgroundMethodByName(name)), name);
+  }
+  EXPECT_THROW(BackgroundMethodByName("vibes"), InputError);
 }
 
-TEST(Silhouettes, ASeedAwayFromEveryoneIsBadInput) {
-  const Scene s = MakeScene(5);
-  TrackOptions o;
-  o.seed = cv::Point(160, 10);
-  EXPECT_THROW(TrackPerson(ForegroundMasks(s.frames), o), InputError);
+TEST(Silhouettes, AGivenBackgroundIsUsedAsItIs) {
+  const Scene s = MakeScene(10);
+  SilhouetteOptions o;
+  o.background = s.frames[0];  // walkers and all: they vanish from frame 0's mask
+  const std::vector<cv::Mat> fg = ForegroundMasks(s.frames, o);
+  EXPECT_EQ(cv::countNonZero(fg[0]), 0);
+  EXPECT_GT(cv::countNonZero(fg[5]), 0);
+}
+
+TEST(Silhouettes, ShadowsOfTheBackgroundsColourAreRemovedAndDarkClothesKept) {
+  cv::Mat bg(20, 20, CV_8UC3, cv::Scalar(100, 120, 140));
+  cv::Mat frame = bg.clone();
+  frame(cv::Rect(0, 0, 10, 20)).setTo(cv::Scalar(70, 84, 98));   // 0.7 of it: a shadow
+  frame(cv::Rect(10, 0, 10, 20)).setTo(cv::Scalar(90, 60, 40));  // another colour
+  const cv::Mat mask(20, 20, CV_8UC1, cv::Scalar(255));
+  const cv::Mat out = SuppressShadows(mask, frame, bg, SilhouetteOptions());
+  EXPECT_EQ(cv::countNonZero(out(cv::Rect(0, 0, 10, 20))), 0);
+  EXPECT_EQ(cv::countNonZero(out(cv::Rect(10, 0, 10, 20))), 200);
 }
 
 }  // namespace

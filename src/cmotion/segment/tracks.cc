@@ -1,0 +1,439 @@
+#include "cmotion/segment/tracks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/core/check.h"
+#include "cmotion/core/error.h"
+#include "cmotion/core/median.h"
+
+namespace cmotion {
+namespace {
+
+struct Component {
+  cv::Rect box;
+  cv::Point2d centre;
+  int area = 0;
+  int label = 0;
+};
+
+// What the linker knows of a live track beyond its frames.
+struct Live {
+  PersonTrack track;
+  cv::Rect box;        // the last box its motion was updated from
+  cv::Point2d centre;  // and centroid
+  cv::Point2d velocity{0, 0};
+  int moved_at = 0;          // the frame of box and centre
+  int seen_at = 0;           // the last frame it was seen in, merged or not
+  std::deque<double> areas;  // recent clean areas
+  int odd_areas = 0;         // consecutive frames of area jump
+  bool ended = false;
+};
+
+double Intersection(const cv::Rect& a, const cv::Rect& b) { return (a & b).area(); }
+
+// The component's mask in `box` (which holds it), holes filled.
+cv::Mat ComponentMask(const cv::Mat& labels, const std::vector<int>& members, const cv::Rect& box) {
+  cv::Mat mask = cv::Mat::zeros(box.size(), CV_8UC1);
+  for (int y = 0; y < box.height; ++y) {
+    const int* l = labels.ptr<int>(box.y + y) + box.x;
+    uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < box.width; ++x) {
+      for (int c : members) {
+        if (l[x] == c) m[x] = 255;
+      }
+    }
+  }
+  std::vector<std::vector<cv::Point>> outer;
+  cv::findContours(mask.clone(), outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::drawContours(mask, outer, -1, cv::Scalar(255), cv::FILLED);
+  return mask;
+}
+
+cv::Point2d Predicted(const Live& l, int t) {
+  return l.centre + l.velocity * static_cast<double>(t - l.moved_at);
+}
+
+cv::Rect PredictedBox(const Live& l, int t) {
+  const cv::Point2d shift = l.velocity * static_cast<double>(t - l.moved_at);
+  return l.box +
+         cv::Point(static_cast<int>(std::lround(shift.x)), static_cast<int>(std::lround(shift.y)));
+}
+
+double RecentArea(const Live& l) {
+  if (l.areas.empty()) return 0;
+  return Median(std::vector<double>(l.areas.begin(), l.areas.end()));
+}
+
+}  // namespace
+
+void TrackAllOptions::Check() const {
+  CMOTION_CHECK(min_area >= 1 && min_frames >= 1 && max_jump > 0 && area_jump > 1 && border >= 0 &&
+                max_missed >= 0)
+      << "TrackAllOptions";
+}
+
+int PersonTrack::clean_frames() const {
+  return static_cast<int>(
+      std::count_if(frames.begin(), frames.end(), [](const TrackFrame& f) { return f.clean(); }));
+}
+
+std::pair<int, int> PersonTrack::LongestCleanRun(int from, int to) const {
+  std::pair<int, int> best{-1, -2};
+  int run_start = -1;
+  const int lo = std::max(from, first), hi = std::min(to, last());
+  for (int i = lo; i <= hi + 1; ++i) {
+    const bool ok = i <= hi && at(i).clean();
+    if (ok && run_start < 0) run_start = i;
+    if (!ok && run_start >= 0) {
+      if (i - run_start > best.second - best.first + 1) best = {run_start, i - 1};
+      run_start = -1;
+    }
+  }
+  return best;
+}
+
+cv::Rect PersonTrack::Box() const {
+  cv::Rect box;
+  for (const TrackFrame& f : frames) {
+    if (f.mask.empty()) continue;
+    box = box.area() == 0 ? f.box : (box | f.box);
+  }
+  return box;
+}
+
+cv::Mat PersonTrack::FullMask(int index, cv::Size size) const {
+  cv::Mat full = cv::Mat::zeros(size, CV_8UC1);
+  const TrackFrame& f = at(index);
+  if (!f.mask.empty()) f.mask.copyTo(full(f.box));
+  return full;
+}
+
+struct PersonTracker::Impl {
+  TrackAllOptions options;
+  std::vector<Live> live;
+  int next_id = 0;
+  int t = 0;
+  cv::Size size;
+};
+
+PersonTracker::PersonTracker(const TrackAllOptions& options, int first_index)
+    : impl_(std::make_unique<Impl>()) {
+  options.Check();
+  impl_->options = options;
+  impl_->t = first_index;
+}
+
+PersonTracker::~PersonTracker() = default;
+
+void PersonTracker::Add(const cv::Mat& fg) {
+  const TrackAllOptions& options = impl_->options;
+  std::vector<Live>& live = impl_->live;
+  int& next_id = impl_->next_id;
+  if (impl_->size.area() == 0) impl_->size = fg.size();
+  CMOTION_CHECK(fg.type() == CV_8UC1 && fg.size() == impl_->size);
+  const int t = impl_->t++;
+  {
+    const cv::Rect frame_rect(0, 0, fg.cols, fg.rows);
+    cv::Mat labels, stats, centroids;
+    const int count = cv::connectedComponentsWithStats(fg > 127, labels, stats, centroids, 8);
+    std::vector<Component> comps;
+    for (int c = 1; c < count; ++c) {
+      const int area = stats.at<int>(c, cv::CC_STAT_AREA);
+      if (area < options.min_area) continue;
+      comps.push_back(
+          {cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
+                    stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT)),
+           cv::Point2d(centroids.at<double>(c, 0), centroids.at<double>(c, 1)), area, c});
+    }
+    // Candidate links: the predicted box overlaps the component's, or the
+    // predicted centroid lies near it.
+    std::vector<int> active;
+    for (std::size_t i = 0; i < live.size(); ++i) {
+      if (!live[i].ended) active.push_back(static_cast<int>(i));
+    }
+    const int nc = static_cast<int>(comps.size()), na = static_cast<int>(active.size());
+    std::vector<std::vector<double>> score(na, std::vector<double>(nc, 0));
+    std::vector<std::vector<double>> cover(na, std::vector<double>(nc, 0));  // of the track's box
+    for (int a = 0; a < na; ++a) {
+      const Live& l = live[active[a]];
+      const cv::Rect pb = PredictedBox(l, t);
+      const cv::Point2d pc = Predicted(l, t);
+      const double reach = options.max_jump * std::min(3, std::max(1, t - l.moved_at));
+      for (int c = 0; c < nc; ++c) {
+        const double inter = Intersection(pb, comps[c].box);
+        const double overlap = inter / std::max(1, std::min(pb.area(), comps[c].box.area()));
+        const double dist = cv::norm(pc - comps[c].centre);
+        cover[a][c] = inter / std::max(1, pb.area());
+        if (overlap > 0.3 || dist < reach) score[a][c] = overlap + 1.0 / (1.0 + dist / 10.0);
+      }
+    }
+    std::vector<int> comp_owner(nc, -1);          // the track a component went to alone
+    std::vector<std::vector<int>> merged_on(nc);  // the tracks sharing a merged component
+    std::vector<int> track_comp(na, -1);
+    // Merges: a component over most of the predicted boxes of two or more
+    // tracks (side by side, or one in front of the other).
+    for (int c = 0; c < nc; ++c) {
+      std::vector<int> on;
+      for (int a = 0; a < na; ++a) {
+        // A fragment's track (a hand, a foot) is not a person merging.
+        const bool whole = RecentArea(live[active[a]]) >= 0.2 * comps[c].area;
+        if (score[a][c] > 0 && cover[a][c] > 0.5 && whole) on.push_back(a);
+      }
+      if (on.size() < 2) continue;
+      merged_on[c] = on;
+      for (int a : on) track_comp[a] = c;
+    }
+    // One to one, best links first.
+    struct Link {
+      double s;
+      int a, c;
+    };
+    std::vector<Link> links;
+    for (int a = 0; a < na; ++a) {
+      for (int c = 0; c < nc; ++c) {
+        if (score[a][c] > 0) links.push_back({score[a][c], a, c});
+      }
+    }
+    std::sort(links.begin(), links.end(), [](const Link& x, const Link& y) {
+      return x.s != y.s ? x.s > y.s : (x.a != y.a ? x.a < y.a : x.c < y.c);
+    });
+    for (const Link& link : links) {
+      if (track_comp[link.a] >= 0 || comp_owner[link.c] >= 0 || !merged_on[link.c].empty())
+        continue;
+      track_comp[link.a] = link.c;
+      comp_owner[link.c] = link.a;
+    }
+    // Splits: a left-over component inside a linked track's predicted box
+    // (an occluder cuts the person in two).
+    std::vector<std::vector<int>> extra(na);
+    for (int c = 0; c < nc; ++c) {
+      if (comp_owner[c] >= 0 || !merged_on[c].empty()) continue;
+      int best = -1;
+      double best_score = 0;
+      for (int a = 0; a < na; ++a) {
+        if (track_comp[a] < 0 || !merged_on[track_comp[a]].empty() || score[a][c] <= 0) continue;
+        const cv::Rect pb = PredictedBox(live[active[a]], t);
+        const cv::Rect grown(pb.x - pb.width / 5, pb.y - pb.height / 10, pb.width * 7 / 5,
+                             pb.height * 6 / 5);
+        const double inside = Intersection(grown, comps[c].box) / comps[c].box.area();
+        if (inside >= 0.7 && score[a][c] > best_score) best_score = score[a][c], best = a;
+      }
+      if (best >= 0) {
+        extra[best].push_back(c);
+        comp_owner[c] = best;
+      }
+    }
+    // Record each active track's frame.
+    for (int a = 0; a < na; ++a) {
+      Live& l = live[active[a]];
+      const int c = track_comp[a];
+      TrackFrame f;
+      if (c < 0) {
+        f.flaw = "unseen";
+        l.track.frames.push_back(f);
+        if (t - l.seen_at > options.max_missed) l.ended = true;
+        continue;
+      }
+      l.seen_at = t;
+      if (!merged_on[c].empty()) {
+        f.box = comps[c].box;
+        f.mask = ComponentMask(labels, {comps[c].label}, f.box);
+        f.flaw = "merged";
+        l.track.frames.push_back(f);
+        continue;
+      }
+      std::vector<int> members = {comps[c].label};
+      cv::Rect box = comps[c].box;
+      double area = comps[c].area;
+      cv::Point2d centre = comps[c].centre * static_cast<double>(comps[c].area);
+      for (int e : extra[a]) {
+        members.push_back(comps[e].label);
+        box |= comps[e].box;
+        area += comps[e].area;
+        centre += comps[e].centre * static_cast<double>(comps[e].area);
+      }
+      centre *= 1.0 / area;
+      f.box = box;
+      f.mask = ComponentMask(labels, members, box);
+      const double recent = RecentArea(l);
+      const double jump = cv::norm(centre - Predicted(l, t));
+      const bool at_border = box.x <= options.border || box.y <= options.border ||
+                             box.br().x >= frame_rect.width - options.border ||
+                             box.br().y >= frame_rect.height - options.border;
+      const bool odd_area = l.areas.size() >= 3 && (area > options.area_jump * recent ||
+                                                    area * options.area_jump < recent);
+      if (!extra[a].empty())
+        f.flaw = "split";
+      else if (box.width > options.group_aspect * box.height)
+        f.flaw = "group";
+      else if (at_border)
+        f.flaw = "border";
+      else if (jump > options.max_jump)
+        f.flaw = "position jump";
+      else if (odd_area)
+        f.flaw = "area jump";
+      // The motion follows every single (non-merged) sighting.
+      const int dt = std::max(1, t - l.moved_at);
+      const cv::Point2d v = (centre - l.centre) * (1.0 / dt);
+      l.velocity = l.track.frames.empty() ? cv::Point2d(0, 0) : 0.5 * l.velocity + 0.5 * v;
+      l.centre = centre;
+      l.box = box;
+      l.moved_at = t;
+      l.odd_areas = odd_area ? l.odd_areas + 1 : 0;
+      if (f.clean() || l.odd_areas > 2 * options.max_missed) {
+        l.areas.push_back(area);
+        if (l.areas.size() > 5) l.areas.pop_front();
+        if (!f.clean()) l.odd_areas = 0;
+      }
+      l.track.frames.push_back(f);
+    }
+    // Left-over components start tracks; pieces one above the other (their
+    // columns overlapping, the gap between them small) are one person cut
+    // by the foreground's holes.
+    std::vector<int> group(nc);
+    for (int c = 0; c < nc; ++c) group[c] = c;
+    const auto root = [&group](int c) {
+      while (group[c] != c) c = group[c] = group[group[c]];
+      return c;
+    };
+    for (int c = 0; c < nc; ++c) {
+      for (int d = c + 1; d < nc; ++d) {
+        if (comp_owner[c] >= 0 || comp_owner[d] >= 0 || !merged_on[c].empty() ||
+            !merged_on[d].empty())
+          continue;
+        const cv::Rect& p = comps[c].box;
+        const cv::Rect& q = comps[d].box;
+        const int cols = std::min(p.br().x, q.br().x) - std::max(p.x, q.x);
+        const int gap = std::max(p.y, q.y) - std::min(p.br().y, q.br().y);
+        if (cols > 0.5 * std::min(p.width, q.width) && gap < 0.25 * std::max(p.height, q.height))
+          group[root(d)] = root(c);
+      }
+    }
+    for (int c = 0; c < nc; ++c) {
+      if (comp_owner[c] >= 0 || !merged_on[c].empty() || root(c) != c) continue;
+      std::vector<int> members;
+      cv::Rect box = comps[c].box;
+      double area = 0;
+      cv::Point2d centre(0, 0);
+      for (int d = 0; d < nc; ++d) {
+        if (comp_owner[d] >= 0 || !merged_on[d].empty() || root(d) != c) continue;
+        members.push_back(comps[d].label);
+        box |= comps[d].box;
+        area += comps[d].area;
+        centre += comps[d].centre * static_cast<double>(comps[d].area);
+      }
+      Live l;
+      l.track.id = next_id++;
+      l.track.first = t;
+      l.box = box;
+      l.centre = centre * (1.0 / area);
+      l.moved_at = l.seen_at = t;
+      TrackFrame f;
+      f.box = box;
+      f.mask = ComponentMask(labels, members, f.box);
+      const bool at_border = f.box.x <= options.border || f.box.y <= options.border ||
+                             f.box.br().x >= frame_rect.width - options.border ||
+                             f.box.br().y >= frame_rect.height - options.border;
+      if (at_border)
+        f.flaw = "border";
+      else if (f.box.width > options.group_aspect * f.box.height)
+        f.flaw = "group";
+      l.areas.push_back(area);
+      l.track.frames.push_back(f);
+      live.push_back(std::move(l));
+    }
+  }
+}
+
+std::vector<PersonTrack> PersonTracker::Finish() {
+  const TrackAllOptions& options = impl_->options;
+  std::vector<PersonTrack> out;
+  std::vector<Live>& live = impl_->live;
+  for (Live& l : live) {
+    std::vector<TrackFrame>& f = l.track.frames;
+    while (!f.empty() && f.back().mask.empty()) f.pop_back();
+    const int seen = static_cast<int>(
+        std::count_if(f.begin(), f.end(), [](const TrackFrame& x) { return !x.mask.empty(); }));
+    if (seen < options.min_frames) continue;
+    out.push_back(std::move(l.track));
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PersonTrack& a, const PersonTrack& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].id = static_cast<int>(i);
+  live.clear();
+  return out;
+}
+
+std::vector<PersonTrack> TrackAll(const std::vector<cv::Mat>& foreground,
+                                  const TrackAllOptions& options, int first_index) {
+  PersonTracker tracker(options, first_index);
+  for (const cv::Mat& fg : foreground) tracker.Add(fg);
+  return tracker.Finish();
+}
+
+const PersonTrack& ChooseTrack(const std::vector<PersonTrack>& tracks, int from, int to, int id,
+                               cv::Point seed, std::string* why) {
+  const std::string range = std::to_string(from) + "-" + std::to_string(to);
+  if (id >= 0) {
+    for (const PersonTrack& t : tracks) {
+      if (t.id != id) continue;
+      if (t.last() < from || t.first > to) {
+        throw InputError("--track-id",
+                         "track " + std::to_string(id) + " (frames " + std::to_string(t.first) +
+                             "-" + std::to_string(t.last()) + ") is not in frames " + range);
+      }
+      *why = "--track-id " + std::to_string(id);
+      return t;
+    }
+    throw InputError("--track-id", "no track " + std::to_string(id) + " (the video has " +
+                                       std::to_string(tracks.size()) + " tracks, 0-based)");
+  }
+  if (seed.x >= 0 && seed.y >= 0) {
+    const PersonTrack* best = nullptr;
+    double best_dist = 40;
+    for (const PersonTrack& t : tracks) {
+      if (from < t.first || from > t.last()) continue;
+      const TrackFrame& f = t.at(from);
+      if (f.mask.empty()) continue;
+      double dist = 1e9;
+      if (f.box.contains(seed) && f.mask.at<uchar>(seed - f.box.tl())) {
+        dist = 0;
+      } else {
+        const double dx = std::max({f.box.x - seed.x, 0, seed.x - (f.box.br().x - 1)});
+        const double dy = std::max({f.box.y - seed.y, 0, seed.y - (f.box.br().y - 1)});
+        dist = std::hypot(dx, dy) + 0.5;
+      }
+      if (dist < best_dist) {
+        best_dist = dist;
+        best = &t;
+      }
+    }
+    if (best == nullptr) {
+      throw InputError("--track", "no person at " + std::to_string(seed.x) + "," +
+                                      std::to_string(seed.y) + " in frame " + std::to_string(from));
+    }
+    *why = "--track " + std::to_string(seed.x) + "," + std::to_string(seed.y) + ": track " +
+           std::to_string(best->id) + (best_dist == 0 ? " holds it" : " is nearest");
+    return *best;
+  }
+  const PersonTrack* best = nullptr;
+  int best_len = 0;
+  for (const PersonTrack& t : tracks) {
+    const auto run = t.LongestCleanRun(from, to);
+    const int len = run.second - run.first + 1;
+    if (len > best_len) best_len = len, best = &t;
+  }
+  if (best == nullptr) {
+    throw InputError("--reference", "no person is tracked cleanly in frames " + range + " (" +
+                                        std::to_string(tracks.size()) + " tracks)");
+  }
+  *why =
+      "the longest clean track in frames " + range + " (" + std::to_string(best_len) + " frames)";
+  return *best;
+}
+
+}  // namespace cmotion
