@@ -5,11 +5,13 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git ca-certificates
-  libopencv-dev libeigen3-dev libspectra-dev libcgal-dev libgmp-dev libmpfr-dev
+  libopencv-dev opencv-data libeigen3-dev libspectra-dev libcgal-dev libgmp-dev libmpfr-dev
   libcli11-dev nlohmann-json3-dev libgif-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3  # tests/cli_test.sh writes PNGs and reads JSON with it
 )
+# opencv-data: the Haar cascades that find the person in a photo given
+# without a mask (segment/photo_person.h).
 
 missing=()
 for p in "${packages[@]}"; do

@@ -26,6 +26,7 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/segment/silhouettes_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/segment/tracks_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/segment/vibe_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/segment/photo_person_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/render/render_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/animate_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/carve_test.cc

@@ -240,6 +240,38 @@ expect_bad_input "animate no such track id" "$work/anim_b5" -- "$bin" animate --
   --mask "$work/photo/mask_0000.png" --reference "$work/refv.avi" --track-id 9 --output "$work/anim_b5"
 expect_bad_input "animate range on a mask folder" "$work/anim_b6" -- "$bin" animate --image "$work/photo/frame_0000.png" \
   --mask "$work/photo/mask_0000.png" --reference "$work/refw" --reference-range 0-3 --output "$work/anim_b6"
+# A photo without a mask, box or alpha: the person is found (here by the
+# full-body cascade) and cut out; --save-mask writes what was used
+# (measured IoU 0.93 against the truth).
+"$bin" synth --motion wave --body adult --frames 11 --size 540x450 --output "$work/wave540" -q
+"$bin" animate --image "$work/wave540/frame_0010.png" --reference "$work/refv.avi" --output "$work/anim_auto" \
+  --save-mask "$work/auto_mask.png" -q && pass || fail "animate a photo without a mask"
+python3 - "$work/anim_auto/run.json" "$work/auto_mask.png" "$work/wave540/mask_0010.png" <<'PY' && pass || fail "animate found person"
+import json, sys, zlib, struct
+j = json.load(open(sys.argv[1]))["person"]
+assert j["from"] == "detected" and j["people_found"] >= 1 and len(j["box"]) == 4, j
+PY
+"$bin" eval --pred "$work/auto_mask.png" --truth "$work/wave540/mask_0010.png" --json >"$work/auto_eval.json" 2>/dev/null \
+  || cp "$work/auto_mask.png" "$work/auto_pred.png"
+mkdir -p "$work/auto_pred" "$work/auto_truth" && cp "$work/auto_mask.png" "$work/auto_pred/mask_0000.png" \
+  && cp "$work/wave540/mask_0010.png" "$work/auto_truth/mask_0000.png"
+"$bin" eval --pred "$work/auto_pred" --truth "$work/auto_truth" --json >"$work/auto_eval.json" && pass || fail "eval the found mask"
+python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.88, e['mean']['iou']" \
+  "$work/auto_eval.json" && pass || fail "the found mask's IoU"
+python3 -c "
+import zlib, struct, sys
+w, h = 200, 200
+raw = b''.join(b'\x00' + bytes([90, 120, 150]) * w for _ in range(h))
+png = b'\x89PNG\r\n\x1a\n'
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+png += chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 2, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b'')
+open(sys.argv[1], 'wb').write(png)" "$work/empty_photo.png"
+expect_bad_input "animate nobody in the photo" "$work/anim_e1" -- "$bin" animate --image "$work/empty_photo.png" \
+  --reference "$work/refv.avi" --output "$work/anim_e1"
+expect_bad_input "animate a box GrabCut cannot cut" "$work/anim_e2" -- "$bin" animate --image "$work/empty_photo.png" \
+  --bbox 40,20,80,160 --reference "$work/refv.avi" --output "$work/anim_e2"
+expect_bad_input "animate --save-mask not a png" "$work/anim_e3" -- "$bin" animate --image "$work/wave540/frame_0010.png" \
+  --reference "$work/refv.avi" --output "$work/anim_e3" --save-mask "$work/m.jpg"
 # A reference of masks alone: matched by shape, and run.json says so.
 mkdir -p "$work/refmasks" && cp "$work"/refw/mask_*.png "$work/refmasks/"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
@@ -274,7 +306,6 @@ python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["leaves_picture
   && pass || fail "animate --travel 0 stays in the picture"
 expect_bad_input "animate bad travel" "$work/an11" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an11" --travel -1
 expect_bad_input "animate bad speed" "$work/an10" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an10" --speed 0
-expect_bad_input "animate no mask" "$work/an1" -- "$bin" animate --image "$work/photo/frame_0000.png" --reference "$work/refw" --output "$work/an1"
 expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"
 expect_bad_input "animate empty mask" "$work/an3" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/blank.png" --reference "$work/refw" --output "$work/an3"
 # A reference frame of another size than its mask: named, exit 2.

@@ -42,8 +42,8 @@ cmotion_add_library(cmotion_render
   DEPS cmotion_mesh_cgal opencv_core)
 
 cmotion_add_library(cmotion_segment
-  SOURCES segment/silhouettes.cc segment/vibe.cc segment/tracks.cc
-  DEPS cmotion_core opencv_core opencv_imgproc opencv_video)
+  SOURCES segment/silhouettes.cc segment/vibe.cc segment/tracks.cc segment/photo_person.cc
+  DEPS cmotion_core opencv_core opencv_imgproc opencv_video opencv_objdetect)
 
 cmotion_add_library(cmotion_synth
   SOURCES synth/shape_synthesis.cc
@@ -58,7 +58,7 @@ cmotion_add_library(cmotion_pipeline
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
           eval/manifold_study.cc eval/synthesis_study.cc eval/repair_study.cc
-          eval/segmentation_study.cc
+          eval/segmentation_study.cc eval/photo_person_study.cc
   DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet cmotion_synth
        cmotion_pipeline cmotion_segment)
 
@@ -67,7 +67,8 @@ add_executable(cmotion
   exe/measure_command.cc exe/correspond_command.cc exe/bench_command.cc
   exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc
   exe/measure_repair_command.cc exe/repair_command.cc exe/repair_flags.cc
-  exe/reference_input.cc exe/measure_segmentation_command.cc)
+  exe/reference_input.cc exe/measure_segmentation_command.cc
+  exe/measure_photo_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
   cmotion_render cmotion_pipeline cmotion_segment CLI11::CLI11

@@ -18,18 +18,29 @@
 #include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
 #include "cmotion/pipeline/animate.h"
+#include "cmotion/segment/photo_person.h"
 
 namespace cmotion {
 namespace {
 
-// The photo's person: --mask, else --bbox by GrabCut, else the image's alpha.
+// The photo's person: --mask, else --bbox by GrabCut, else the image's
+// alpha, else found by the detectors and cut out by GrabCut. `how` tells
+// run.json which, and what was found.
 cv::Mat PhotoMask(const cv::Mat& image, const std::string& image_path, const std::string& mask_path,
-                  const std::string& bbox) {
+                  const std::string& bbox, nlohmann::json* how, bool quiet) {
   if (!mask_path.empty()) {
     cv::Mat mask = ReadMask(mask_path);
     CheckSameSize(mask, image.size(), mask_path);
+    *how = {{"from", "mask"}};
     return mask;
   }
+  cv::Mat bgr;
+  if (image.channels() == 4)
+    cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+  else if (image.channels() == 1)
+    cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+  else
+    bgr = image;
   if (!bbox.empty()) {
     static const std::regex kBox(R"((\d+),(\d+),(\d+),(\d+))");
     std::smatch m;
@@ -38,17 +49,59 @@ cv::Mat PhotoMask(const cv::Mat& image, const std::string& image_path, const std
     if (r.width < 8 || r.height < 8 || (r & cv::Rect(0, 0, image.cols, image.rows)) != r) {
       throw InputError("--bbox", "must lie inside the image and be at least 8x8");
     }
-    cv::Mat bgr;
-    if (image.channels() == 4)
-      cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
-    else
-      bgr = image;
-    cv::Mat labels, bg, fg;
-    cv::grabCut(bgr, labels, r, bg, fg, 5, cv::GC_INIT_WITH_RECT);
-    return (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
+    const PersonCut cut = CutPerson(bgr, r);
+    if (cut.mask.empty()) {
+      throw InputError("--bbox", cut.problem +
+                                     "; draw the box around the whole person with a margin of "
+                                     "background, or give --mask");
+    }
+    *how = {{"from", "bbox"},
+            {"box", {r.x, r.y, r.width, r.height}},
+            {"grabcut_iterations", cut.iterations},
+            {"box_share", cut.box_share}};
+    return cut.mask;
   }
-  if (image.channels() == 4) return MaskFromImage(image);
-  throw InputError(image_path, "has no alpha channel; give --mask or --bbox");
+  if (image.channels() == 4) {
+    *how = {{"from", "alpha"}};
+    return MaskFromImage(image);
+  }
+  const std::vector<PersonDetection> people = DetectPeople(bgr);
+  if (people.empty()) {
+    throw InputError(image_path,
+                     "nobody found (HOG people, full-body, upper-body and face detectors); give "
+                     "--bbox X,Y,W,H around the person, or --mask");
+  }
+  // The largest person whose cut-out is plausible.
+  std::string problems;
+  for (const PersonDetection& p : people) {
+    const PersonCut cut = CutPerson(bgr, p.box);
+    if (cut.mask.empty()) {
+      problems += (problems.empty() ? "" : "; ") + p.detector + ": " + cut.problem;
+      continue;
+    }
+    nlohmann::json found = nlohmann::json::array();
+    for (const PersonDetection& q : people) {
+      found.push_back(
+          {{"detector", q.detector}, {"box", {q.box.x, q.box.y, q.box.width, q.box.height}}});
+    }
+    *how = {{"from", "detected"},
+            {"detector", p.detector},
+            {"box", {p.box.x, p.box.y, p.box.width, p.box.height}},
+            {"people_found", people.size()},
+            {"found", found},
+            {"grabcut_iterations", cut.iterations},
+            {"box_share", cut.box_share}};
+    if (!quiet) {
+      std::cerr << "cmotion animate: the person found by " << p.detector << " at " << p.box.x << ","
+                << p.box.y << "," << p.box.width << "," << p.box.height;
+      if (people.size() > 1) std::cerr << " (the largest of " << people.size() << " found)";
+      std::cerr << "; check it with --save-mask, or give --bbox or --mask\n";
+    }
+    return cut.mask;
+  }
+  throw InputError(image_path, "found " + std::to_string(people.size()) +
+                                   " people but could not cut one out (" + problems +
+                                   "); give --bbox X,Y,W,H around the person, or --mask");
 }
 
 }  // namespace
@@ -65,6 +118,11 @@ int RunAnimate(int argc, char** argv) {
   app.add_option("--image", image_path, "the photo")->required();
   app.add_option("--mask", mask_path, "the person's mask in the photo");
   app.add_option("--bbox", bbox, "X,Y,W,H around the person (GrabCut finds the mask)");
+  std::string save_mask;
+  app.add_option(
+      "--save-mask", save_mask,
+      "also write the photo's mask (given, cut out of --bbox, or found) to this .png, to "
+      "check it or correct it and give it back as --mask");
   app.add_option("--reference", reference,
                  "the reference motion: a folder of masks (and its frames, whose colours help "
                  "match them), or a video file or folder of frames whose person is extracted "
@@ -203,9 +261,16 @@ int RunAnimate(int argc, char** argv) {
     CheckOutputFile(output, inputs);
   else
     CheckOutputFolder(output, inputs, force);
+  if (!save_mask.empty()) {
+    if (std::filesystem::path(save_mask).extension() != ".png")
+      throw InputError("--save-mask", "must name a .png file");
+    CheckOutputFile(save_mask, inputs);
+  }
 
   const cv::Mat image = ReadImage(image_path);
-  const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox);
+  nlohmann::json person;
+  const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox, &person, quiet);
+
   const ReferenceMotion ref =
       LoadReference(reference, ref_flags, options.reference_colour_weight > 0, quiet);
   const std::vector<cv::Mat>& ref_images = ref.images;
@@ -234,6 +299,7 @@ int RunAnimate(int argc, char** argv) {
                           {"image", image_path},
                           {"mask", mask_path},
                           {"bbox", bbox},
+                          {"person", person},
                           {"reference", reference},
                           {"reference_source", ref.info},
                           {"frames", result.frames.size()},
@@ -280,6 +346,7 @@ int RunAnimate(int argc, char** argv) {
     WriteFileAtomically(out / "run.json", text.data(), text.size());
     out.Commit();
   }
+  if (!save_mask.empty()) WritePng(save_mask, mask);
   if (result.leaves_picture_at >= 0) {
     // A warning, quiet or not: the frames are written, but the person is cut.
     std::cerr << "cmotion animate: warning: the person leaves the picture at frame "

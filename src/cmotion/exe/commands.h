@@ -15,6 +15,7 @@ int RunAnimate(int argc, char** argv);
 int RunSilhouettes(int argc, char** argv);
 int RunMeasureRepair(int argc, char** argv);
 int RunMeasureSegmentation(int argc, char** argv);
+int RunMeasurePhoto(int argc, char** argv);
 int RunRepair(int argc, char** argv);
 
 }  // namespace cmotion

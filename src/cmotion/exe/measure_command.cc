@@ -20,6 +20,7 @@ namespace cmotion {
 
 int RunMeasure(int argc, char** argv) {
   if (argc >= 2 && std::string(argv[1]) == "repair") return RunMeasureRepair(argc - 1, argv + 1);
+  if (argc >= 2 && std::string(argv[1]) == "photo") return RunMeasurePhoto(argc - 1, argv + 1);
   if (argc >= 2 && std::string(argv[1]) == "segmentation")
     return RunMeasureSegmentation(argc - 1, argv + 1);
   CLI::App app("Measure cmotion against the figure generator's ground truth.", "cmotion measure");
