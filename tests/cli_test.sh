@@ -453,10 +453,17 @@ PY2
   && pass || fail "repair --reference self"
 python3 -c 'import json,sys; g=json.load(open(sys.argv[1]))["gaps"]; assert all(x["reference_frames"] for x in g), g' \
   "$work/rout_self/run.json" && pass || fail "repair --reference self run.json"
-for method in hold linear flow; do
+for method in hold linear flow xu2008 ding2007; do
   "$bin" repair --video "$work/rdamaged" --missing 10-13,20-21 --reference "$work/rref" --method "$method" \
     --output "$work/rout_$method.gif" -q && [ -s "$work/rout_$method.gif" ] && pass || fail "repair --method $method"
 done
+"$bin" repair --video "$work/rdamaged" --missing 10-13 --reference "$work/rref" --method xu2008 --output "$work/rout_xu" -q \
+  && python3 -c 'import json,sys; g=json.load(open(sys.argv[1]))["gaps"][0]; assert g["method"] == "xu2008" and len(g["templates"]) == 5, g' \
+  "$work/rout_xu/run.json" && pass || fail "repair xu2008 run.json"
+# A reference video: its person extracted and tracked first.
+"$bin" repair --video "$work/rdamaged" --missing 10-13 --reference "$work/refv.avi" --output "$work/rout_vref" -q \
+  && python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["from"] == "extracted", r' \
+  "$work/rout_vref/run.json" && pass || fail "repair with a reference video"
 expect_bad_input "repair missing out of range" "$work/ro1" -- "$bin" repair --video "$work/rdamaged" --missing 28-35 --reference "$work/rref" --output "$work/ro1"
 expect_bad_input "repair missing reversed" "$work/ro2" -- "$bin" repair --video "$work/rdamaged" --missing 13-10 --reference "$work/rref" --output "$work/ro2"
 expect_bad_input "repair missing overlapping" "$work/ro3" -- "$bin" repair --video "$work/rdamaged" --missing 1-5,4-6 --reference "$work/rref" --output "$work/ro3"

@@ -55,8 +55,10 @@ int RunRepair(int argc, char** argv) {
   app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
   app.add_option("--method", method,
                  "paper (eq. 16 span search, synthesis from both ends), hold, linear "
-                 "(corresponded contours interpolated, same renderer) or flow (frames "
-                 "interpolated along DIS optical flow)")
+                 "(corresponded contours interpolated, same renderer), flow (frames "
+                 "interpolated along DIS optical flow), xu2008 (reference templates "
+                 "rearranged by shape distance) or ding2007 (postures interpolated in an "
+                 "LLE embedding)")
       ->capture_default_str()
       ->check(CLI::IsMember(RepairMethodNames()));
   RepairFlags flags;
@@ -136,6 +138,7 @@ int RunRepair(int argc, char** argv) {
               ? nlohmann::json()
               : nlohmann::json{g.reference_frames.first, g.reference_frames.second}},
          {"spans", spans},
+         {"templates", g.templates},
          {"seconds", {{"search", g.search_seconds}, {"synthesis", g.synthesis_seconds}}}});
   }
   nlohmann::json found = nlohmann::json::array();

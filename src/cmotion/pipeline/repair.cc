@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <regex>
 
 #include <opencv2/imgproc.hpp>
@@ -15,6 +16,7 @@
 #include "cmotion/core/median.h"
 #include "cmotion/core/parallel.h"
 #include "cmotion/io/image_io.h"
+#include "cmotion/manifold/isomap_lle.h"
 #include "cmotion/match/correspondence.h"
 #include "cmotion/match/shape_distance.h"
 #include "cmotion/render/arap.h"
@@ -263,15 +265,17 @@ std::vector<cv::Mat> SynthesizedLayers(const ClipFrame& from, const RepairRefere
   return Animate(from.image, from.mask, masks, images, a).frames;
 }
 
-void FillByPaper(const GapContext& context, const RepairReference& reference,
-                 const RepairOptions& options, GapResult* result) {
-  auto t0 = Clock::now();
-  std::vector<std::vector<double>> before, after;
-  std::vector<int> before_index, after_index;
-  const int sides = options.context + 1;
-  // The reference as it is or mirrored (a walker going the other way):
-  // whichever the frames beside the gap are nearer to, each at its best.
+// M_s's and M_e's eq. 16 distances to every reference frame (empty for a
+// missing end), in the orientation of the reference (as it is or mirrored,
+// a walker going the other way) that the ends are nearer to, each at its
+// best.
+struct EndDistances {
   bool mirrored = false;
+  std::vector<double> near, far;  // M_s's, M_e's
+};
+
+EndDistances DistancesOfEnds(const GapContext& context, const RepairReference& reference,
+                             const RepairOptions& options) {
   std::vector<double> near[2], far[2];
   const ClipFrame* ends[2] = {context.before.empty() ? nullptr : &context.before[0],
                               context.after.empty() ? nullptr : &context.after[0]};
@@ -294,17 +298,31 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
       if (!d->empty()) score[flip] += *std::min_element(d->begin(), d->end());
     }
   }
-  mirrored = options.allow_mirror && score[1] < score[0];
+  EndDistances out;
+  out.mirrored = options.allow_mirror && score[1] < score[0];
+  const int o = out.mirrored ? 1 : 0;
+  out.near = std::move(near[o]);
+  out.far = std::move(far[o]);
+  return out;
+}
+
+void FillByPaper(const GapContext& context, const RepairReference& reference,
+                 const RepairOptions& options, GapResult* result) {
+  auto t0 = Clock::now();
+  std::vector<std::vector<double>> before, after;
+  std::vector<int> before_index, after_index;
+  const int sides = options.context + 1;
+  EndDistances ends = DistancesOfEnds(context, reference, options);
+  const bool mirrored = ends.mirrored;
   result->mirrored = mirrored;
-  const int o = mirrored ? 1 : 0;
   const int nb = std::min<int>(sides, context.before.size());
   const int na = std::min<int>(sides, context.after.size());
   before.resize(nb);
   after.resize(na);
   for (int k = 0; k < nb; ++k) before_index.push_back(context.before[k].index);
   for (int k = 0; k < na; ++k) after_index.push_back(context.after[k].index);
-  if (nb > 0) before[0] = near[o];
-  if (na > 0) after[0] = far[o];
+  if (nb > 0) before[0] = std::move(ends.near);
+  if (na > 0) after[0] = std::move(ends.far);
   // The context frames' distances, one row a job.
   const int more_before = std::max(0, nb - 1), more_after = std::max(0, na - 1);
   ParallelFor(
@@ -409,15 +427,188 @@ void FillByPaper(const GapContext& context, const RepairReference& reference,
   result->synthesis_seconds = Since(t0);
 }
 
+// The person of `from` driven by the reference frames `indices` in that
+// order (the first: the pose `from` is taken to be in), one RGBA layer per
+// later index, each moved so that its centroid runs evenly from M_s's to
+// M_e's: templates picked from anywhere in the reference have no root
+// travel of their own to follow.
+std::vector<cv::Mat> TemplateLayers(const GapContext& context, const RepairReference& reference,
+                                    bool mirrored, const std::vector<int>& indices,
+                                    const RepairOptions& options) {
+  std::vector<cv::Mat> masks, images;
+  for (int t : indices) {
+    cv::Mat m = reference.masks()[t], im;
+    if (!reference.images().empty()) im = reference.images()[t];
+    if (mirrored) {
+      cv::flip(m, m, 1);
+      if (!im.empty()) cv::flip(im, im, 1);
+    }
+    masks.push_back(m);
+    if (!im.empty()) images.push_back(im);
+  }
+  AnimateOptions a = options.animate;
+  a.points = options.points;
+  a.start = 0;
+  a.times.clear();
+  a.background = BackgroundMode::kTransparent;
+  const ClipFrame& s = context.before[0];
+  const std::vector<cv::Mat> frames = Animate(s.image, s.mask, masks, images, a).frames;
+  const cv::Point2d cs = Centroid(s.mask), ce = Centroid(context.after[0].mask);
+  const int count = static_cast<int>(indices.size()) - 1;
+  std::vector<cv::Mat> layers;
+  for (int k = 1; k <= count; ++k) {
+    const cv::Point2d want = cs + (ce - cs) * (k / (count + 1.0));
+    layers.push_back(Shifted(frames[k], want - Centroid(Alpha(frames[k]) > 127)));
+  }
+  return layers;
+}
+
+// After Xu et al. 2008 (motion cycle reconstruction): the reference's
+// frames as templates, rearranged into the sequence from the one nearest
+// M_s to the one nearest M_e, one template a gap frame, whose consecutive
+// shape distances (eq. 16) sum least; a template is not repeated within
+// two steps (the sequence would stand still). By dynamic programming over
+// (previous, current) pairs; a reference of more than 80 frames is
+// subsampled evenly to 80 templates.
+std::vector<int> XuSequence(const RepairReference& reference, bool mirrored,
+                            const std::vector<double>& near, const std::vector<double>& far,
+                            int count, int threads) {
+  const RepairReference::Templates& templates = reference.templates(mirrored, threads);
+  const std::vector<int>& pick = templates.frames;
+  const std::vector<std::vector<double>>& d = templates.distances;
+  const int m = static_cast<int>(pick.size());
+  auto nearest = [&](const std::vector<double>& to) {
+    int best = 0;
+    for (int i = 1; i < m; ++i) {
+      if (to[pick[i]] < to[pick[best]]) best = i;
+    }
+    return best;
+  };
+  const int s0 = nearest(near), e0 = nearest(far);
+  const double kInf = 1e300;
+  // cost[k][p * m + c]: the best sum over gap frames 1..k with p at k-1, c at k.
+  std::vector<std::vector<double>> cost(count + 1, std::vector<double>(m * m, kInf));
+  std::vector<std::vector<int>> from(count + 1, std::vector<int>(m * m, -1));
+  for (int c = 0; c < m; ++c) {
+    if (c != s0) cost[1][s0 * m + c] = d[s0][c];
+  }
+  for (int k = 2; k <= count; ++k) {
+    for (int p = 0; p < m; ++p) {
+      for (int q = 0; q < m; ++q) {
+        const double base = cost[k - 1][q * m + p];
+        if (base >= kInf) continue;
+        for (int c = 0; c < m; ++c) {
+          if (c == p || c == q) continue;
+          const double v = base + d[p][c];
+          if (v < cost[k][p * m + c]) {
+            cost[k][p * m + c] = v;
+            from[k][p * m + c] = q;
+          }
+        }
+      }
+    }
+  }
+  int bp = -1, bc = -1;
+  double best = kInf;
+  for (int p = 0; p < m; ++p) {
+    for (int c = 0; c < m; ++c) {
+      const double v = cost[count][p * m + c];
+      if (v >= kInf) continue;
+      const double total = v + (c == e0 ? 0.0 : d[c][e0]);
+      if (total < best) best = total, bp = p, bc = c;
+    }
+  }
+  CMOTION_CHECK(bc >= 0) << "XuSequence: no sequence";
+  std::vector<int> seq(count + 1);
+  seq[count] = bc;
+  int p = bp, c = bc;
+  for (int k = count; k >= 1; --k) {
+    seq[k] = c;
+    const int q = k >= 2 ? from[k][p * m + c] : s0;
+    c = p;
+    p = q;
+  }
+  seq[0] = s0;
+  for (int& i : seq) i = pick[i];
+  return seq;
+}
+
+// After Ding et al. 2007: the reference's silhouettes and M_s's and M_e's,
+// each cropped to its box and scaled to 24 x 48, embedded together by LLE
+// (2 dimensions, 8 neighbours); each gap frame's point interpolated
+// linearly between M_s's and M_e's, and the reference frame nearest it in
+// the embedding taken for its posture.
+std::vector<int> DingSequence(const GapContext& context, const RepairReference& reference,
+                              bool mirrored, int count) {
+  const int m = reference.frames();
+  const cv::Size cell(24, 48);
+  Eigen::MatrixXd x(cell.area(), m + 2);
+  auto column = [&](const cv::Mat& mask, bool flip, int col) {
+    cv::Mat mk = mask > 127;
+    if (flip) cv::flip(mk, mk, 1);
+    const cv::Rect box = cv::boundingRect(mk);
+    cv::Mat small;
+    cv::resize(mk(box), small, cell, 0, 0, cv::INTER_AREA);
+    for (int y = 0; y < cell.height; ++y) {
+      for (int xx = 0; xx < cell.width; ++xx) {
+        x(y * cell.width + xx, col) = small.at<uchar>(y, xx) / 255.0;
+      }
+    }
+  };
+  for (int t = 0; t < m; ++t) column(reference.masks()[t], mirrored, t);
+  column(context.before[0].mask, false, m);
+  column(context.after[0].mask, false, m + 1);
+  const Neighbourhoods nb = NearestNeighbours(x, std::min(8, m));
+  const Eigen::MatrixXd y = LleEmbedding(x, nb, 2);
+  auto nearest = [&](const Eigen::Vector2d& p) {
+    int best = 0;
+    for (int t = 1; t < m; ++t) {
+      if ((y.col(t) - p).squaredNorm() < (y.col(best) - p).squaredNorm()) best = t;
+    }
+    return best;
+  };
+  const Eigen::Vector2d ys = y.col(m), ye = y.col(m + 1);
+  std::vector<int> seq = {nearest(ys)};
+  for (int k = 1; k <= count; ++k) seq.push_back(nearest(ys + (ye - ys) * (k / (count + 1.0))));
+  return seq;
+}
+
+void FillByTemplates(const GapContext& context, const RepairReference& reference,
+                     const RepairOptions& options, GapResult* result) {
+  if (context.before.empty() || context.after.empty()) {
+    result->note = result->method + " needs good frames on both sides of the gap";
+    FillByLinearOrHold(context, options.points, result);
+    return;
+  }
+  auto t0 = Clock::now();
+  const EndDistances ends = DistancesOfEnds(context, reference, options);
+  result->mirrored = ends.mirrored;
+  const int count = context.gap.length();
+  const std::vector<int> seq =
+      options.method == RepairMethod::kXu2008
+          ? XuSequence(reference, ends.mirrored, ends.near, ends.far, count, options.threads)
+          : DingSequence(context, reference, ends.mirrored, count);
+  result->templates = seq;
+  result->search_seconds = Since(t0);
+  t0 = Clock::now();
+  Composite(TemplateLayers(context, reference, ends.mirrored, seq, options), BackgroundFor(context),
+            result);
+  result->synthesis_seconds = Since(t0);
+}
+
 }  // namespace
 
-std::vector<std::string> RepairMethodNames() { return {"paper", "hold", "linear", "flow"}; }
+std::vector<std::string> RepairMethodNames() {
+  return {"paper", "hold", "linear", "flow", "xu2008", "ding2007"};
+}
 
 RepairMethod RepairMethodByName(const std::string& name) {
   if (name == "paper") return RepairMethod::kPaper;
   if (name == "hold") return RepairMethod::kHold;
   if (name == "linear") return RepairMethod::kLinear;
   if (name == "flow") return RepairMethod::kFlow;
+  if (name == "xu2008") return RepairMethod::kXu2008;
+  if (name == "ding2007") return RepairMethod::kDing2007;
   throw InputError("--method", "expected paper, hold, linear or flow, got '" + name + "'");
 }
 
@@ -431,6 +622,10 @@ std::string RepairMethodName(RepairMethod method) {
       return "linear";
     case RepairMethod::kFlow:
       return "flow";
+    case RepairMethod::kXu2008:
+      return "xu2008";
+    case RepairMethod::kDing2007:
+      return "ding2007";
   }
   return "?";
 }
@@ -484,7 +679,9 @@ std::vector<FrameSpan> ParseMissing(const std::string& text, int frames) {
 
 RepairReference::RepairReference(std::vector<cv::Mat> masks, std::vector<cv::Mat> images,
                                  int points, int threads)
-    : masks_(std::move(masks)), images_(std::move(images)) {
+    : masks_(std::move(masks)),
+      images_(std::move(images)),
+      cache_(std::make_shared<TemplateCache>()) {
   if (masks_.size() < 2) throw InputError("--reference", "needs at least two frames");
   CMOTION_CHECK(images_.empty() || images_.size() == masks_.size());
   const int m = static_cast<int>(masks_.size());
@@ -502,6 +699,35 @@ RepairReference::RepairReference(std::vector<cv::Mat> masks, std::vector<cv::Mat
         heights_[t] = MaskHeight(masks_[t]);
       },
       threads);
+}
+
+struct RepairReference::TemplateCache {
+  std::once_flag once[2];
+  Templates templates[2];
+};
+
+const RepairReference::Templates& RepairReference::templates(bool mirrored, int threads) const {
+  const int o = mirrored ? 1 : 0;
+  std::call_once(cache_->once[o], [&] {
+    Templates& t = cache_->templates[o];
+    const int m = std::min(frames(), 80);
+    for (int i = 0; i < m; ++i) {
+      t.frames.push_back(static_cast<int>(static_cast<long>(i) * frames() / m));
+    }
+    t.distances.assign(m, std::vector<double>(m, 0));
+    ParallelFor(
+        m,
+        [&](int i) {
+          for (int j = 0; j < m; ++j) {
+            if (j != i) {
+              t.distances[i][j] = ShapeDistanceFromHistograms(histograms(t.frames[i], mirrored),
+                                                              histograms(t.frames[j], mirrored));
+            }
+          }
+        },
+        threads);
+  });
+  return cache_->templates[o];
 }
 
 void RepairOptions::Check() const {
@@ -708,6 +934,10 @@ GapResult RepairGap(const GapContext& context, const RepairReference& reference,
     case RepairMethod::kHold:
       FillByHold(context.before.empty() ? context.after[0] : context.before[0], &result);
       break;
+    case RepairMethod::kXu2008:
+    case RepairMethod::kDing2007:
+      FillByTemplates(context, reference, options, &result);
+      return result;
     case RepairMethod::kLinear:
     case RepairMethod::kFlow:
       if (two_sided && options.method == RepairMethod::kFlow) {

@@ -7,6 +7,7 @@
 // along the gap, of the frame after it), rendered with that frame's texture.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +24,14 @@ enum class RepairMethod {
   kHold,    // the frame before the gap repeated (after it, for a gap at the start)
   kLinear,  // corresponded contours interpolated linearly, textured by the same renderer
   kFlow,    // the whole frames interpolated along dense optical flow (DIS)
+  /// After Xu et al. 2008: the reference's frames as templates, rearranged
+  /// into the sequence from M_s's nearest to M_e's nearest whose consecutive
+  /// shape distances sum least, driving M_s's person.
+  kXu2008,
+  /// After Ding et al. 2007: silhouettes embedded by LLE, the gap's points
+  /// interpolated between M_s's and M_e's, each frame the reference posture
+  /// nearest its point, driving M_s's person.
+  kDing2007,
 };
 std::vector<std::string> RepairMethodNames();
 /// Throws InputError("--method") for an unknown name.
@@ -84,10 +93,21 @@ class RepairReference {
   /// Each frame's silhouette height, pixels.
   const std::vector<double>& heights() const { return heights_; }
 
+  /// The reference's frames as templates (kXu2008): at most 80, evenly
+  /// spread, and their eq. 16 distances to one another; computed once per
+  /// orientation, on first use (thread-safe).
+  struct Templates {
+    std::vector<int> frames;
+    std::vector<std::vector<double>> distances;
+  };
+  const Templates& templates(bool mirrored, int threads = 0) const;
+
  private:
   std::vector<cv::Mat> masks_, images_;
   std::vector<Eigen::MatrixXd> histograms_, mirrored_histograms_;
   std::vector<double> heights_;
+  struct TemplateCache;
+  std::shared_ptr<TemplateCache> cache_;
 };
 
 struct RepairOptions {
@@ -182,6 +202,7 @@ struct GapResult {
   /// reference); -1: another clip.
   std::pair<int, int> reference_frames{-1, -1};
   std::vector<SpanChoice> spans;  // kPaper: the best spans, best first
+  std::vector<int> templates;     // kXu2008, kDing2007: the reference frames used, M_s's first
   std::vector<cv::Mat> frames;    // CV_8UC3, one per gap frame
   std::vector<cv::Mat> masks;     // CV_8UC1 0/255
   double search_seconds = 0, synthesis_seconds = 0;

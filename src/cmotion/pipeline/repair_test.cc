@@ -220,6 +220,47 @@ TEST(RepairGap, ThePapersMethodBeatsLinearInterpolationOnAWalk) {
   EXPECT_GT(l, h) << l << " vs " << h;
 }
 
+TEST(RepairGap, ThePapersTwoBaselinesFillTheGapAndTrailThePapersMethod) {
+  const WalkGap w;
+  const RepairReference reference(w.ref.masks, w.ref.images, 120);
+  RepairOptions options;
+  options.points = 120;
+  const double paper = w.MeanIou(RepairGap(w.context, reference, options));
+  for (RepairMethod m : {RepairMethod::kXu2008, RepairMethod::kDing2007}) {
+    options.method = m;
+    const GapResult r = RepairGap(w.context, reference, options);
+    ASSERT_EQ(r.method, RepairMethodName(m));
+    ASSERT_EQ(r.frames.size(), 8u);
+    // M_s's template and one a gap frame, all reference frames.
+    ASSERT_EQ(r.templates.size(), 9u);
+    for (int t : r.templates) {
+      EXPECT_GE(t, 0);
+      EXPECT_LT(t, reference.frames());
+    }
+    // Measured on this case: paper 0.93; the baselines 0.6-0.75 (a walk's
+    // postures, but not in the order or at the pace of the gap's).
+    const double iou = w.MeanIou(r);
+    EXPECT_GT(iou, 0.45) << RepairMethodName(m);
+    EXPECT_LT(iou, paper) << RepairMethodName(m);
+  }
+  // Xu's sequence never stands still: no template within two steps again.
+  options.method = RepairMethod::kXu2008;
+  const std::vector<int> seq = RepairGap(w.context, reference, options).templates;
+  for (std::size_t k = 1; k < seq.size(); ++k) {
+    EXPECT_NE(seq[k], seq[k - 1]);
+    if (k >= 2) {
+      EXPECT_NE(seq[k], seq[k - 2]);
+    }
+  }
+  // One-sided: both need the two ends, and say so.
+  GapContext end = w.context;
+  end.after.clear();
+  options.method = RepairMethod::kDing2007;
+  const GapResult one = RepairGap(end, reference, options);
+  EXPECT_EQ(one.method, "hold");
+  EXPECT_NE(one.note.find("both sides"), std::string::npos);
+}
+
 TEST(RepairGap, TheSameWhateverTheThreadCount) {
   const WalkGap w;
   const RepairReference one(w.ref.masks, w.ref.images, 120, 1),
