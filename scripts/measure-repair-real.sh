@@ -18,7 +18,7 @@ mkdir -p "$work"
 # The clip (walking away to the left) and the reference (away to the right).
 [ -d "$work/clip" ] || "$bin" silhouettes --input "$video" --method median --track 612,290 --from 250 --to 285 --output "$work/clip" -q
 [ -d "$work/ref" ] || "$bin" silhouettes --input "$video" --method median --track 398,280 --from 250 --to 285 --output "$work/ref" -q
-methods=${METHODS:-paper self linear flow hold}
+methods=${METHODS:-paper self linear flow hold xu2008 ding2007}
 printf '%-8s %-7s %7s %7s %8s\n' gap method iou worst texture
 for gap in 8-11 14-19 22-29 5-8 26-31; do
   first=${gap%-*} last=${gap#*-}

@@ -253,14 +253,24 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   TextureOptions to;
   to.supersample = options.supersample;
   const int frames = static_cast<int>(traj.size());
+  double outside_at_start = 0;
   for (int t = 0; t < frames; ++t) {
     const Points2 targets = synthesizer.Synthesize(traj[0], traj[t], root[t] - root[0]);
     const Points2 vertices = t == 0 ? mesh.vertices : arap.Solve(targets);
-    if (result.leaves_picture_at < 0 && vertices.cols() > 0 &&
-        (vertices.row(0).minCoeff() < -2 || vertices.row(1).minCoeff() < -2 ||
-         vertices.row(0).maxCoeff() > photo.cols + 1 ||
-         vertices.row(1).maxCoeff() > photo.rows + 1)) {
-      result.leaves_picture_at = t;
+    // Leaving the picture: a tenth more of the mesh's vertices outside it
+    // than in the photo itself (where a person cut by its edge already has
+    // some there, and would otherwise "leave" at the first move).
+    if (vertices.cols() > 0) {
+      int outside = 0;
+      for (int v = 0; v < vertices.cols(); ++v) {
+        outside += vertices(0, v) < -2 || vertices(1, v) < -2 || vertices(0, v) > photo.cols + 1 ||
+                   vertices(1, v) > photo.rows + 1;
+      }
+      const double share = static_cast<double>(outside) / vertices.cols();
+      if (t == 0) outside_at_start = share;
+      if (result.leaves_picture_at < 0 && share > outside_at_start + 0.1) {
+        result.leaves_picture_at = t;
+      }
     }
     cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
     cv::Mat alpha;

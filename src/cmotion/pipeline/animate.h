@@ -106,8 +106,9 @@ struct AnimateResult {
   double carve_inner_margin = 0;
   /// The reference's drift in depth as fitted (`applied` when removed).
   PerspectiveTrend perspective;
-  /// The first frame in which part of the person lies outside the picture
-  /// (the deformed mesh past its edge by more than 2 px); -1: never.
+  /// The first frame in which the person leaves the picture: a tenth more
+  /// of the deformed mesh's vertices past its edge (by more than 2 px) than
+  /// in the photo itself; -1: never.
   int leaves_picture_at = -1;
   AnimateTimings timings;
 };

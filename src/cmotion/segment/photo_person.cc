@@ -137,14 +137,18 @@ PersonCut CutPerson(const cv::Mat& bgr, cv::Rect box, const CutOptions& options)
   cv::grabCut(work, labels, r, bg_model, fg_model, 1, cv::GC_INIT_WITH_RECT);
   cut.iterations = 1;
   cv::Mat previous = (labels & 1);
-  while (cut.iterations < options.max_iterations) {
-    cv::grabCut(work, labels, r, bg_model, fg_model, 1, cv::GC_EVAL);
-    ++cut.iterations;
-    const cv::Mat now = (labels & 1);
-    const double changed = cv::countNonZero(now != previous);
-    previous = now;
-    if (changed < options.stable * r.area()) break;
-  }
+  // One GrabCut iteration after another until few pixels change.
+  const auto iterate = [&](int most) {
+    for (int k = 0; k < most; ++k) {
+      cv::grabCut(work, labels, r, bg_model, fg_model, 1, cv::GC_EVAL);
+      ++cut.iterations;
+      const cv::Mat now = (labels & 1);
+      const double changed = cv::countNonZero(now != previous);
+      previous = now;
+      if (changed < options.stable * r.area()) break;
+    }
+  };
+  iterate(options.max_iterations - 1);
   // Where the box runs along the photo's edge GrabCut has seen no
   // background beyond it, and the scene there (a wall, the grass) leaks
   // into the person. A strip along that edge is background, and the cut is
@@ -159,14 +163,7 @@ PersonCut CutPerson(const cv::Mat& bgr, cv::Rect box, const CutOptions& options)
     if (!strips.empty()) {
       const cv::Mat before = previous.clone();
       for (const cv::Rect& strip : strips) labels(strip).setTo(cv::GC_BGD);
-      for (int k = 0; k < options.max_iterations; ++k) {
-        cv::grabCut(work, labels, r, bg_model, fg_model, 1, cv::GC_EVAL);
-        ++cut.iterations;
-        const cv::Mat now = (labels & 1);
-        const double changed = cv::countNonZero(now != previous);
-        previous = now;
-        if (changed < options.stable * r.area()) break;
-      }
+      iterate(options.max_iterations);
       cut.edge_strips = static_cast<int>(strips.size());
       // The person gone with the strip (clothes of the leak's colours, a
       // grey photo): the cut before it is kept.
