@@ -193,6 +193,35 @@ PY
 [ -s "$work/sil_all.mp4" ] && pass || fail "silhouettes --overlay"
 "$bin" silhouettes --input "$work/sil_in" --output "$work/sil_list" --all --list -q && [ -f "$work/sil_list/tracks.json" ] \
   && [ ! -e "$work/sil_list/track_000" ] && pass || fail "silhouettes --list"
+# A person who stands still (waving) is part of a background learnt from
+# the video; with a clean plate of the scene the whole body is found
+# (measured: a 68 x 44 box of the arms without, 68 x 226 with; the truth
+# is 66 x 225).
+"$bin" synth --motion wave --body adult --frames 20 --output "$work/wplain" --background plain -q
+mkdir -p "$work/wonly" && cp "$work"/wplain/frame_*.png "$work/wonly/"
+python3 - "$work/plate.png" 360 300 "$work/plate_small.png" <<'PY'
+import struct, sys, zlib
+def png(path, w, h):
+    raw = b"".join(b"\x00" + bytes([200, 200, 200]) * w for _ in range(h))
+    def chunk(t, d): return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
+    open(path, "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+                           + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+png(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]))
+png(sys.argv[4], 100, 100)
+PY
+"$bin" silhouettes --input "$work/wonly" --output "$work/w_np" --all --list -q \
+  && "$bin" silhouettes --input "$work/wonly" --output "$work/w_p" --all --list -q --background "$work/plate.png" \
+  && python3 - "$work/w_np/tracks.json" "$work/w_p/tracks.json" <<'PY' && pass || fail "silhouettes --background (a clean plate)"
+import json, sys
+tallest = lambda f: max([t["box"][3] for t in json.load(open(f))["tracks"]] or [0])
+assert tallest(sys.argv[1]) < 100 and tallest(sys.argv[2]) > 200, (tallest(sys.argv[1]), tallest(sys.argv[2]))
+PY
+"$bin" animate --image "$work/wplain/frame_0000.png" --mask "$work/wplain/mask_0000.png" --reference "$work/wonly" \
+  --reference-background "$work/plate.png" --output "$work/anim_plate" -q \
+  && python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["background"].endswith("plate.png") and r["frames"] == [0, 19], r' \
+  "$work/anim_plate/run.json" && pass || fail "animate --reference-background"
+expect_bad_input "silhouettes plate of another size" "$work/sil11" -- "$bin" silhouettes --input "$work/wonly" --output "$work/sil11" --background "$work/plate_small.png"
+expect_bad_input "silhouettes plate with mog2" "$work/sil12" -- "$bin" silhouettes --input "$work/wonly" --output "$work/sil12" --background "$work/plate.png" --method mog2
 expect_bad_input "silhouettes --list alone" "$work/sil6" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil6" --list
 expect_bad_input "silhouettes --all with --track" "$work/sil7" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil7" --all --track 85,184
 expect_bad_input "silhouettes unknown method" "$work/sil8" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil8" --method vibes

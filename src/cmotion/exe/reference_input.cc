@@ -4,9 +4,12 @@
 #include <iostream>
 #include <regex>
 
+#include <opencv2/imgproc.hpp>
+
 #include "cmotion/core/error.h"
 #include "cmotion/core/progress.h"
 #include "cmotion/io/frame_folder.h"
+#include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
 #include "cmotion/pipeline/video_person.h"
 
@@ -36,6 +39,9 @@ void AddReferenceFlags(CLI::App& app, ReferenceFlags* flags) {
   app.add_option("--segmentation", flags->segmentation,
                  "the reference video's background model: median, mog2, knn or vibe")
       ->capture_default_str();
+  app.add_option("--reference-background", flags->plate,
+                 "a picture of the reference video's scene without people (a clean plate): a "
+                 "person who stands still is then found too (median and vibe)");
 }
 
 ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& flags,
@@ -81,6 +87,17 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
   if (seed.x >= 0 && flags.track_id >= 0)
     throw InputError("--track", "give --track or --track-id, not both");
   const ClipSource clip(path);
+  if (!flags.plate.empty()) {
+    if (vo.silhouettes.method != BackgroundMethod::kMedian &&
+        vo.silhouettes.method != BackgroundMethod::kVibe) {
+      throw InputError("--reference-background", "works with --segmentation median or vibe");
+    }
+    cv::Mat plate = ReadImage(flags.plate);
+    if (plate.channels() == 4) cv::cvtColor(plate, plate, cv::COLOR_BGRA2BGR);
+    if (plate.channels() == 1) cv::cvtColor(plate, plate, cv::COLOR_GRAY2BGR);
+    CheckSameSize(plate, clip.size(), flags.plate, "the reference's frames");
+    vo.silhouettes.background = plate;
+  }
   if (seed.x >= 0 && !seed.inside(cv::Rect(cv::Point(), clip.size()))) {
     throw InputError("--track", "point is outside the " + std::to_string(clip.size().width) + "x" +
                                     std::to_string(clip.size().height) + " frames");
@@ -94,13 +111,10 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
   if (with_images) out.images = std::move(p.frames);
   nlohmann::json flaws = nlohmann::json::array();
   for (const auto& [frame, why] : p.flaws) flaws.push_back({frame, why});
-  out.info = {{"from", "extracted"},
-              {"segmentation", flags.segmentation},
-              {"range", {tracks.from, tracks.to}},
-              {"tracks", p.tracks},
-              {"track_id", p.track_id},
-              {"chosen", p.why},
-              {"frames", {p.first, p.last}},
+  out.info = {{"from", "extracted"},       {"segmentation", flags.segmentation},
+              {"background", flags.plate}, {"range", {tracks.from, tracks.to}},
+              {"tracks", p.tracks},        {"track_id", p.track_id},
+              {"chosen", p.why},           {"frames", {p.first, p.last}},
               {"flaws_in_range", flaws}};
   if (!quiet) {
     std::cerr << "cmotion: reference: track " << p.track_id << " of " << p.tracks << " (" << p.why

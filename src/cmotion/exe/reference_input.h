@@ -18,9 +18,11 @@ struct ReferenceFlags {
   std::string track;                  // --track X,Y
   int track_id = -1;                  // --track-id N
   std::string segmentation = "vibe";  // --segmentation (the best measured)
+  std::string plate;                  // --reference-background FILE
 };
 
-/// Adds --reference-range, --track, --track-id and --segmentation.
+/// Adds --reference-range, --track, --track-id, --segmentation and
+/// --reference-background.
 void AddReferenceFlags(CLI::App& app, ReferenceFlags* flags);
 
 struct ReferenceMotion {

@@ -83,6 +83,10 @@ int RunSilhouettes(int argc, char** argv) {
   app.add_flag("--list", list_only,
                "with --all: write tracks.json (and run.json) only, no track folders");
   app.add_option("--overlay", overlay, "also draw the tracks on the frames into this .mp4/.gif");
+  std::string plate;
+  app.add_option("--background", plate,
+                 "a picture of the scene without people (a clean plate; median and vibe): a person "
+                 "who stands still is then found too");
   app.add_option("--from", first, "first frame")->capture_default_str();
   app.add_option("--to", last, "last frame, inclusive (-1: the end)")->capture_default_str();
   app.add_option("--threshold", so.threshold,
@@ -123,6 +127,15 @@ int RunSilhouettes(int argc, char** argv) {
 
   const ClipSource clip(input);
   if (clip.frames() < 2) throw InputError(input, "needs at least two frames");
+  if (!plate.empty()) {
+    if (so.method != BackgroundMethod::kMedian && so.method != BackgroundMethod::kVibe)
+      throw InputError("--background", "works with --method median or vibe");
+    cv::Mat p = ReadImage(plate);
+    if (p.channels() == 4) cv::cvtColor(p, p, cv::COLOR_BGRA2BGR);
+    if (p.channels() == 1) cv::cvtColor(p, p, cv::COLOR_GRAY2BGR);
+    CheckSameSize(p, clip.size(), plate, "the video's frames");
+    so.background = p;
+  }
   if (seed.x >= 0 && !seed.inside(cv::Rect(0, 0, clip.size().width, clip.size().height))) {
     throw InputError("--track", "point is outside the " + std::to_string(clip.size().width) + "x" +
                                     std::to_string(clip.size().height) + " frames");

@@ -175,7 +175,11 @@ struct ForegroundStream::Impl {
       for (const cv::Mat& f : kept) picked.push_back(&f);
       background = MedianOf(picked);
     }
-    if (o.method == BackgroundMethod::kVibe && !kept.empty()) {
+    if (o.method == BackgroundMethod::kVibe && !background.empty()) {
+      // A clean plate: the model starts from it, and a person who stands
+      // still in every frame is still found.
+      vibe->Apply(background);
+    } else if (o.method == BackgroundMethod::kVibe && !kept.empty()) {
       // Initialized (as published, from a frame's 8-neighbourhoods) from the
       // median of the first frames rather than from the first frame itself,
       // so that the people in it leave no ghost; then warmed up on them.
@@ -195,6 +199,9 @@ ForegroundStream::ForegroundStream(const SilhouetteOptions& options, int frames)
   impl_->o = options;
   impl_->frames = frames;
   impl_->background = options.background;
+  CMOTION_CHECK(options.background.empty() || options.method == BackgroundMethod::kMedian ||
+                options.method == BackgroundMethod::kVibe)
+      << "SilhouetteOptions.background: for the median and ViBe";
   const int count = std::min(options.median_samples, frames);
   for (int k = 0; k < count; ++k) {
     impl_->wanted.push_back(static_cast<int>(static_cast<long>(k) * frames / count));
@@ -224,7 +231,8 @@ void ForegroundStream::Learn(int k, const cv::Mat& frame) {
       break;
     }
     case BackgroundMethod::kVibe:
-      if (k <= m.o.warmup_frames && k < m.frames) m.kept.push_back(frame.clone());
+      if (m.background.empty() && k <= m.o.warmup_frames && k < m.frames)
+        m.kept.push_back(frame.clone());
       break;
   }
 }

@@ -31,9 +31,11 @@ struct SilhouetteOptions {
   BackgroundMethod method = BackgroundMethod::kMedian;
   /// kMedian: frames sampled evenly for the median.
   int median_samples = 50;
-  /// kMedian: the background, when known (CV_8UC3, the frames' size; e.g.
-  /// the median of frames sampled over a whole video of which only some
-  /// frames are segmented); empty: the median of the frames given.
+  /// kMedian, kVibe: the background, when known (CV_8UC3, the frames'
+  /// size): a clean plate of the scene, or the median of frames sampled
+  /// over a whole video of which only some frames are segmented. kMedian
+  /// subtracts it; kVibe starts its model from it (no warm-up). Empty: the
+  /// median of the frames given (kMedian), of the first frames (kVibe).
   cv::Mat background;
   /// kVibe: frames played backwards first to warm the model up.
   int warmup_frames = 100;

@@ -78,6 +78,25 @@ TEST(Silhouettes, AGivenBackgroundIsUsedAsItIs) {
   EXPECT_GT(cv::countNonZero(fg[5]), 0);
 }
 
+TEST(Silhouettes, ACleanPlateFindsAPersonWhoStandsStill) {
+  cv::Mat bg(120, 160, CV_8UC3);
+  cv::randu(bg, cv::Scalar(60, 60, 60), cv::Scalar(120, 120, 120));
+  cv::GaussianBlur(bg, bg, cv::Size(0, 0), 1.5);
+  cv::Mat truth = cv::Mat::zeros(bg.size(), CV_8UC1);
+  cv::ellipse(truth, cv::Point(80, 60), cv::Size(10, 30), 0, 0, 360, cv::Scalar(255), -1);
+  cv::Mat frame = bg.clone();
+  frame.setTo(cv::Scalar(200, 40, 40), truth);
+  const std::vector<cv::Mat> frames(12, frame);
+  for (BackgroundMethod m : {BackgroundMethod::kMedian, BackgroundMethod::kVibe}) {
+    SilhouetteOptions o;
+    o.method = m;
+    // Learnt from the frames, the person is the background.
+    EXPECT_EQ(cv::countNonZero(ForegroundMasks(frames, o)[6]), 0) << BackgroundMethodName(m);
+    o.background = bg;
+    EXPECT_GT(Iou(ForegroundMasks(frames, o)[6], truth), 0.95) << BackgroundMethodName(m);
+  }
+}
+
 TEST(Silhouettes, ShadowsOfTheBackgroundsColourAreRemovedAndDarkClothesKept) {
   cv::Mat bg(20, 20, CV_8UC3, cv::Scalar(100, 120, 140));
   cv::Mat frame = bg.clone();
