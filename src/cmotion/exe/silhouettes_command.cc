@@ -234,6 +234,19 @@ int RunSilhouettes(int argc, char** argv) {
         const auto r = t.LongestCleanRun();
         if (r.second - r.first + 1 >= 25) ++clean25;
       }
+      // Where each track is not one whole person, as runs of frames.
+      for (const PersonTrack& t : tracks.tracks) {
+        const auto r = t.LongestCleanRun();
+        std::cerr << "  track " << t.id << ": frames " << t.first << "-" << t.last()
+                  << ", longest clean run " << r.first << "-" << r.second;
+        const nlohmann::json flaws = FlawRuns(t);
+        for (std::size_t k = 0; k < flaws.size() && k < 6; ++k) {
+          std::cerr << (k == 0 ? "; not clean: " : ", ") << flaws[k]["why"].get<std::string>()
+                    << " " << flaws[k]["from"].get<int>() << "-" << flaws[k]["to"].get<int>();
+        }
+        if (flaws.size() > 6) std::cerr << ", ... (tracks.json)";
+        std::cerr << "\n";
+      }
       std::cerr << "cmotion silhouettes: " << tracks.tracks.size() << " tracks (" << clean25
                 << " with 25 or more clean frames in a row) -> " << output << "\n";
     } else {
