@@ -34,13 +34,7 @@ cv::Mat PhotoMask(const cv::Mat& image, const std::string& image_path, const std
     *how = {{"from", "mask"}};
     return mask;
   }
-  cv::Mat bgr;
-  if (image.channels() == 4)
-    cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
-  else if (image.channels() == 1)
-    cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
-  else
-    bgr = image;
+  const cv::Mat bgr = AsBgr(image);
   if (!bbox.empty()) {
     static const std::regex kBox(R"((\d+),(\d+),(\d+),(\d+))");
     std::smatch m;

@@ -5,7 +5,6 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
 #include "cmotion/eval/photo_person_study.h"
@@ -36,10 +35,7 @@ int RunMeasurePhoto(int argc, char** argv) {
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   for (const std::string& b : backgrounds) {
-    cv::Mat image = ReadImage(b);
-    if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
-    if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
-    options.backgrounds.push_back(image);
+    options.backgrounds.push_back(AsBgr(ReadImage(b)));
   }
   const PhotoPersonStudy study = MeasurePhotoPerson(options);
   std::printf("%d figure photos (%zu backgrounds)\n", study.cases, backgrounds.size());
@@ -51,9 +47,7 @@ int RunMeasurePhoto(int argc, char** argv) {
                 r.worst_cut);
   }
   for (const std::string& p : photos) {
-    cv::Mat image = ReadImage(p);
-    if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
-    if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
+    const cv::Mat image = AsBgr(ReadImage(p));
     const std::vector<PersonDetection> people = DetectPeople(image);
     std::printf("%s: %zu found", p.c_str(), people.size());
     for (const PersonDetection& d : people) {

@@ -55,18 +55,7 @@ int RunMeasureSegmentation(int argc, char** argv) {
   if (!save.empty()) CheckOutputFolder(save, {background_video}, false);
   cv::Mat background;
   if (!background_video.empty()) {
-    const ClipSource clip(background_video);
-    std::vector<cv::Mat> samples;
-    const int count = std::min(60, clip.frames());
-    int next = 0;
-    clip.ForEach([&](int i, const cv::Mat& f) {
-      if (i == next * clip.frames() / count) {
-        samples.push_back(f.clone());
-        ++next;
-      }
-      return next < count;
-    });
-    background = MedianImage(samples);
+    background = ClipMedian(ClipSource(background_video), 60);
   } else {
     puppet::RenderOptions ro;
     ro.size = cv::Size(768, 576);

@@ -4,8 +4,6 @@
 #include <iostream>
 #include <regex>
 
-#include <opencv2/imgproc.hpp>
-
 #include "cmotion/core/error.h"
 #include "cmotion/core/progress.h"
 #include "cmotion/io/frame_folder.h"
@@ -26,6 +24,15 @@ bool HoldsMasks(const std::filesystem::path& folder) {
 }
 
 }  // namespace
+
+cv::Mat ReadPlate(const std::string& path, const std::string& flag, BackgroundMethod method,
+                  cv::Size size) {
+  if (method != BackgroundMethod::kMedian && method != BackgroundMethod::kVibe)
+    throw InputError(flag, "works with the median or vibe background model");
+  const cv::Mat plate = AsBgr(ReadImage(path));
+  CheckSameSize(plate, size, path, "the video's frames");
+  return plate;
+}
 
 void AddReferenceFlags(CLI::App& app, ReferenceFlags* flags) {
   app.add_option("--reference-range", flags->range,
@@ -88,15 +95,8 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
     throw InputError("--track", "give --track or --track-id, not both");
   const ClipSource clip(path);
   if (!flags.plate.empty()) {
-    if (vo.silhouettes.method != BackgroundMethod::kMedian &&
-        vo.silhouettes.method != BackgroundMethod::kVibe) {
-      throw InputError("--reference-background", "works with --segmentation median or vibe");
-    }
-    cv::Mat plate = ReadImage(flags.plate);
-    if (plate.channels() == 4) cv::cvtColor(plate, plate, cv::COLOR_BGRA2BGR);
-    if (plate.channels() == 1) cv::cvtColor(plate, plate, cv::COLOR_GRAY2BGR);
-    CheckSameSize(plate, clip.size(), flags.plate, "the reference's frames");
-    vo.silhouettes.background = plate;
+    vo.silhouettes.background =
+        ReadPlate(flags.plate, "--reference-background", vo.silhouettes.method, clip.size());
   }
   if (seed.x >= 0 && !seed.inside(cv::Rect(cv::Point(), clip.size()))) {
     throw InputError("--track", "point is outside the " + std::to_string(clip.size().width) + "x" +

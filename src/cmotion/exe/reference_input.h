@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "cmotion/segment/silhouettes.h"
+
 namespace cmotion {
 
 struct ReferenceFlags {
@@ -20,6 +22,11 @@ struct ReferenceFlags {
   std::string segmentation = "vibe";  // --segmentation (the best measured)
   std::string plate;                  // --reference-background FILE
 };
+
+/// A clean plate for `method` (median or ViBe; InputError naming `flag`
+/// otherwise, or when it is not of the frames' `size`), as CV_8UC3.
+cv::Mat ReadPlate(const std::string& path, const std::string& flag, BackgroundMethod method,
+                  cv::Size size);
 
 /// Adds --reference-range, --track, --track-id, --segmentation and
 /// --reference-background.

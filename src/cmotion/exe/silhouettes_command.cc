@@ -4,6 +4,7 @@
 // longest clean track) or all of them (--all) written out.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <regex>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,7 @@
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/exe/reference_input.h"
 #include "cmotion/io/atomic_output.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
@@ -56,6 +58,28 @@ cv::Scalar TrackColour(int id) {
       {230, 25, 75},  {60, 180, 75},  {255, 225, 25}, {0, 130, 200},  {245, 130, 48},
       {145, 30, 180}, {70, 240, 240}, {240, 50, 230}, {210, 245, 60}, {250, 190, 212}};
   return kColours[id % 10];
+}
+
+// Frame `i` with every track drawn over it: the mask tinted in the track's
+// colour, its box (thin where not clean) and its id and flaw.
+cv::Mat DrawTracks(const cv::Mat& frame, int i, const std::vector<PersonTrack>& tracks) {
+  cv::Mat canvas = frame.clone();
+  for (const PersonTrack& t : tracks) {
+    if (i < t.first || i > t.last() || t.at(i).mask.empty()) continue;
+    const TrackFrame& tf = t.at(i);
+    const cv::Scalar c = TrackColour(t.id);
+    cv::Mat roi = canvas(tf.box), tint(roi.size(), CV_8UC3, c);
+    cv::Mat mixed;
+    cv::addWeighted(roi, 0.5, tint, 0.5, 0, mixed);
+    mixed.copyTo(roi, tf.mask);
+    cv::rectangle(canvas, tf.box, c, tf.clean() ? 2 : 1);
+    const std::string label = std::to_string(t.id) + (tf.clean() ? "" : " " + tf.flaw);
+    cv::putText(canvas, label, tf.box.tl() + cv::Point(0, -3), cv::FONT_HERSHEY_SIMPLEX, 0.45, c, 1,
+                cv::LINE_AA);
+  }
+  cv::putText(canvas, "frame " + std::to_string(i), cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  return canvas;
 }
 
 }  // namespace
@@ -127,19 +151,7 @@ int RunSilhouettes(int argc, char** argv) {
 
   const ClipSource clip(input);
   if (clip.frames() < 2) throw InputError(input, "needs at least two frames");
-  if (!plate.empty()) {
-    if (so.method != BackgroundMethod::kMedian && so.method != BackgroundMethod::kVibe)
-      throw InputError("--background", "works with --method median or vibe");
-    cv::Mat p = ReadImage(plate);
-    if (p.channels() == 4) cv::cvtColor(p, p, cv::COLOR_BGRA2BGR);
-    if (p.channels() == 1) cv::cvtColor(p, p, cv::COLOR_GRAY2BGR);
-    CheckSameSize(p, clip.size(), plate, "the video's frames");
-    so.background = p;
-  }
-  if (seed.x >= 0 && !seed.inside(cv::Rect(0, 0, clip.size().width, clip.size().height))) {
-    throw InputError("--track", "point is outside the " + std::to_string(clip.size().width) + "x" +
-                                    std::to_string(clip.size().height) + " frames");
-  }
+  if (!plate.empty()) so.background = ReadPlate(plate, "--background", so.method, clip.size());
   const int to_frame = last < 0 ? clip.frames() - 1 : last;
   Progress seg_bar("silhouettes", std::max(1, to_frame - first + 1), quiet);
   const VideoTracks tracks = TrackVideo(clip, vo, [&](int done, int) { seg_bar.Update(done); });
@@ -149,6 +161,10 @@ int RunSilhouettes(int argc, char** argv) {
                         {"method", method},         {"from", tracks.from},
                         {"to", tracks.to},          {"tracks", tracks.tracks.size()}};
   OutputFolder out(output, {input}, force);
+  std::optional<VideoWriter> writer;
+  if (!overlay.empty())
+    writer.emplace(overlay, tracks.fps, std::vector<std::filesystem::path>{input});
+  bool overlay_done = false;  // drawn in the pass that writes the tracks
   if (all) {
     nlohmann::json track_list = nlohmann::json::array();
     for (const PersonTrack& t : tracks.tracks) track_list.push_back(TrackJson(t));
@@ -171,8 +187,10 @@ int RunSilhouettes(int argc, char** argv) {
           WritePng(out / name / FrameName(i), f);
           bar.Update(++written);
         }
+        if (writer) writer->Write(DrawTracks(f, i, tracks.tracks));
         return i < tracks.to;
       });
+    overlay_done = !list_only;
     bar.Finish();
     const nlohmann::json doc = {{"tracks", track_list}};
     const std::string text = doc.dump(1) + "\n";
@@ -198,30 +216,14 @@ int RunSilhouettes(int argc, char** argv) {
         p.last < std::min(tracks.to, t.last()) ? t.at(p.last + 1).flaw : std::string();
     run["areas"] = areas;
   }
-  if (!overlay.empty()) {
-    VideoWriter writer(overlay, tracks.fps, {input});
-    clip.ForEach([&](int i, const cv::Mat& f) {
-      if (i < tracks.from) return true;
-      cv::Mat canvas = f.clone();
-      for (const PersonTrack& t : tracks.tracks) {
-        if (i < t.first || i > t.last() || t.at(i).mask.empty()) continue;
-        const TrackFrame& tf = t.at(i);
-        const cv::Scalar c = TrackColour(t.id);
-        cv::Mat roi = canvas(tf.box), tint(roi.size(), CV_8UC3, c);
-        cv::Mat mixed;
-        cv::addWeighted(roi, 0.5, tint, 0.5, 0, mixed);
-        mixed.copyTo(roi, tf.mask);
-        cv::rectangle(canvas, tf.box, c, tf.clean() ? 2 : 1);
-        const std::string label = std::to_string(t.id) + (tf.clean() ? "" : " " + tf.flaw);
-        cv::putText(canvas, label, tf.box.tl() + cv::Point(0, -3), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                    c, 1, cv::LINE_AA);
-      }
-      cv::putText(canvas, "frame " + std::to_string(i), cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX,
-                  0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-      writer.Write(canvas);
-      return i < tracks.to;
-    });
-    writer.Finish();
+  if (writer) {
+    if (!overlay_done) {
+      clip.ForEach([&](int i, const cv::Mat& f) {
+        if (i >= tracks.from) writer->Write(DrawTracks(f, i, tracks.tracks));
+        return i < tracks.to;
+      });
+    }
+    writer->Finish();
     run["overlay"] = overlay;
   }
   const std::string text = run.dump(1) + "\n";

@@ -141,4 +141,10 @@ void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
   WriteFileAtomically(path, bytes.data(), bytes.size());
 }
 
+cv::Mat AsBgr(cv::Mat image) {
+  if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
+  if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
+  return image;
+}
+
 }  // namespace cmotion

@@ -22,6 +22,9 @@ cv::Mat ReadMask(const std::filesystem::path& path);
 /// ReadMask. `image` is CV_8UC1, CV_8UC3 or CV_8UC4.
 cv::Mat MaskFromImage(const cv::Mat& image);
 
+/// `image` as CV_8UC3 BGR: an alpha channel dropped, grey spread to three.
+cv::Mat AsBgr(cv::Mat image);
+
 /// `foreground` (CV_8UC4, straight alpha) over `background` (CV_8UC3, same
 /// size): CV_8UC3, rounded to nearest.
 cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background);

@@ -23,12 +23,6 @@ namespace cmotion {
 namespace fs = std::filesystem;
 namespace {
 
-cv::Mat AsBgr(cv::Mat image) {
-  if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
-  if (image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
-  return image;
-}
-
 // Where the person's masks come from, and each frame's.
 class Masks {
  public:
@@ -266,6 +260,23 @@ cv::Mat ClipSource::Read(int index) const {
   return out;
 }
 
+cv::Mat ClipMedian(const ClipSource& clip, int samples) {
+  std::vector<int> present;
+  for (int i = 0; i < clip.frames(); ++i) {
+    if (clip.present(i)) present.push_back(i);
+  }
+  CMOTION_CHECK(!present.empty() && samples >= 1);
+  std::set<int> picks;
+  const int count = std::min<int>(samples, present.size());
+  for (int k = 0; k < count; ++k) picks.insert(present[k * present.size() / count]);
+  std::vector<cv::Mat> sampled;
+  clip.ForEach([&](int i, const cv::Mat& image) {
+    if (picks.count(i)) sampled.push_back(image.clone());
+    return i < *picks.rbegin();
+  });
+  return MedianImage(sampled);
+}
+
 void ClipRepairOptions::Check() const {
   repair.Check();
   CMOTION_CHECK(blank_level >= 0 && blank_spread >= 0) << "ClipRepairOptions blank";
@@ -283,21 +294,7 @@ ClipRepairReport RepairClip(
   ClipRepairReport report;
   report.frames = n;
 
-  // The clip's median background, from frames sampled evenly over it.
-  std::vector<int> present;
-  for (int i = 0; i < n; ++i) {
-    if (clip.present(i)) present.push_back(i);
-  }
-  std::set<int> picks;
-  const int samples = std::min<int>(options.background_samples, present.size());
-  for (int k = 0; k < samples; ++k) picks.insert(present[k * present.size() / samples]);
-  std::vector<cv::Mat> sampled;
-  clip.ForEach([&](int i, const cv::Mat& image) {
-    if (picks.count(i)) sampled.push_back(image.clone());
-    return i < *picks.rbegin();
-  });
-  const cv::Mat background = MedianImage(sampled);
-  sampled.clear();
+  const cv::Mat background = ClipMedian(clip, options.background_samples);
 
   const Masks masks(clip, options.masks, background);
   report.masks_from = masks.from();

@@ -48,6 +48,10 @@ class ClipSource {
   std::vector<std::filesystem::path> images_, masks_;
 };
 
+/// The per-pixel median of `samples` present frames spread evenly over the
+/// clip (one pass): a static camera's background when people cross it.
+cv::Mat ClipMedian(const ClipSource& clip, int samples);
+
 struct MissingFrame {
   int index = 0;
   /// "absent", "blank", "no mask", "no person", "area jump", "position

@@ -25,16 +25,7 @@ VideoTracks TrackVideo(const ClipSource& clip, const VideoTrackOptions& options,
   out.fps = clip.fps();
   if (so.method == BackgroundMethod::kMedian && so.background.empty()) {
     // The background from frames spread over the whole clip.
-    std::vector<cv::Mat> samples;
-    const int count = std::min(so.median_samples, n);
-    std::vector<int> wanted;
-    for (int k = 0; k < count; ++k)
-      wanted.push_back(static_cast<int>(static_cast<long>(k) * n / count));
-    clip.ForEach([&](int i, const cv::Mat& f) {
-      if (std::binary_search(wanted.begin(), wanted.end(), i)) samples.push_back(f.clone());
-      return i < wanted.back();
-    });
-    so.background = MedianImage(samples);
+    so.background = ClipMedian(clip, so.median_samples);
   }
   // The model runs over more than the range where that helps: MOG2 and KNN
   // learn from the whole clip (they classify with learning off), ViBe

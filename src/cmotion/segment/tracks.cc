@@ -63,6 +63,27 @@ cv::Rect PredictedBox(const Live& l, int t) {
          cv::Point(static_cast<int>(std::lround(shift.x)), static_cast<int>(std::lround(shift.y)));
 }
 
+// Several components taken as one person: their labels, box, area and
+// area-weighted centroid.
+struct Union {
+  std::vector<int> labels;
+  cv::Rect box;
+  double area = 0;
+  cv::Point2d centre{0, 0};
+  void Add(const Component& c) {
+    labels.push_back(c.label);
+    box = labels.size() == 1 ? c.box : (box | c.box);
+    const double total = area + c.area;
+    centre = (centre * area + c.centre * static_cast<double>(c.area)) * (1.0 / total);
+    area = total;
+  }
+};
+
+bool AtBorder(const cv::Rect& box, const cv::Size& frame, int border) {
+  return box.x <= border || box.y <= border || box.br().x >= frame.width - border ||
+         box.br().y >= frame.height - border;
+}
+
 double RecentArea(const Live& l) {
   if (l.areas.empty()) return 0;
   return Median(std::vector<double>(l.areas.begin(), l.areas.end()));
@@ -137,7 +158,6 @@ void PersonTracker::Add(const cv::Mat& fg) {
   CMOTION_CHECK(fg.type() == CV_8UC1 && fg.size() == impl_->size);
   const int t = impl_->t++;
   {
-    const cv::Rect frame_rect(0, 0, fg.cols, fg.rows);
     cv::Mat labels, stats, centroids;
     const int count = cv::connectedComponentsWithStats(fg > 127, labels, stats, centroids, 8);
     std::vector<Component> comps;
@@ -246,24 +266,17 @@ void PersonTracker::Add(const cv::Mat& fg) {
         l.track.frames.push_back(f);
         continue;
       }
-      std::vector<int> members = {comps[c].label};
-      cv::Rect box = comps[c].box;
-      double area = comps[c].area;
-      cv::Point2d centre = comps[c].centre * static_cast<double>(comps[c].area);
-      for (int e : extra[a]) {
-        members.push_back(comps[e].label);
-        box |= comps[e].box;
-        area += comps[e].area;
-        centre += comps[e].centre * static_cast<double>(comps[e].area);
-      }
-      centre *= 1.0 / area;
+      Union person;
+      person.Add(comps[c]);
+      for (int e : extra[a]) person.Add(comps[e]);
+      const cv::Rect box = person.box;
+      const double area = person.area;
+      const cv::Point2d centre = person.centre;
       f.box = box;
-      f.mask = ComponentMask(labels, members, box);
+      f.mask = ComponentMask(labels, person.labels, box);
       const double recent = RecentArea(l);
       const double jump = cv::norm(centre - Predicted(l, t));
-      const bool at_border = box.x <= options.border || box.y <= options.border ||
-                             box.br().x >= frame_rect.width - options.border ||
-                             box.br().y >= frame_rect.height - options.border;
+      const bool at_border = AtBorder(box, fg.size(), options.border);
       const bool odd_area = l.areas.size() >= 3 && (area > options.area_jump * recent ||
                                                     area * options.area_jump < recent);
       if (!extra[a].empty())
@@ -315,30 +328,21 @@ void PersonTracker::Add(const cv::Mat& fg) {
     }
     for (int c = 0; c < nc; ++c) {
       if (comp_owner[c] >= 0 || !merged_on[c].empty() || root(c) != c) continue;
-      std::vector<int> members;
-      cv::Rect box = comps[c].box;
-      double area = 0;
-      cv::Point2d centre(0, 0);
+      Union person;
       for (int d = 0; d < nc; ++d) {
-        if (comp_owner[d] >= 0 || !merged_on[d].empty() || root(d) != c) continue;
-        members.push_back(comps[d].label);
-        box |= comps[d].box;
-        area += comps[d].area;
-        centre += comps[d].centre * static_cast<double>(comps[d].area);
+        if (comp_owner[d] < 0 && merged_on[d].empty() && root(d) == c) person.Add(comps[d]);
       }
       Live l;
       l.track.id = next_id++;
       l.track.first = t;
-      l.box = box;
-      l.centre = centre * (1.0 / area);
+      l.box = person.box;
+      l.centre = person.centre;
       l.moved_at = l.seen_at = t;
       TrackFrame f;
-      f.box = box;
-      f.mask = ComponentMask(labels, members, f.box);
-      const bool at_border = f.box.x <= options.border || f.box.y <= options.border ||
-                             f.box.br().x >= frame_rect.width - options.border ||
-                             f.box.br().y >= frame_rect.height - options.border;
-      if (at_border)
+      f.box = person.box;
+      f.mask = ComponentMask(labels, person.labels, f.box);
+      const double area = person.area;
+      if (AtBorder(f.box, fg.size(), options.border))
         f.flaw = "border";
       else if (f.box.width > options.group_aspect * f.box.height)
         f.flaw = "group";
