@@ -56,7 +56,18 @@ std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options) {
           RepairOptions ro_repair = options.repair;
           ro_repair.method = RepairMethodByName(method);
           const auto t0 = std::chrono::steady_clock::now();
-          const GapResult result = RepairGap(context, reference, ro_repair);
+          GapResult result = RepairGap(context, reference, ro_repair);
+          if (WantsOwnMotion(&result, ro_repair)) {
+            // The clip's good frames either side, as RepairClip gathers them.
+            OwnMotion own;
+            for (int t = context.gap.first - 1; t >= 0; --t) {
+              own.before.push_back({t, clip.images[t], clip.masks[t]});
+            }
+            for (int t = context.gap.last + 1; t < options.clip_frames; ++t) {
+              own.after.push_back({t, clip.images[t], clip.masks[t]});
+            }
+            result = RepairGapWithOwnMotion(context, own, &result, ro_repair);
+          }
           RepairStudyRow row;
           row.seconds =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

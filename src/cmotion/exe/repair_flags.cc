@@ -1,5 +1,6 @@
 #include "cmotion/exe/repair_flags.h"
 
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -46,6 +47,14 @@ void AddRepairFlags(CLI::App& app, RepairOptions* options, RepairFlags* flags) {
       ->expected(2)
       ->delimiter(',')
       ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--own-motion-from", options->own_motion_from,
+                 "paper: a gap whose best reference span costs more than this (eq. 16) also "
+                 "tries the person's own good frames either side as the reference, and takes the "
+                 "cheaper")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  app.add_flag("--no-own-motion", flags->no_own_motion,
+               "paper: never fall back to the person's own motion (the given reference only)");
   app.add_flag("--no-blend", flags->no_blend,
                "paper: synthesize forward from the frame before a gap only (no backward "
                "synthesis blended in)");
@@ -66,6 +75,7 @@ void ApplyRepairFlags(const RepairFlags& flags, RepairOptions* options) {
     options->linear_mix_to = flags.linear_mix[1];
   }
   options->blend = !flags.no_blend;
+  if (flags.no_own_motion) options->own_motion_from = std::numeric_limits<double>::infinity();
   options->allow_mirror = !flags.no_mirror;
 }
 

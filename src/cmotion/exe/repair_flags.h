@@ -14,6 +14,7 @@ namespace cmotion {
 struct RepairFlags {
   std::vector<double> linear_mix;  // FROM,TO
   bool no_blend = false;
+  bool no_own_motion = false;
   bool no_mirror = false;
 };
 

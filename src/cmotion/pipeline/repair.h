@@ -143,6 +143,14 @@ struct RepairOptions {
   /// A gap whose best span costs more than this (eq. 16, the mean over the
   /// frames matched) is filled by kLinear instead, and the result says so.
   double max_cost = 0.6;
+  /// kPaper with a reference whose best span costs more than this: the
+  /// person's own motion (the good frames either side of the gap, OwnMotion)
+  /// is tried as the reference too, and the cheaper of the two is used
+  /// (another person's small, noisy silhouettes seldom follow the gap as
+  /// closely as the person's own steps do). Infinity: never.
+  double own_motion_from = 0.35;
+  /// A run of the person's own good frames needs this many to serve.
+  int own_min_frames = 8;
   /// Threads for the span search's shape distances (0: every core); the
   /// result is the same for any count.
   int threads = 0;
@@ -212,6 +220,27 @@ struct GapResult {
 /// either side, or the reference has fewer than two frames.
 GapResult RepairGap(const GapContext& context, const RepairReference& reference,
                     const RepairOptions& options);
+
+/// The person's own good frames either side of a gap, nearest the gap
+/// first: the runs up to the next missing frame (RepairClip gathers at most
+/// ClipRepairOptions::self_window on each side).
+struct OwnMotion {
+  std::vector<ClipFrame> before, after;
+};
+
+/// Whether the paper's method should try the person's own motion for this
+/// gap: with no reference (`with_reference` null), or the reference's best
+/// span costing more than RepairOptions::own_motion_from.
+bool WantsOwnMotion(const GapResult* with_reference, const RepairOptions& options);
+
+/// The gap filled with each run of `own` (at least
+/// RepairOptions::own_min_frames frames) as the reference; the result whose
+/// best span costs least among those and `with_reference` (may be null) is
+/// returned, its `reference_frames` naming the run used and its `note` why.
+/// Throws InputError("--reference") when there is neither a usable run nor
+/// `with_reference`.
+GapResult RepairGapWithOwnMotion(const GapContext& context, const OwnMotion& own,
+                                 const GapResult* with_reference, const RepairOptions& options);
 
 /// Two RGBA layers (CV_8UC4, straight alpha) blended, `b` weighing `w`: both
 /// moved to their weighted mean centroid, the mask the weighted mean of

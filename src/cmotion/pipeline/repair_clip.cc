@@ -340,39 +340,42 @@ ClipRepairReport RepairClip(
     }
   }
 
-  // Each gap's context: the good frames nearest it on each side; without a
-  // reference, also the runs of good frames on each side up to the next
-  // missing one (the person's own motion, their reference).
+  // Each gap's context: the good frames nearest it on each side; and, for
+  // the gaps that want it (no reference, or one whose best span costs too
+  // much: WantsOwnMotion), the runs of good frames on each side up to the
+  // next missing one (the person's own motion as their reference), in a
+  // second pass so that they are held only when needed.
   const bool self = reference == nullptr;
   const int sides = options.repair.context + 1;
-  const int reach = self ? std::max(sides, options.self_window) : sides;
   struct Wanted {
     std::size_t gap;
     bool before, context, run;
   };
   std::vector<GapContext> contexts(gaps.size());
-  std::vector<std::vector<ClipFrame>> runs[2];  // [before/after][gap], nearest first
-  runs[0].resize(gaps.size());
-  runs[1].resize(gaps.size());
-  std::map<int, std::vector<Wanted>> wanted;
-  for (std::size_t g = 0; g < gaps.size(); ++g) {
-    contexts[g].gap = gaps[g];
-    contexts[g].background = background;
-    for (const int dir : {-1, +1}) {
-      bool unbroken = true;
-      int found = 0;
-      for (int i = dir < 0 ? gaps[g].first - 1 : gaps[g].last + 1; i >= 0 && i < n && found < reach;
-           i += dir) {
-        if (missing[i]) {
-          unbroken = false;
-          continue;
+  std::vector<OwnMotion> own(gaps.size());
+  // Gathers the wanted frames of the gaps marked in `which`: their context
+  // frames (`context`) and their own motion's runs (`runs`).
+  auto gather = [&](const std::vector<bool>& which, bool context, bool runs) {
+    const int reach = runs ? std::max(sides, options.self_window) : sides;
+    std::map<int, std::vector<Wanted>> wanted;
+    for (std::size_t g = 0; g < gaps.size(); ++g) {
+      if (!which[g]) continue;
+      for (const int dir : {-1, +1}) {
+        bool unbroken = true;
+        int found = 0;
+        for (int i = dir < 0 ? gaps[g].first - 1 : gaps[g].last + 1;
+             i >= 0 && i < n && found < reach; i += dir) {
+          if (missing[i]) {
+            unbroken = false;
+            continue;
+          }
+          const bool c = context && found < sides, r = runs && unbroken;
+          if (c || r) wanted[i].push_back({g, dir < 0, c, r});
+          ++found;
         }
-        wanted[i].push_back({g, dir < 0, found < sides, self && unbroken});
-        ++found;
       }
     }
-  }
-  if (!wanted.empty()) {
+    if (wanted.empty()) return;
     clip.ForEach([&](int i, const cv::Mat& image) {
       const auto it = wanted.find(i);
       if (it != wanted.end()) {
@@ -380,42 +383,36 @@ ClipRepairReport RepairClip(
         for (const Wanted& w : it->second) {
           if (w.context)
             (w.before ? contexts[w.gap].before : contexts[w.gap].after).push_back(frame);
-          if (w.run) runs[w.before ? 0 : 1][w.gap].push_back(frame);
+          if (w.run) (w.before ? own[w.gap].before : own[w.gap].after).push_back(frame);
         }
       }
       return i < wanted.rbegin()->first;
     });
+  };
+  for (std::size_t g = 0; g < gaps.size(); ++g) {
+    contexts[g].gap = gaps[g];
+    contexts[g].background = background;
   }
-  for (std::size_t g = 0; g < contexts.size(); ++g) {
-    GapContext& c = contexts[g];
-    // Before: nearest first (collected in clip order).
-    std::reverse(c.before.begin(), c.before.end());
-    if (!self) {
-      report.gaps.push_back(RepairGap(c, *reference, options.repair));
-      continue;
+  gather(std::vector<bool>(gaps.size(), true), true, self);
+  // Before: nearest first (gathered in clip order).
+  for (GapContext& c : contexts) std::reverse(c.before.begin(), c.before.end());
+  std::vector<std::optional<GapResult>> results(gaps.size());
+  std::vector<bool> wants_own(gaps.size(), false);
+  for (std::size_t g = 0; g < gaps.size(); ++g) {
+    if (!self) results[g] = RepairGap(contexts[g], *reference, options.repair);
+    wants_own[g] = WantsOwnMotion(self ? nullptr : &*results[g], options.repair);
+  }
+  if (!self && std::find(wants_own.begin(), wants_own.end(), true) != wants_own.end()) {
+    gather(wants_own, false, true);
+  }
+  for (std::size_t g = 0; g < gaps.size(); ++g) {
+    if (wants_own[g]) {
+      results[g] = RepairGapWithOwnMotion(contexts[g], own[g], self ? nullptr : &*results[g],
+                                          options.repair);
+      own[g] = {};
     }
-    // The person's own motion on either side as the reference; the run
-    // whose best span costs less.
-    std::optional<GapResult> best;
-    for (auto& run : runs) {
-      if (static_cast<int>(run[g].size()) < options.self_min_frames) continue;
-      std::vector<cv::Mat> run_masks, run_images;
-      for (const ClipFrame& f : run[g]) run_masks.push_back(f.mask), run_images.push_back(f.image);
-      GapResult r = RepairGap(
-          c, RepairReference(run_masks, run_images, options.repair.points, options.repair.threads),
-          options.repair);
-      r.reference_frames = {run[g].front().index, run[g].back().index};
-      const double cost = r.spans.empty() ? 1e9 : r.spans[0].cost;
-      if (!best || cost < (best->spans.empty() ? 1e9 : best->spans[0].cost)) best = std::move(r);
-      run[g].clear();
-    }
-    if (!best) {
-      throw InputError("--reference", "self: gap " + std::to_string(c.gap.first) + "-" +
-                                          std::to_string(c.gap.last) + " has fewer than " +
-                                          std::to_string(options.self_min_frames) +
-                                          " good frames in a row on either side");
-    }
-    report.gaps.push_back(std::move(*best));
+    report.gaps.push_back(std::move(*results[g]));
+    results[g].reset();
   }
   contexts.clear();
 

@@ -80,11 +80,11 @@ struct ClipRepairOptions {
   /// clip's median height from where its two neighbours put it (and twice
   /// as far as they are apart) is abnormal.
   double position_jump = 0.5;
-  /// Without a reference (RepairClip's `reference` null): the runs of good
-  /// frames either side of each gap, up to this many frames each, are the
-  /// reference (the person's own motion); a run needs `self_min_frames`.
+  /// The person's own motion (without a reference, RepairClip's `reference`
+  /// null, or where the reference matches a gap poorly,
+  /// RepairOptions::own_motion_from): the runs of good frames either side of
+  /// the gap, up to this many frames each (OwnMotion).
   int self_window = 60;
-  int self_min_frames = 8;
   /// Frames sampled over the clip for its median background.
   int background_samples = 60;
   void Check() const;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -467,6 +468,46 @@ TEST_F(RepairClipTest, WithoutAReferenceThePersonsOwnMotionServes) {
   }
   EXPECT_GT(iou, hold + 0.2) << iou << " vs hold " << hold;
   EXPECT_GT(iou, 0.8) << iou;
+}
+
+TEST_F(RepairClipTest, AReferenceThatMatchesPoorlyGivesWayToThePersonsOwnMotion) {
+  // The walk of the test above with a wave as the reference: no span of an
+  // arm wave follows a stride (its best costs over own_motion_from), so the
+  // person's own good frames serve instead and say so; with the fallback
+  // off, the wave's span is the one used.
+  puppet::SequenceOptions co;
+  co.body = puppet::BodyPreset("stocky");
+  co.frames = 40;
+  const Rendered clip = puppet::RenderSequence(co, true);
+  for (int t = 0; t < 40; ++t) {
+    if (t >= 18 && t <= 23) continue;
+    WritePng(dir_ / FrameName(t), clip.images[t]);
+    WritePng(dir_ / MaskName(t), clip.masks[t]);
+  }
+  puppet::SequenceOptions ro;
+  ro.motion = "wave";
+  ro.frames = 40;
+  const Rendered wave = puppet::RenderSequence(ro, true);
+  ClipRepairOptions options;
+  options.repair.points = 120;
+  const RepairReference reference(wave.masks, wave.images, options.repair.points);
+  std::vector<cv::Mat> masks(40);
+  auto sink = [&](int i, const cv::Mat&, const cv::Mat& mask, bool) { masks[i] = mask.clone(); };
+  const ClipRepairReport own = RepairClip(ClipSource(dir_), &reference, options, sink);
+  ASSERT_EQ(own.gaps.size(), 1u);
+  EXPECT_EQ(own.gaps[0].method, "paper");
+  EXPECT_NE(own.gaps[0].reference_frames.first, -1);
+  EXPECT_NE(own.gaps[0].note.find("own frames"), std::string::npos) << own.gaps[0].note;
+  double iou = 0;
+  for (int t = 18; t <= 23; ++t) iou += CompareMasks(masks[t], clip.masks[t]).iou / 6;
+  EXPECT_GT(iou, 0.8) << iou;
+
+  options.repair.own_motion_from = std::numeric_limits<double>::infinity();
+  const ClipRepairReport given = RepairClip(ClipSource(dir_), &reference, options, sink);
+  ASSERT_EQ(given.gaps.size(), 1u);
+  EXPECT_EQ(given.gaps[0].reference_frames.first, -1);
+  ASSERT_FALSE(given.gaps[0].spans.empty());
+  EXPECT_GT(given.gaps[0].spans[0].cost, 0.35) << "the wave matched the walk well";
 }
 
 }  // namespace
