@@ -63,6 +63,11 @@ int RunRepair(int argc, char** argv) {
       ->check(CLI::IsMember(RepairMethodNames()));
   RepairFlags flags;
   AddRepairFlags(app, &options.repair, &flags);
+  bool whole = false;
+  app.add_flag("--replace-whole", whole,
+               "replace a damaged frame (one present but named missing, or found so) whole; by "
+               "default only the person and where its own silhouette lay are replaced, the frame "
+               "kept as it is elsewhere");
   app.add_option("--fps", fps, "frame rate of a video output (0: the clip's, or 25)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 240.0));
@@ -72,6 +77,7 @@ int RunRepair(int argc, char** argv) {
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   ApplyRepairFlags(flags, &options.repair);
+  options.keep_damaged_background = !whole;
   options.missing = missing;
   options.masks = masks;
   options.repair.method = RepairMethodByName(method);

@@ -177,6 +177,80 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
   return found;
 }
 
+// A damaged frame (present, not blank) repaired around the person only:
+// the repaired frame inside the person's region (the repaired mask and the
+// frame's own foreground against `background` that touches it, widened by
+// a few pixels and feathered), the frame as it is elsewhere.
+cv::Mat KeepAroundPerson(const cv::Mat& damaged, const cv::Mat& repaired,
+                         const cv::Mat& repaired_mask, const cv::Mat& background) {
+  const cv::Rect box = cv::boundingRect(repaired_mask);
+  const int reach = std::max(3, static_cast<int>(0.15 * box.height));
+  cv::Mat near;
+  cv::dilate(repaired_mask, near,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach + 1, 2 * reach + 1}));
+  // The frame's own foreground components that touch the person's
+  // neighbourhood: the damaged silhouette, torn or not; against the
+  // background shifted by the frame's median difference from it (a flicker
+  // of the light is not foreground).
+  cv::Mat shifted;
+  cv::Scalar shift;
+  {
+    std::vector<int> diffs[3];
+    for (int y = 0; y < damaged.rows; y += 3) {
+      const cv::Vec3b* d = damaged.ptr<cv::Vec3b>(y);
+      const cv::Vec3b* b = background.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < damaged.cols; x += 3) {
+        for (int c = 0; c < 3; ++c) diffs[c].push_back(int{d[x][c]} - int{b[x][c]});
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      auto mid = diffs[c].begin() + diffs[c].size() / 2;
+      std::nth_element(diffs[c].begin(), mid, diffs[c].end());
+      shift[c] = *mid;
+    }
+    cv::add(background, shift, shifted);
+  }
+  cv::Mat own = ForegroundAgainst(damaged, shifted), labels;
+  const int count = cv::connectedComponents(own, labels, 8, CV_32S);
+  std::vector<bool> touches(count, false);
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const uchar* m = near.ptr<uchar>(y);
+    for (int x = 0; x < labels.cols; ++x) {
+      if (l[x] > 0 && m[x]) touches[l[x]] = true;
+    }
+  }
+  cv::Mat region = repaired_mask.clone();
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* r = region.ptr<uchar>(y);
+    for (int x = 0; x < labels.cols; ++x) {
+      if (l[x] > 0 && touches[l[x]]) r[x] = 255;
+    }
+  }
+  cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {11, 11}));
+  cv::Mat alpha;
+  region.convertTo(alpha, CV_32F, 1.0 / 255);
+  cv::GaussianBlur(alpha, alpha, {0, 0}, 2.0);
+  // Inside the region, the repaired frame's background in the frame's own
+  // light (shifted as above); the person as repaired.
+  cv::Mat out(damaged.size(), CV_8UC3);
+  for (int y = 0; y < out.rows; ++y) {
+    const float* a = alpha.ptr<float>(y);
+    const cv::Vec3b* d = damaged.ptr<cv::Vec3b>(y);
+    const cv::Vec3b* r = repaired.ptr<cv::Vec3b>(y);
+    const uchar* p = repaired_mask.ptr<uchar>(y);
+    cv::Vec3b* o = out.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < out.cols; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        const double inside = p[x] ? r[x][c] : r[x][c] + shift[c];
+        o[x][c] = cv::saturate_cast<uchar>(a[x] * inside + (1 - a[x]) * d[x][c]);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ClipSource::ClipSource(fs::path path) : path_(std::move(path)) {
@@ -419,6 +493,10 @@ ClipRepairReport RepairClip(
   // Every frame to the sink, in order.
   std::size_t g = 0;
   int next = 0;
+  // A damaged frame being written: the frame as it is, kept outside the
+  // person (ClipRepairOptions::keep_damaged_background).
+  const cv::Mat* damaged = nullptr;
+  int damaged_index = -1;
   auto emit_repaired_up_to = [&](int end) {  // frames next..end-1, all in gaps
     for (; next < end; ++next) {
       while (g < report.gaps.size() && report.gaps[g].gap.last < next) {
@@ -428,14 +506,25 @@ ClipRepairReport RepairClip(
       }
       CMOTION_CHECK(g < report.gaps.size() && report.gaps[g].gap.first <= next);
       const int k = next - report.gaps[g].gap.first;
-      sink(next, report.gaps[g].frames[k], report.gaps[g].masks[k], true);
+      const cv::Mat& mask = report.gaps[g].masks[k];
+      if (damaged != nullptr && damaged_index == next && cv::countNonZero(mask) > 0) {
+        sink(next, KeepAroundPerson(*damaged, report.gaps[g].frames[k], mask, background), mask,
+             true);
+      } else {
+        sink(next, report.gaps[g].frames[k], mask, true);
+      }
       if (progress) progress(next + 1, n);
     }
   };
   clip.ForEach([&](int i, const cv::Mat& image) {
     emit_repaired_up_to(i);
     if (missing[i]) {
+      if (options.keep_damaged_background && !IsBlank(image, options)) {
+        damaged = &image;
+        damaged_index = i;
+      }
       emit_repaired_up_to(i + 1);
+      damaged = nullptr;
     } else {
       sink(i, image, masks.Of(i, image), false);
       if (progress) progress(i + 1, n);

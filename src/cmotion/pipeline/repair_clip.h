@@ -85,6 +85,13 @@ struct ClipRepairOptions {
   /// RepairOptions::own_motion_from): the runs of good frames either side of
   /// the gap, up to this many frames each (OwnMotion).
   int self_window = 60;
+  /// A damaged frame (named missing, or found so, but present and not
+  /// blank) is replaced around the person only: the repaired person over
+  /// the median background inside the person's region (the repaired mask
+  /// and the frame's own silhouette, widened), the frame as it is
+  /// elsewhere (its light, grain and anyone else in it). Off: the whole
+  /// repaired frame.
+  bool keep_damaged_background = true;
   /// Frames sampled over the clip for its median background.
   int background_samples = 60;
   void Check() const;

@@ -510,5 +510,62 @@ TEST_F(RepairClipTest, AReferenceThatMatchesPoorlyGivesWayToThePersonsOwnMotion)
   EXPECT_GT(given.gaps[0].spans[0].cost, 0.35) << "the wave matched the walk well";
 }
 
+TEST_F(RepairClipTest, ADamagedFrameKeepsItsOwnPictureAwayFromThePerson) {
+  // Frame 20 of a walk is damaged: a black bar across the person, while
+  // the frame's light is 30 levels brighter than the clip's and it holds
+  // something the others do not (a red square in a corner). Repaired, the
+  // person is synthesized and the rest of the frame is the frame's own;
+  // with keep_damaged_background off, the clip's median replaces it all.
+  puppet::SequenceOptions co;
+  co.body = puppet::BodyPreset("stocky");
+  co.frames = 40;
+  const Rendered clip = puppet::RenderSequence(co, true);
+  cv::Mat truth;
+  cv::add(clip.images[20], cv::Scalar::all(30), truth);
+  cv::rectangle(truth, cv::Rect(4, 4, 24, 24), cv::Scalar(0, 0, 255), cv::FILLED);
+  cv::Mat damaged = truth.clone();
+  const cv::Rect person = cv::boundingRect(clip.masks[20]);
+  cv::rectangle(
+      damaged,
+      cv::Rect(person.x - 5, person.y + person.height / 4, person.width + 10, person.height / 3),
+      cv::Scalar::all(0), cv::FILLED);
+  for (int t = 0; t < 40; ++t) {
+    WritePng(dir_ / FrameName(t), t == 20 ? damaged : clip.images[t]);
+    if (t != 20) WritePng(dir_ / MaskName(t), clip.masks[t]);
+  }
+  cv::Mat away;  // farther than 15 pixels from the person
+  cv::dilate(clip.masks[20], away, cv::getStructuringElement(cv::MORPH_ELLIPSE, {31, 31}));
+  away = away == 0;
+  ClipRepairOptions options;
+  options.missing = "20";
+  options.repair.points = 120;
+  for (const bool keep : {true, false}) {
+    options.keep_damaged_background = keep;
+    cv::Mat frame, mask;
+    RepairClip(ClipSource(dir_), nullptr, options,
+               [&](int i, const cv::Mat& f, const cv::Mat& m, bool repaired) {
+                 if (i != 20) return;
+                 EXPECT_TRUE(repaired);
+                 frame = f.clone();
+                 mask = m.clone();
+               });
+    ASSERT_FALSE(frame.empty());
+    cv::Mat diff;
+    cv::absdiff(frame, truth, diff);
+    const double away_error = cv::mean(diff, away)[0];
+    EXPECT_GT(CompareMasks(mask, clip.masks[20]).iou, 0.8) << keep;
+    if (keep) {
+      EXPECT_LT(away_error, 2.0);
+      EXPECT_EQ(frame.at<cv::Vec3b>(10, 10), cv::Vec3b(0, 0, 255));
+      // Where the bar lay outside the repaired person, the median shows.
+      cv::Mat black;
+      cv::inRange(frame, cv::Scalar::all(0), cv::Scalar::all(0), black);
+      EXPECT_EQ(cv::countNonZero(black), 0) << "the black bar shows";
+    } else {
+      EXPECT_GT(away_error, 20.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cmotion
