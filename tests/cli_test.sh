@@ -315,8 +315,13 @@ python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["
   --reference "$work/refw" --output "$work/anim_slow" --speed 0.5 -q && pass || fail "animate --speed"
 n=$(ls "$work/anim_slow" | grep -c '^frame_'); [ "$n" -eq 15 ] && pass || fail "animate --speed 0.5 wrote $n frames (want 15)"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
-  --reference "$work/refw" --output "$work/anim_long" --frames 11 -q && pass || fail "animate --frames"
+  --reference "$work/refw" --output "$work/anim_long" --frames 11 -q 2>"$work/anim_long.err" && pass || fail "animate --frames"
 n=$(ls "$work/anim_long" | grep -c '^frame_'); [ "$n" -eq 11 ] && pass || fail "animate --frames 11 wrote $n frames"
+# Less than a cycle of walk: not cyclic, so past its end the last posture
+# is held, and stderr and run.json say from which frame.
+grep -q "not cyclic.*from frame 8 on" "$work/anim_long.err" && pass || fail "animate --frames: no hold warning"
+python3 -c 'import json,sys; c = json.load(open(sys.argv[1]))["cycle"]; assert c["held_from"] == 8 and not c["looped"]' \
+  "$work/anim_long/run.json" && pass || fail "animate --frames run.json cycle"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim_still" --travel 0 -q && pass || fail "animate --travel 0"
 python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["travel"] == 0' \

@@ -1,6 +1,7 @@
 // cmotion animate: a photo of a person + a reference motion (a folder of
 // masks) -> the person performing the motion.
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <regex>
 
@@ -207,13 +208,19 @@ int RunAnimate(int argc, char** argv) {
       ->check(CLI::Range(0.05, 20.0));
   app.add_option("--frames", options.frames,
                  "output frames (0: as many as the reference gives from the start at --speed; "
-                 "more: the motion extended past its end along its last step)")
+                 "more: a cyclic motion played round again, any other holding its last "
+                 "posture)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  bool no_loop = false;
+  app.add_flag("--no-loop", no_loop,
+               "past the reference's end, extend the motion along its last step (neither "
+               "looped nor held)");
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   options.use_manifold = use_manifold;
+  options.loop = !no_loop;
   options.synthesis.method = SynthesisByName(synthesis);
   options.synthesis.scale = !no_segment_scale;
   options.carve = !no_carve;
@@ -329,6 +336,12 @@ int RunAnimate(int argc, char** argv) {
                             {"total", total}}}};
     if (!result.start_distances.empty()) run["start_distances"] = result.start_distances;
     run["leaves_picture_at"] = result.leaves_picture_at;
+    if (result.cycle.period > 0 || result.looped || result.held_from >= 0) {
+      run["cycle"] = {{"period", result.cycle.period},
+                      {"mismatch", result.cycle.mismatch},
+                      {"looped", result.looped},
+                      {"held_from", result.held_from}};
+    }
     if (options.carve) run["carve_inner_margin"] = result.carve_inner_margin;
     if (options.perspective) {
       run["perspective"] = {{"applied", result.perspective.applied},
@@ -344,7 +357,25 @@ int RunAnimate(int argc, char** argv) {
   if (result.leaves_picture_at >= 0) {
     // A warning, quiet or not: the frames are written, but the person is cut.
     std::cerr << "cmotion animate: warning: the person leaves the picture at frame "
-              << result.leaves_picture_at << " (--travel 0 keeps them in place)\n";
+              << result.leaves_picture_at
+              << (options.travel != 0 ? " (--travel 0 keeps them in place)"
+                                      : " (moving up or down with the reference)")
+              << "\n";
+  }
+  if (result.held_from >= 0) {
+    const int played = static_cast<int>(ref.masks.size()) - result.start;
+    std::cerr << "cmotion animate: warning: the reference is not cyclic (";
+    if (result.cycle.period > 0) {
+      std::cerr << "its best period, " << result.cycle.period << " frames, mismatches by "
+                << std::fixed << std::setprecision(2) << result.cycle.mismatch << std::defaultfloat
+                << " > " << options.cycle_tolerance;
+    } else {
+      std::cerr << "its postures never come back";
+    }
+    std::cerr << "): from frame " << result.held_from
+              << " on the person holds its last posture (--speed " << std::setprecision(3)
+              << (played - 1.0) / std::max(1, static_cast<int>(result.frames.size()) - 1)
+              << std::defaultfloat << " would stretch its " << played << " frames over them)\n";
   }
   if (!quiet) {
     std::cerr << "cmotion animate: " << result.frames.size() << " frames in " << total << " s -> "

@@ -87,6 +87,53 @@ std::vector<Points2> ResampleTrajectories(const std::vector<Points2>& trajectori
   return out;
 }
 
+MotionCycle FindCycle(const std::vector<Points2>& trajectories) {
+  MotionCycle cycle;
+  const int m = static_cast<int>(trajectories.size());
+  if (m < 3) return cycle;
+  std::vector<Points2> centred(m);
+  std::vector<Eigen::Vector2d> mean(m);
+  for (int t = 0; t < m; ++t) {
+    mean[t] = trajectories[t].rowwise().mean();
+    centred[t] = trajectories[t].colwise() - mean[t];
+  }
+  Points2 average = Points2::Zero(2, centred[0].cols());
+  for (const Points2& c : centred) average += c / m;
+  double spread = 0;
+  for (const Points2& c : centred) spread += (c - average).squaredNorm() / c.cols() / m;
+  spread = std::sqrt(spread);
+  if (spread <= 0) return cycle;
+  // Mean RMS distance between frames `shift` apart.
+  std::vector<double> apart(m, 0);
+  for (int shift = 1; shift < m; ++shift) {
+    for (int t = shift; t < m; ++t) {
+      apart[shift] +=
+          std::sqrt((centred[t] - centred[t - shift]).squaredNorm() / centred[t].cols());
+    }
+    apart[shift] /= (m - shift) * spread;
+  }
+  const double highest = *std::max_element(apart.begin() + 1, apart.end());
+  // The shifts past the first rise to half the largest distance; the least
+  // distance there, and the first local minimum within 0.1 of it (a period,
+  // not two: a walk's half cycle, its legs swapped, is a local minimum too,
+  // but farther).
+  int first = 2;
+  while (first < m && apart[first] < 0.5 * highest) ++first;
+  if (first >= m) return cycle;
+  const double least = *std::min_element(apart.begin() + first, apart.end());
+  for (int shift = first; shift < m; ++shift) {
+    const bool minimum =
+        apart[shift] <= apart[shift - 1] && (shift + 1 == m || apart[shift] <= apart[shift + 1]);
+    if (minimum && apart[shift] <= least + 0.1) {
+      cycle.period = shift;
+      cycle.mismatch = apart[shift];
+      for (int t = shift; t < m; ++t) cycle.drift += (mean[t] - mean[t - shift]) / (m - shift);
+      return cycle;
+    }
+  }
+  return cycle;
+}
+
 cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask) {
   cv::Mat grown, out;
   cv::dilate(mask, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9)));
@@ -182,9 +229,37 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
             : static_cast<int>(std::floor((static_cast<double>(m.size()) - 1) / options.speed)) + 1;
     for (int k = 0; k < count; ++k) times.push_back(k * options.speed);
   }
+  // A cyclic reference played past its end goes round again: each time
+  // beyond the last frame taken back by whole periods, its root moved on by
+  // as many periods' drift (taken off again for the carving, whose
+  // reference mask stays where the reference is).
+  std::vector<Eigen::Vector2d> looped_shift;
   if (!times.empty()) {
-    traj = ResampleTrajectories(traj, times, options.resample_on_manifold);
     const int last = static_cast<int>(m.size()) - 1;
+    if (options.loop && *std::max_element(times.begin(), times.end()) > last) {
+      result.cycle = FindCycle(traj);
+      result.looped = result.cycle.period > 0 && result.cycle.mismatch <= options.cycle_tolerance;
+    }
+    if (result.looped) {
+      looped_shift.assign(times.size(), Eigen::Vector2d::Zero());
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        if (times[k] <= last) continue;
+        const int rounds = static_cast<int>(std::ceil((times[k] - last) / result.cycle.period));
+        times[k] -= rounds * result.cycle.period;
+        looped_shift[k] = rounds * result.cycle.drift;
+      }
+    } else if (options.loop) {
+      // Not cyclic: the last posture held (extended along the last step,
+      // a posture soon degenerates: a person collapses within tens of
+      // frames).
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        if (times[k] <= last) continue;
+        if (result.held_from < 0) result.held_from = static_cast<int>(k);
+        times[k] = last;
+      }
+    }
+    traj = ResampleTrajectories(traj, times, options.resample_on_manifold);
+    for (std::size_t k = 0; k < looped_shift.size(); ++k) traj[k].colwise() += looped_shift[k];
     nearest.clear();
     for (double t : times) {
       nearest.push_back(std::clamp(static_cast<int>(std::lround(t)), 0, last));
@@ -295,8 +370,10 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
             cv::Rect(0, 0, alpha.cols, alpha.rows);
         const cv::Mat carried = CarryReferenceMask(
             reference[start + nearest[t]], targets,
-            RestorePerspective(result.perspective, nearest[t],
-                               synthesizer.PartnerPoints(traj[t]).colwise() + untravelled[t]),
+            RestorePerspective(
+                result.perspective, nearest[t],
+                synthesizer.PartnerPoints(traj[t]).colwise() +
+                    (looped_shift.empty() ? untravelled[t] : untravelled[t] - looped_shift[t])),
             roi, alpha.size(), 4);
         keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);

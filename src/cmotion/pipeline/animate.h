@@ -78,6 +78,12 @@ struct AnimateOptions {
   /// its last step).
   double speed = 1.0;
   int frames = 0;
+  /// Past the reference's end, a cyclic reference (FindCycle: its postures
+  /// come back within `cycle_tolerance`) is played round again, its root's
+  /// travel per cycle carried on, and any other holds its last posture;
+  /// off: extended along the last step (ResampleTrajectories).
+  bool loop = true;
+  double cycle_tolerance = 0.3;
   /// How much of the reference's travel (its root's horizontal motion) the
   /// person follows: 1 as the reference (scaled by the height ratio), 0 in
   /// place, 0.5 half as far. Its vertical motion (a squat's hips going
@@ -88,6 +94,22 @@ struct AnimateOptions {
   bool resample_on_manifold = false;
   void Check() const;
 };
+
+/// A motion's cycle: the shift `period` (frames) at which its postures,
+/// each centred on its points' mean, come back nearest (`mismatch`: the RMS
+/// point distance between frames a period apart, over the RMS distance of
+/// the postures from their mean; 0 a perfect repeat), and the points' mean
+/// moved per period (`drift`). period 0: none found.
+struct MotionCycle {
+  int period = 0;
+  double mismatch = 1;
+  Eigen::Vector2d drift = Eigen::Vector2d::Zero();
+};
+
+/// The cycle of `trajectories` (one 2 by n block per frame): the first
+/// local minimum of the mean distance between frames P apart, after that
+/// distance has risen to half its largest, for 2 <= P <= m - 1 (m frames).
+MotionCycle FindCycle(const std::vector<Points2>& trajectories);
 
 /// Seconds spent in each stage.
 struct AnimateTimings {
@@ -110,6 +132,13 @@ struct AnimateResult {
   /// of the deformed mesh's vertices past its edge (by more than 2 px) than
   /// in the photo itself; -1: never.
   int leaves_picture_at = -1;
+  /// The reference's cycle (found when the output plays past its end), and
+  /// whether it was played round again.
+  MotionCycle cycle;
+  bool looped = false;
+  /// The first output frame that holds the last posture of a reference
+  /// that is not cyclic; -1: none.
+  int held_from = -1;
   AnimateTimings timings;
 };
 

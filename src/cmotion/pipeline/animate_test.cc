@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "cmotion/eval/metrics.h"
 #include "cmotion/puppet/sequence.h"
 
 namespace cmotion {
@@ -85,6 +86,64 @@ TEST(Animate, TravelZeroWalksOnTheSpot) {
   const AnimateResult far = run(10);
   EXPECT_GE(far.leaves_picture_at, 4);
   EXPECT_LE(far.leaves_picture_at, 11);
+}
+
+// Closed form: a ring of 40 points whose radius swells as 1 + 0.3 sin(2 pi
+// t / 10) while it moves 2 px a frame to the right repeats every 10
+// frames, exactly, moved 20 px; a ring that only grows never repeats.
+TEST(FindCycle, FindsThePeriodAndTheDriftOfARepeatingMotion) {
+  std::vector<Points2> swelling, growing;
+  for (int t = 0; t < 35; ++t) {
+    Points2 a(2, 40), b(2, 40);
+    for (int i = 0; i < 40; ++i) {
+      const double angle = 2 * M_PI * i / 40;
+      const double r = 50 * (1 + 0.3 * std::sin(2 * M_PI * t / 10));
+      a.col(i) << 100 + 2 * t + r * std::cos(angle), 100 + r * std::sin(angle);
+      b.col(i) = (50 + 3.0 * t) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    }
+    swelling.push_back(a);
+    growing.push_back(b);
+  }
+  const MotionCycle c = FindCycle(swelling);
+  EXPECT_EQ(c.period, 10);
+  EXPECT_LT(c.mismatch, 1e-9);
+  EXPECT_NEAR(c.drift.x(), 20, 1e-9);
+  EXPECT_NEAR(c.drift.y(), 0, 1e-9);
+  EXPECT_EQ(FindCycle(growing).period, 0);
+}
+
+// A 30-frame jumping jack (the adult, 24 frames a cycle) driving a stocky
+// figure for 60 frames: played round again, the frames past the
+// reference's end follow the stocky figure's own jumping jack as closely
+// as those before it; extended along the last step (--no-loop), they do
+// not. Measured: past the end 0.95 looped, 0.58 extended, within 0.95.
+TEST(Animate, ACyclicReferenceIsPlayedRoundAgainPastItsEnd) {
+  puppet::SequenceOptions ro;
+  ro.motion = "jumpingjack";
+  ro.frames = 30;
+  ro.render.background = puppet::Background::kPlain;
+  const puppet::RenderedSequence ref = puppet::RenderSequence(ro, true);
+  puppet::SequenceOptions to = ro;
+  to.body = puppet::BodyPreset("stocky");
+  to.frames = 60;
+  const puppet::RenderedSequence truth = puppet::RenderSequence(to, true);
+  auto past_end = [&](bool loop, AnimateResult* out) {
+    AnimateOptions options;
+    options.frames = 60;
+    options.loop = loop;
+    options.background = BackgroundMode::kTransparent;
+    *out = Animate(truth.images[0], truth.masks[0], ref.masks, ref.images, options);
+    double iou = 0;
+    for (int t = 30; t < 60; ++t) iou += CompareMasks(out->masks[t], truth.masks[t]).iou / 30;
+    return iou;
+  };
+  AnimateResult looped, extended;
+  const double a = past_end(true, &looped), b = past_end(false, &extended);
+  EXPECT_TRUE(looped.looped);
+  EXPECT_EQ(looped.cycle.period, 24);
+  EXPECT_FALSE(extended.looped);
+  EXPECT_GT(a, 0.9) << a;
+  EXPECT_GT(a, b + 0.2) << a << " against " << b;
 }
 
 }  // namespace

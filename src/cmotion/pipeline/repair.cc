@@ -266,6 +266,7 @@ std::vector<cv::Mat> SynthesizedLayers(const ClipFrame& from, const RepairRefere
   a.start = 0;
   a.times = times;
   a.background = BackgroundMode::kTransparent;
+  a.loop = false;  // the span's times are chosen by the search
   return Animate(from.image, from.mask, masks, images, a).frames;
 }
 
@@ -455,6 +456,7 @@ std::vector<cv::Mat> TemplateLayers(const GapContext& context, const RepairRefer
   a.start = 0;
   a.times.clear();
   a.background = BackgroundMode::kTransparent;
+  a.loop = false;
   const ClipFrame& s = context.before[0];
   const std::vector<cv::Mat> frames = Animate(s.image, s.mask, masks, images, a).frames;
   const cv::Point2d cs = Centroid(s.mask), ce = Centroid(context.after[0].mask);
