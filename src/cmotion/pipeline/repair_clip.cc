@@ -426,7 +426,41 @@ ClipRepairReport RepairClip(
     bool before, context, run;
   };
   std::vector<GapContext> contexts(gaps.size());
-  std::vector<OwnMotion> own(gaps.size());
+  // The runs' frames held cropped to the person (a run is up to
+  // self_window frames a side, for every gap that wants it: whole frames
+  // would take gigabytes on a long clip), put back on one canvas, the union
+  // of their boxes, when the gap is repaired.
+  struct Crop {
+    int index;
+    cv::Rect box;
+    cv::Mat image, mask;
+  };
+  std::vector<std::vector<Crop>> own_before(gaps.size()), own_after(gaps.size());
+  auto crop = [](const ClipFrame& f) {
+    cv::Rect box = cv::boundingRect(f.mask);
+    const int pad = std::max(4, box.height / 10);
+    box = cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
+          cv::Rect(0, 0, f.mask.cols, f.mask.rows);
+    if (box.area() == 0) box = cv::Rect(0, 0, 1, 1);
+    return Crop{f.index, box, f.image(box).clone(), f.mask(box).clone()};
+  };
+  auto assemble = [](std::vector<Crop>* crops) {
+    std::vector<ClipFrame> frames;
+    if (crops->empty()) return frames;
+    cv::Rect all = crops->front().box;
+    for (const Crop& c : *crops) all |= c.box;
+    for (Crop& c : *crops) {
+      ClipFrame f{c.index, cv::Mat(all.size(), CV_8UC3, cv::Scalar::all(0)),
+                  cv::Mat(all.size(), CV_8UC1, cv::Scalar(0))};
+      const cv::Rect at = c.box - all.tl();
+      c.image.copyTo(f.image(at));
+      c.mask.copyTo(f.mask(at));
+      c = {};
+      frames.push_back(std::move(f));
+    }
+    crops->clear();
+    return frames;
+  };
   // Gathers the wanted frames of the gaps marked in `which`: their context
   // frames (`context`) and their own motion's runs (`runs`).
   auto gather = [&](const std::vector<bool>& which, bool context, bool runs) {
@@ -457,7 +491,7 @@ ClipRepairReport RepairClip(
         for (const Wanted& w : it->second) {
           if (w.context)
             (w.before ? contexts[w.gap].before : contexts[w.gap].after).push_back(frame);
-          if (w.run) (w.before ? own[w.gap].before : own[w.gap].after).push_back(frame);
+          if (w.run) (w.before ? own_before[w.gap] : own_after[w.gap]).push_back(crop(frame));
         }
       }
       return i < wanted.rbegin()->first;
@@ -481,9 +515,9 @@ ClipRepairReport RepairClip(
   }
   for (std::size_t g = 0; g < gaps.size(); ++g) {
     if (wants_own[g]) {
-      results[g] = RepairGapWithOwnMotion(contexts[g], own[g], self ? nullptr : &*results[g],
+      const OwnMotion own{assemble(&own_before[g]), assemble(&own_after[g])};
+      results[g] = RepairGapWithOwnMotion(contexts[g], own, self ? nullptr : &*results[g],
                                           options.repair);
-      own[g] = {};
     }
     report.gaps.push_back(std::move(*results[g]));
     results[g].reset();
