@@ -66,6 +66,15 @@ assert abs(m["iou"] - 24/36) < 1e-12, m
 assert abs(m["dice"] - 24/30) < 1e-12, m
 ' && pass || fail "eval of a shifted mask: $out"
 
+# --frames scores the frames named only: a against a copy of b whose frame 0
+# is a's frame 20 (another pose): every frame but 0 is identical.
+mkdir -p "$work/b20" && cp "$work"/b/*.png "$work/b20/" && cp "$work/a/mask_0020.png" "$work/b20/mask_0000.png"
+all=$("$bin" eval --pred "$work/a" --truth "$work/b20" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["mean"]["iou"] < 1)')
+some=$("$bin" eval --pred "$work/a" --truth "$work/b20" --frames 1-39 --json | python3 -c 'import json,sys; e = json.load(sys.stdin); print(e["mean"]["iou"] == 1 and len(e["frames"]) == 39)')
+[ "$all $some" = "True True" ] && pass || fail "eval --frames: all $all, frames 1-39 $some"
+expect_bad_input "eval --frames reversed" "" -- "$bin" eval --pred "$work/a" --truth "$work/b" --frames 9-3
+expect_bad_input "eval --frames none there" "" -- "$bin" eval --pred "$work/a" --truth "$work/b" --frames 500-600
+
 # --- bad input ---------------------------------------------------------------
 mkdir -p "$work/empty" "$work/ro"
 printf 'garbage' >"$work/corrupt.png"

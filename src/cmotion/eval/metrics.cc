@@ -143,6 +143,7 @@ FolderEvaluation EvaluateFolders(const fs::path& pred_dir, const fs::path& truth
   double texture_sum = 0;
   int texture_count = 0;
   for (const FrameEntry& t : truth_frames) {
+    if (options.only && !options.only(t.index)) continue;
     auto it = std::find_if(pred_frames.begin(), pred_frames.end(),
                            [&](const FrameEntry& p) { return p.index == t.index; });
     if (it == pred_frames.end()) {
@@ -174,6 +175,11 @@ FolderEvaluation EvaluateFolders(const fs::path& pred_dir, const fs::path& truth
       result.worst_iou = f.scores.iou, result.worst_index = f.index;
     }
     result.frames.push_back(f);
+  }
+  if (result.frames.empty()) {
+    throw InputError(
+        truth_dir.string(),
+        "has no frame to score" + std::string(options.only ? " in the frames asked" : ""));
   }
   const double n = static_cast<double>(result.frames.size());
   result.mean.iou /= n, result.mean.dice /= n, result.mean.accuracy /= n;

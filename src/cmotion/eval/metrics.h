@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,9 @@ struct EvalOptions {
   std::optional<std::filesystem::path> overlay_dir;
   /// Replace an existing overlay folder even if it holds foreign files.
   bool force_overlay = false;
+  /// Only the truth frames whose index this returns true for are scored
+  /// (empty: every one).
+  std::function<bool(int)> only;
   void Check() const;
 };
 

@@ -2,6 +2,7 @@
 // truth.
 #include <cstdio>
 #include <iostream>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "cmotion/eval/metrics.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/pipeline/repair.h"
 
 namespace cmotion {
 namespace {
@@ -40,6 +42,10 @@ int RunEval(int argc, char** argv) {
                  "red, both blue)");
   app.add_option("--tolerance", tolerance, "boundary match tolerance in pixels")
       ->capture_default_str();
+  std::string frames;
+  app.add_option("--frames", frames,
+                 "score only these frames: A-B[,C-D...] (inclusive, 0-based), e.g. 1-39 to "
+                 "leave out an animation's frame 0 (the photo itself) or a repair's gaps alone");
   app.add_flag("--json", json, "print the scores as JSON on stdout");
   app.add_flag("--force", force,
                "replace an existing --overlay folder even if it holds files cmotion did not "
@@ -52,6 +58,14 @@ int RunEval(int argc, char** argv) {
   options.boundary_tolerance_px = tolerance;
   if (!overlay.empty()) options.overlay_dir = overlay;
   options.force_overlay = force;
+  if (!frames.empty()) {
+    std::vector<bool> wanted;
+    for (const FrameSpan& f : ParseFrameRanges("--frames", frames, 1000000000)) {
+      if (static_cast<int>(wanted.size()) <= f.last) wanted.resize(f.last + 1, false);
+      for (int i = f.first; i <= f.last; ++i) wanted[i] = true;
+    }
+    options.only = [wanted](int i) { return i < static_cast<int>(wanted.size()) && wanted[i]; };
+  }
   const FolderEvaluation result = EvaluateFolders(pred, truth, options);
 
   if (json) {

@@ -52,6 +52,11 @@ struct FrameSpan {
 /// outside 0..frames-1, or every frame would be missing.
 std::vector<FrameSpan> ParseMissing(const std::string& text, int frames);
 
+/// ParseMissing's reading of "A-B[,C-D...]" for any flag (`flag` names it
+/// in the errors), without the every-frame rule.
+std::vector<FrameSpan> ParseFrameRanges(const std::string& flag, const std::string& text,
+                                        int frames);
+
 /// A good frame of the clip: its index, colours (CV_8UC3) and the person's
 /// mask (CV_8UC1 0/255).
 struct ClipFrame {
