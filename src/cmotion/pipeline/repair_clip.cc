@@ -177,12 +177,35 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
   return found;
 }
 
+// What the good frames beside a gap show besides the person (anyone else,
+// a moved object): their foreground against `background` outside the
+// person's own mask, widened by a quarter of the person's height. A damaged
+// frame keeps what lies there; anything else it shows that the frames
+// beside it do not (a spliced-in copy of the person) is replaced.
+cv::Mat BesidesThePerson(const GapContext& c, const cv::Mat& background) {
+  cv::Mat out;
+  for (const auto* side : {&c.before, &c.after}) {
+    if (side->empty()) continue;
+    const ClipFrame& f = side->front();
+    cv::Mat person, other;
+    const int height = std::max(1, cv::boundingRect(f.mask).height);
+    cv::dilate(f.mask, person, cv::getStructuringElement(cv::MORPH_ELLIPSE, {15, 15}));
+    other = ForegroundAgainst(f.image, background) & ~person;
+    const int r = std::max(3, height / 4);
+    cv::dilate(other, other, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}));
+    out = out.empty() ? other : (out | other);
+  }
+  return out;
+}
+
 // A damaged frame (present, not blank) repaired around the person only:
-// the repaired frame inside the person's region (the repaired mask and the
-// frame's own foreground against `background` that touches it, widened by
-// a few pixels and feathered), the frame as it is elsewhere.
+// the repaired frame inside the person's region (the repaired mask, the
+// frame's own foreground against `background` that touches it, and any of
+// its foreground that `besides` (BesidesThePerson) does not explain,
+// widened by a few pixels and feathered), the frame as it is elsewhere.
 cv::Mat KeepAroundPerson(const cv::Mat& damaged, const cv::Mat& repaired,
-                         const cv::Mat& repaired_mask, const cv::Mat& background) {
+                         const cv::Mat& repaired_mask, const cv::Mat& background,
+                         const cv::Mat& besides) {
   const cv::Rect box = cv::boundingRect(repaired_mask);
   const int reach = std::max(3, static_cast<int>(0.15 * box.height));
   cv::Mat near;
@@ -212,14 +235,19 @@ cv::Mat KeepAroundPerson(const cv::Mat& damaged, const cv::Mat& repaired,
   }
   cv::Mat own = ForegroundAgainst(damaged, shifted), labels;
   const int count = cv::connectedComponents(own, labels, 8, CV_32S);
-  std::vector<bool> touches(count, false);
+  // A component is replaced when it touches the person's neighbourhood,
+  // or when the frames beside the gap show nothing there.
+  std::vector<bool> touches(count, false), explained(count, false);
   for (int y = 0; y < labels.rows; ++y) {
     const int* l = labels.ptr<int>(y);
     const uchar* m = near.ptr<uchar>(y);
+    const uchar* b = besides.empty() ? nullptr : besides.ptr<uchar>(y);
     for (int x = 0; x < labels.cols; ++x) {
       if (l[x] > 0 && m[x]) touches[l[x]] = true;
+      if (l[x] > 0 && b != nullptr && b[x]) explained[l[x]] = true;
     }
   }
+  for (int k = 1; k < count; ++k) touches[k] = touches[k] || !explained[k];
   cv::Mat region = repaired_mask.clone();
   for (int y = 0; y < labels.rows; ++y) {
     const int* l = labels.ptr<int>(y);
@@ -516,11 +544,16 @@ ClipRepairReport RepairClip(
   for (std::size_t g = 0; g < gaps.size(); ++g) {
     if (wants_own[g]) {
       const OwnMotion own{assemble(&own_before[g]), assemble(&own_after[g])};
-      results[g] = RepairGapWithOwnMotion(contexts[g], own, self ? nullptr : &*results[g],
-                                          options.repair);
+      results[g] =
+          RepairGapWithOwnMotion(contexts[g], own, self ? nullptr : &*results[g], options.repair);
     }
     report.gaps.push_back(std::move(*results[g]));
     results[g].reset();
+  }
+  std::vector<cv::Mat> besides(gaps.size());
+  if (options.keep_damaged_background) {
+    for (std::size_t g = 0; g < gaps.size(); ++g)
+      besides[g] = BesidesThePerson(contexts[g], background);
   }
   contexts.clear();
 
@@ -542,8 +575,9 @@ ClipRepairReport RepairClip(
       const int k = next - report.gaps[g].gap.first;
       const cv::Mat& mask = report.gaps[g].masks[k];
       if (damaged != nullptr && damaged_index == next && cv::countNonZero(mask) > 0) {
-        sink(next, KeepAroundPerson(*damaged, report.gaps[g].frames[k], mask, background), mask,
-             true);
+        sink(next,
+             KeepAroundPerson(*damaged, report.gaps[g].frames[k], mask, background, besides[g]),
+             mask, true);
       } else {
         sink(next, report.gaps[g].frames[k], mask, true);
       }

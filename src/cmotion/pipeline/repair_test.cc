@@ -511,26 +511,34 @@ TEST_F(RepairClipTest, AReferenceThatMatchesPoorlyGivesWayToThePersonsOwnMotion)
 }
 
 TEST_F(RepairClipTest, ADamagedFrameKeepsItsOwnPictureAwayFromThePerson) {
-  // Frame 20 of a walk is damaged: a black bar across the person, while
-  // the frame's light is 30 levels brighter than the clip's and it holds
-  // something the others do not (a red square in a corner). Repaired, the
-  // person is synthesized and the rest of the frame is the frame's own;
+  // Frame 20 of a walk is damaged: a black bar across the person, and the
+  // person of frame 0 spliced in where they stood then, while the frame's
+  // light is 30 levels brighter than the clip's. Something else stands in
+  // frames 15-25 (a red square in a corner: not in the clip's median, but
+  // in the frames beside the gap). Repaired, the person is synthesized, the
+  // spliced copy is gone, and the rest of the frame is the frame's own;
   // with keep_damaged_background off, the clip's median replaces it all.
   puppet::SequenceOptions co;
   co.body = puppet::BodyPreset("stocky");
   co.frames = 40;
   const Rendered clip = puppet::RenderSequence(co, true);
+  const cv::Rect square(4, 4, 24, 24);
   cv::Mat truth;
   cv::add(clip.images[20], cv::Scalar::all(30), truth);
-  cv::rectangle(truth, cv::Rect(4, 4, 24, 24), cv::Scalar(0, 0, 255), cv::FILLED);
+  cv::rectangle(truth, square, cv::Scalar(0, 0, 255), cv::FILLED);
   cv::Mat damaged = truth.clone();
   const cv::Rect person = cv::boundingRect(clip.masks[20]);
   cv::rectangle(
       damaged,
       cv::Rect(person.x - 5, person.y + person.height / 4, person.width + 10, person.height / 3),
       cv::Scalar::all(0), cv::FILLED);
+  clip.images[0].copyTo(damaged, clip.masks[0]);
+  ASSERT_EQ(cv::countNonZero(clip.masks[0] & clip.masks[20]), 0) << "the copy overlaps";
   for (int t = 0; t < 40; ++t) {
-    WritePng(dir_ / FrameName(t), t == 20 ? damaged : clip.images[t]);
+    cv::Mat frame = t == 20 ? damaged : clip.images[t].clone();
+    if (t >= 15 && t <= 25 && t != 20)
+      cv::rectangle(frame, square, cv::Scalar(0, 0, 255), cv::FILLED);
+    WritePng(dir_ / FrameName(t), frame);
     if (t != 20) WritePng(dir_ / MaskName(t), clip.masks[t]);
   }
   cv::Mat away;  // farther than 15 pixels from the person
@@ -554,8 +562,12 @@ TEST_F(RepairClipTest, ADamagedFrameKeepsItsOwnPictureAwayFromThePerson) {
     cv::absdiff(frame, truth, diff);
     const double away_error = cv::mean(diff, away)[0];
     EXPECT_GT(CompareMasks(mask, clip.masks[20]).iou, 0.8) << keep;
+    cv::Mat copy_diff;
+    cv::absdiff(frame, truth, copy_diff);
+    const double copy_error = cv::mean(copy_diff, clip.masks[0])[0];
     if (keep) {
       EXPECT_LT(away_error, 2.0);
+      EXPECT_LT(copy_error, 4.0) << "the spliced copy of the person shows";
       EXPECT_EQ(frame.at<cv::Vec3b>(10, 10), cv::Vec3b(0, 0, 255));
       // Where the bar lay outside the repaired person, the median shows.
       cv::Mat black;
