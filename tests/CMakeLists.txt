@@ -43,3 +43,8 @@ gtest_discover_tests(cmotion_tests DISCOVERY_TIMEOUT 120)
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cmotion>)
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)
+# The README's tour and tutorial, run as they are written.
+add_test(NAME readme_tour
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh $<TARGET_FILE:cmotion>
+          ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(readme_tour PROPERTIES TIMEOUT 600)
