@@ -42,8 +42,10 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--pca-tolerance", pca_tolerance,
                  "manifold: PCA variance cut-off of the truncated window rows")
       ->capture_default_str();
-  app.add_option("what", what,
-                 "what to measure: correspondence, trajectories, manifold, synthesis, repair")
+  app.add_option(
+         "what", what,
+         "what to measure: correspondence, trajectories, manifold, synthesis (and, with flags of "
+         "their own: repair, segmentation, photo; cmotion measure repair --help)")
       ->required();
   app.add_option("--frames", frames, "frames per sequence (trajectories, manifold, synthesis)")
       ->capture_default_str();
@@ -59,7 +61,9 @@ int RunMeasure(int argc, char** argv) {
       ->check(CLI::Range(0, 990));
   app.add_option("--jitter", study.boundary_jitter, "boundary jitter of the masks, ±pixels")
       ->capture_default_str();
-  app.add_option("--stretch-penalty", study.correspondence.stretch_penalty)->capture_default_str();
+  app.add_option("--stretch-penalty", study.correspondence.stretch_penalty,
+                 "final stage: penalty on a step's deviation from the even dense step")
+      ->capture_default_str();
   app.add_option("--gap-open", study.correspondence.gap_open,
                  "final stage: cost of skipping a stretch of the target (0: no gaps)")
       ->capture_default_str()
@@ -68,7 +72,9 @@ int RunMeasure(int argc, char** argv) {
                  "final stage: cost per skipped target sample")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
-  app.add_option("--refine", study.correspondence.refine_iterations)->capture_default_str();
+  app.add_option("--refine", study.correspondence.refine_iterations,
+                 "refinement rounds with the geometric term (pairs matched by masks alone)")
+      ->capture_default_str();
   app.add_flag("--refine-with-colours", study.correspondence.refine_with_appearance,
                "refinement rounds also for pairs matched with their colours");
   bool keep_limbs = false;
@@ -95,7 +101,8 @@ int RunMeasure(int argc, char** argv) {
                  "crossed limbs: points around a root of b's match where a's split is tried")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
-  app.add_option("--geometric-weight", study.correspondence.geometric_weight)
+  app.add_option("--geometric-weight", study.correspondence.geometric_weight,
+                 "refinement: weight of the squared distance to the TPS warp, spacings")
       ->capture_default_str();
   app.add_option("--refine-lambda", study.correspondence.refine_lambda,
                  "refinement: TPS smoothing of the warp")
@@ -104,7 +111,9 @@ int RunMeasure(int argc, char** argv) {
                  "refinement: TPS control points of the warp")
       ->capture_default_str()
       ->check(CLI::Range(3, 100000));
-  app.add_option("--density", study.correspondence.density)->capture_default_str();
+  app.add_option("--density", study.correspondence.density,
+                 "final stage: dense positions per target sample")
+      ->capture_default_str();
   app.add_flag("--interpolate-costs", study.correspondence.interpolate_costs,
                "final stage: dense costs interpolated between samples");
   app.add_option("--turning-weight", study.correspondence.turning_weight,
@@ -121,7 +130,9 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--band", study.correspondence.band, "alignment band, samples (0: whole contour)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  app.add_option("--smoothing", study.correspondence.smoothing)->capture_default_str();
+  app.add_option("--smoothing", study.correspondence.smoothing,
+                 "final stage: Gaussian smoothing of the matched positions, samples")
+      ->capture_default_str();
   std::string angles = "both", synthesis = "lever";
   bool use_manifold = false;
   app.add_flag("--manifold", use_manifold,
@@ -147,10 +158,12 @@ int RunMeasure(int argc, char** argv) {
   app.add_option("--r-outer", study.correspondence.shape_context.r_outer,
                  "shape-context outermost radius, mean pairwise distances")
       ->capture_default_str();
-  app.add_option("--radial-bins", study.correspondence.shape_context.radial_bins)
+  app.add_option("--radial-bins", study.correspondence.shape_context.radial_bins,
+                 "shape-context radial bins")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  app.add_option("--angular-bins", study.correspondence.shape_context.angular_bins)
+  app.add_option("--angular-bins", study.correspondence.shape_context.angular_bins,
+                 "shape-context angular bins")
       ->capture_default_str()
       ->check(CLI::Range(1, 360));
   app.add_option("--tangent-span", study.correspondence.shape_context.tangent_span,
@@ -158,6 +171,42 @@ int RunMeasure(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   app.add_flag("--json", json, "print JSON on stdout");
+  // The developer's knobs apart from what a user sets.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> groups = {
+      {"Developer knobs: manifold",
+       {"--window", "--robust-iterations", "--spatial", "--pca-tolerance"}},
+      {"Developer knobs: correspondence",
+       {"--contour-smoothing",
+        "--stretch-penalty",
+        "--gap-open",
+        "--gap-extend",
+        "--refine",
+        "--refine-with-colours",
+        "--no-swap-limbs",
+        "--swap-margin",
+        "--swap-context-weight",
+        "--swap-skip-top",
+        "--swap-candidates",
+        "--swap-split-reach",
+        "--swap-row-reach",
+        "--geometric-weight",
+        "--refine-lambda",
+        "--refine-control-points",
+        "--density",
+        "--interpolate-costs",
+        "--turning-weight",
+        "--appearance-weight",
+        "--appearance-smoothing",
+        "--band",
+        "--smoothing"}},
+      {"Developer knobs: shape contexts",
+       {"--angles", "--r-inner", "--r-outer", "--radial-bins", "--angular-bins", "--tangent-span"}},
+      {"Developer knobs: synthesis",
+       {"--manifold", "--width-turn", "--trajectory-smoothing", "--synthesis"}},
+  };
+  for (const auto& [group, names] : groups) {
+    for (const std::string& name : names) app.get_option(name)->group(group);
+  }
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   study.correspondence.swap_limbs = !keep_limbs;
