@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 #include "cmotion/core/error.h"
 
 namespace cmotion {
@@ -94,6 +96,29 @@ bool ParseOrExit(CLI::App& app, int argc, char** argv, int* exit_code) {
     throw InputError("command line", what);
   }
   return false;
+}
+
+int DrawLegend(cv::Mat* canvas, int width, cv::Point top_left,
+               const std::vector<LegendEntry>& entries) {
+  constexpr double kFont = 0.45;
+  constexpr int kRow = 18, kSwatch = 22, kGap = 16;
+  int x = top_left.x, y = top_left.y;
+  for (const LegendEntry& e : entries) {
+    int base = 0;
+    const cv::Size text = cv::getTextSize(e.text, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, &base);
+    const int w = kSwatch + 6 + text.width;
+    if (x > top_left.x && x + w > width - top_left.x) {
+      x = top_left.x;
+      y += kRow;
+    }
+    if (canvas != nullptr && !canvas->empty()) {
+      cv::line(*canvas, {x, y + kRow / 2}, {x + kSwatch, y + kRow / 2}, e.colour, 3, cv::LINE_AA);
+      cv::putText(*canvas, e.text, {x + kSwatch + 6, y + kRow / 2 + text.height / 2},
+                  cv::FONT_HERSHEY_SIMPLEX, kFont, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+    }
+    x += w + kGap;
+  }
+  return y + kRow - top_left.y;
 }
 
 }  // namespace cmotion

@@ -1,7 +1,9 @@
 // cmotion correspond: the paper's Fig. 4 for two silhouettes, as a picture
 // and as JSON.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -21,13 +23,6 @@ namespace {
 cv::Point ToCanvas(const Eigen::Vector2d& p, double scale) {
   return {static_cast<int>(std::lround(p.x() * scale)),
           static_cast<int>(std::lround(p.y() * scale))};
-}
-
-void DrawContour(cv::Mat& canvas, const Contour& c, double scale, const cv::Scalar& colour) {
-  for (Eigen::Index i = 0; i < c.cols(); ++i) {
-    const Eigen::Index j = (i + 1) % c.cols();
-    cv::line(canvas, ToCanvas(c.col(i), scale), ToCanvas(c.col(j), scale), colour, 2, cv::LINE_AA);
-  }
 }
 
 }  // namespace
@@ -77,33 +72,51 @@ int RunCorrespond(int argc, char** argv) {
   }
   const Correspondence c = Correspond(da, db);
 
-  const double scale = 2.0;
-  const cv::Size size(std::max(mask_a.cols, mask_b.cols), std::max(mask_a.rows, mask_b.rows));
-  cv::Mat canvas(
-      cv::Size(static_cast<int>(size.width * scale), static_cast<int>(size.height * scale)),
-      CV_8UC3, cv::Scalar(255, 255, 255));
+  // The picture fits the two contours (a margin around their box), at
+  // twice their size up to 900 px tall, with a legend above them.
+  Eigen::Vector2d lo = a.rowwise().minCoeff().cwiseMin(b.rowwise().minCoeff());
+  Eigen::Vector2d hi = a.rowwise().maxCoeff().cwiseMax(b.rowwise().maxCoeff());
+  const double margin = 12;
+  const double scale = std::clamp(900.0 / std::max(1.0, hi.y() - lo.y()), 1.0, 2.0);
+  std::vector<LegendEntry> legend = {{cv::Scalar(200, 90, 20), "contour A (dot: point 0)"},
+                                     {cv::Scalar(40, 160, 40), "contour B"},
+                                     {cv::Scalar(150, 150, 150), "final match"},
+                                     {cv::Scalar(40, 40, 230), "error-match, eq. 3"},
+                                     {cv::Scalar(0, 150, 255), "its re-estimate, eq. 4"}};
+  if (!colour_paths.empty()) legend.push_back({cv::Scalar(200, 40, 200), "crossed limbs"});
+  const int width = std::max(420, static_cast<int>((hi.x() - lo.x()) * scale + 2 * margin));
+  const int top = DrawLegend(nullptr, width, {8, 6}, legend) + 12;
+  cv::Mat canvas(top + static_cast<int>((hi.y() - lo.y()) * scale + 2 * margin), width, CV_8UC3,
+                 cv::Scalar(255, 255, 255));
+  DrawLegend(&canvas, width, {8, 6}, legend);
+  const Eigen::Vector2d offset = lo - Eigen::Vector2d(margin, margin + top) / scale;
+  auto at = [&](const Eigen::Vector2d& p) { return ToCanvas(p - offset, scale); };
   for (int i = 0; i < a.cols(); ++i) {
-    cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(c.target_points.col(i), scale),
-             cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
+    cv::line(canvas, at(a.col(i)), at(c.target_points.col(i)), cv::Scalar(150, 150, 150), 1,
+             cv::LINE_AA);
   }
   for (int i = 0; i < a.cols(); ++i) {
     if (!c.error_match[i]) continue;
     if (c.assignment[i] >= 0) {
-      cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(b.col(c.assignment[i]), scale),
-               cv::Scalar(40, 40, 230), 1, cv::LINE_AA);
+      cv::line(canvas, at(a.col(i)), at(b.col(c.assignment[i])), cv::Scalar(40, 40, 230), 1,
+               cv::LINE_AA);
     }
-    cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(b.col(c.corrected[i]), scale),
-             cv::Scalar(0, 150, 255), 1, cv::LINE_AA);
+    cv::line(canvas, at(a.col(i)), at(b.col(c.corrected[i])), cv::Scalar(0, 150, 255), 1,
+             cv::LINE_AA);
   }
   for (int i = 0; i < a.cols(); ++i) {
     if (!c.swapped[i]) continue;
-    cv::line(canvas, ToCanvas(a.col(i), scale), ToCanvas(c.target_points.col(i), scale),
-             cv::Scalar(200, 40, 200), 1, cv::LINE_AA);
+    cv::line(canvas, at(a.col(i)), at(c.target_points.col(i)), cv::Scalar(200, 40, 200), 1,
+             cv::LINE_AA);
   }
-  DrawContour(canvas, a, scale, cv::Scalar(200, 90, 20));
-  DrawContour(canvas, b, scale, cv::Scalar(40, 160, 40));
-  cv::circle(canvas, ToCanvas(a.col(0), scale), 5, cv::Scalar(200, 90, 20), -1, cv::LINE_AA);
-  cv::circle(canvas, ToCanvas(b.col(0), scale), 5, cv::Scalar(40, 160, 40), -1, cv::LINE_AA);
+  auto contour = [&](const Contour& k, const cv::Scalar& colour) {
+    for (Eigen::Index i = 0; i < k.cols(); ++i) {
+      cv::line(canvas, at(k.col(i)), at(k.col((i + 1) % k.cols())), colour, 2, cv::LINE_AA);
+    }
+    cv::circle(canvas, at(k.col(0)), 5, colour, -1, cv::LINE_AA);
+  };
+  contour(a, cv::Scalar(200, 90, 20));
+  contour(b, cv::Scalar(40, 160, 40));
   WritePng(output, canvas);
 
   if (json) {

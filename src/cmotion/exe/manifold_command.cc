@@ -1,5 +1,6 @@
 // cmotion manifold: the paper's Fig. 5 for a reference motion — trajectories
 // in (x, y, t), the OLPP embedding, and the back-projected trajectories.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -24,11 +25,27 @@ namespace {
 
 constexpr int kPanel = 420;
 
-// Oblique view of (x, y, t): t recedes up and to the right.
-cv::Point2d Oblique(const Eigen::Vector2d& p, int t, double scale, const Eigen::Vector2d& origin) {
-  return {(p.x() - origin.x()) * scale + 6.0 * t + 20,
-          (p.y() - origin.y()) * scale - 3.0 * t + 120};
+// The panels' top (title) and bottom (legend) bands.
+constexpr int kTitle = 30, kLegend = 44;
+
+// The colour of contour point i of n: from orange (point 0, the top) round
+// to blue.
+cv::Scalar PointColour(int i, int n) {
+  const double hue = 255.0 * i / n;
+  return cv::Scalar(hue, 120, 255 - hue);
 }
+
+// Oblique view of (x, y, t): t recedes up and to the right by `step` x and
+// step / 2 y per frame; the points' box scaled to fit the rest.
+struct Oblique {
+  Eigen::Vector2d origin;
+  double scale, step;
+  double top;
+  cv::Point2d operator()(const Eigen::Vector2d& p, int t) const {
+    return {(p.x() - origin.x()) * scale + step * t + 20,
+            (p.y() - origin.y()) * scale - 0.5 * step * t + top};
+  }
+};
 
 void DrawTrajectories(cv::Mat& panel, const std::vector<Points2>& traj, const char* title) {
   const int m = static_cast<int>(traj.size()), n = static_cast<int>(traj[0].cols());
@@ -37,20 +54,22 @@ void DrawTrajectories(cv::Mat& panel, const std::vector<Points2>& traj, const ch
     lo = lo.cwiseMin(p.rowwise().minCoeff());
     hi = hi.cwiseMax(p.rowwise().maxCoeff());
   }
-  const double scale = 0.55 * kPanel / std::max(1.0, (hi - lo).maxCoeff());
+  // Every frame in the panel: the time axis takes at most a third of it.
+  const double room = kPanel - 40.0, height = kPanel - kTitle - kLegend - 10.0;
+  const double step = std::min(6.0, room / 3 / std::max(1, m - 1));
+  const double scale = std::min((room - step * (m - 1)) / std::max(1.0, hi.x() - lo.x()),
+                                (height - 0.5 * step * (m - 1)) / std::max(1.0, hi.y() - lo.y()));
+  const Oblique Oblique{lo, scale, step, kTitle + 0.5 * step * (m - 1)};
   for (int i = 0; i < n; i += std::max(1, n / 60)) {
     for (int t = 0; t + 1 < m; ++t) {
-      const double hue = 255.0 * i / n;
-      cv::line(panel, Oblique(traj[t].col(i), t, scale, lo),
-               Oblique(traj[t + 1].col(i), t + 1, scale, lo), cv::Scalar(hue, 120, 255 - hue), 1,
-               cv::LINE_AA);
+      cv::line(panel, Oblique(traj[t].col(i), t), Oblique(traj[t + 1].col(i), t + 1),
+               PointColour(i, n), 1, cv::LINE_AA);
     }
   }
   for (int t : {0, m - 1}) {
     for (int i = 0; i < n; ++i) {
-      cv::line(panel, Oblique(traj[t].col(i), t, scale, lo),
-               Oblique(traj[t].col((i + 1) % n), t, scale, lo), cv::Scalar(40, 40, 40), 1,
-               cv::LINE_AA);
+      cv::line(panel, Oblique(traj[t].col(i), t), Oblique(traj[t].col((i + 1) % n), t),
+               cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
     }
   }
   cv::putText(panel, title, {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
@@ -63,17 +82,26 @@ void DrawEmbedding(cv::Mat& panel, const ContourManifold& m) {
   const Eigen::Vector2d lo(y.row(0).minCoeff(), y.row(1).minCoeff());
   const Eigen::Vector2d hi(y.row(0).maxCoeff(), y.row(1).maxCoeff());
   const Eigen::Vector2d span = (hi - lo).cwiseMax(1e-9);
+  const double width = kPanel - 60.0, height = kPanel - kTitle - kLegend - 20.0;
   auto at = [&](int node) {
-    return cv::Point2d(30 + (y(0, node) - lo.x()) / span.x() * (kPanel - 60),
-                       kPanel - 30 - (y(1, node) - lo.y()) / span.y() * (kPanel - 60));
+    return cv::Point2d(40 + (y(0, node) - lo.x()) / span.x() * width,
+                       kTitle + 10 + height - (y(1, node) - lo.y()) / span.y() * height);
   };
+  // Axes along the left and bottom edges.
+  const cv::Point origin(30, kTitle + 10 + static_cast<int>(height) + 6);
+  cv::arrowedLine(panel, origin, origin + cv::Point(static_cast<int>(width) + 14, 0),
+                  cv::Scalar(120, 120, 120), 1, cv::LINE_AA, 0, 0.02);
+  cv::arrowedLine(panel, origin, origin - cv::Point(0, static_cast<int>(height) + 14),
+                  cv::Scalar(120, 120, 120), 1, cv::LINE_AA, 0, 0.02);
+  cv::putText(panel, "y1", origin + cv::Point(static_cast<int>(width) - 4, -6),
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+  cv::putText(panel, "y2", origin + cv::Point(6, -static_cast<int>(height) - 2),
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
   const int frames = m.frames(), n = m.points();
   // Each contour point's manifold: its embedding through time.
   for (int i = 0; i < n; i += std::max(1, n / 40)) {
     for (int t = 0; t + 1 < frames; ++t) {
-      const double hue = 255.0 * i / n;
-      cv::line(panel, at(t * n + i), at((t + 1) * n + i), cv::Scalar(hue, 120, 255 - hue), 1,
-               cv::LINE_AA);
+      cv::line(panel, at(t * n + i), at((t + 1) * n + i), PointColour(i, n), 1, cv::LINE_AA);
     }
   }
   cv::putText(panel, "(b) OLPP embedding, y1 vs y2", {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
@@ -138,6 +166,14 @@ int RunManifold(int argc, char** argv) {
   DrawTrajectories(a, traj, "(a) trajectories in (x, y, t)");
   DrawEmbedding(b, manifold);
   DrawTrajectories(c, manifold.back_projected(), "(c) back-projected trajectories");
+  const int n = manifold.points();
+  DrawLegend(&canvas, canvas.cols, {10, kPanel - kLegend + 4},
+             {{PointColour(0, n), "a contour point's path: point 0 (the top)"},
+              {PointColour(n / 2, n), "point n/2"},
+              {PointColour(n - 1, n), "point n-1, round the contour"},
+              {cv::Scalar(40, 40, 40),
+               "(a), (c): the first and last frames' contours; time "
+               "recedes up and to the right"}});
   WritePng(output, canvas);
   if (json) {
     nlohmann::json back = nlohmann::json::array();
