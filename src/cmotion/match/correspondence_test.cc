@@ -538,10 +538,12 @@ TEST_P(CorrespondenceAccuracy, FinalBeatsAssignmentAndMeetsTheFloor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Pairs, CorrespondenceAccuracy,
-                         // Floors a little under what the method measured when they were set.
-                         ::testing::Values(PairCase{"walk", "adult", "adult", 3, 4, 0.80},
-                                           PairCase{"jumpingjack", "child", "child", 2, 7, 0.35},
-                                           PairCase{"squat", "adult", "stocky", 5, 5, 0.75}));
+                         // Floors 0.015-0.02 under what the method measures (walk 0.939,
+                         // jumping jack 0.743, squat across bodies 0.775; the assignment
+                         // alone 0.773 / 0.492 / 0.709): a loss of two points fails.
+                         ::testing::Values(PairCase{"walk", "adult", "adult", 3, 4, 0.92},
+                                           PairCase{"jumpingjack", "child", "child", 2, 7, 0.725},
+                                           PairCase{"squat", "adult", "stocky", 5, 5, 0.76}));
 
 }  // namespace
 }  // namespace cmotion

@@ -32,15 +32,22 @@ TEST(ShapeDistance, SymmetricAndOrdersPosturesBySimilarity) {
   const Contour slight = FigureContour("squat", 2);
   const Contour deep = FigureContour("squat", 12);
   EXPECT_NEAR(ShapeDistance(stand, deep), ShapeDistance(deep, stand), 1e-12);
-  EXPECT_LT(ShapeDistance(stand, slight), ShapeDistance(stand, deep));
-  EXPECT_GT(ShapeDistance(stand, deep), 0.05);
+  // Measured 0.115 and 0.994: a deep squat is nearly as far as two shapes
+  // get (each direction's mean χ² is at most 1).
+  EXPECT_LT(ShapeDistance(stand, slight), 0.15);
+  EXPECT_GT(ShapeDistance(stand, deep), 0.9);
+  EXPECT_LE(ShapeDistance(stand, deep), 2.0);
 }
 
 TEST(ShapeDistance, DifferentPointCountsUseDummies) {
   const Contour a = FigureContour("walk", 3, 100), b = FigureContour("walk", 3, 120);
+  // One shape at 100 and 120 points: every point of A has a partner; 20 of
+  // B's are left on dummies at cost 1 each, so D = (mean χ² of A's matches)
+  // + (Σ χ² of B's 100 matched + 20) / 120 >= 20 / 120, plus the matched
+  // costs of one outline resampled (measured 0.073 above the bound).
   const double d = ShapeDistance(a, b);
-  EXPECT_GT(d, 0);
-  EXPECT_LT(d, 1.0);
+  EXPECT_GE(d, 20.0 / 120);
+  EXPECT_LT(d, 20.0 / 120 + 0.1);
   EXPECT_NEAR(d, ShapeDistance(b, a), 1e-12);
 }
 

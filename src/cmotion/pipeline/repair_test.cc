@@ -238,10 +238,10 @@ TEST(RepairGap, ThePapersTwoBaselinesFillTheGapAndTrailThePapersMethod) {
       EXPECT_GE(t, 0);
       EXPECT_LT(t, reference.frames());
     }
-    // Measured on this case: paper 0.93; the baselines 0.6-0.75 (a walk's
-    // postures, but not in the order or at the pace of the gap's).
+    // Measured on this case: paper 0.879; xu2008 0.643, ding2007 0.731 (a
+    // walk's postures, but not in the order or at the pace of the gap's).
     const double iou = w.MeanIou(r);
-    EXPECT_GT(iou, 0.45) << RepairMethodName(m);
+    EXPECT_GT(iou, 0.6) << RepairMethodName(m);
     EXPECT_LT(iou, paper) << RepairMethodName(m);
   }
   // Xu's sequence never stands still: no template within two steps again.
@@ -440,7 +440,7 @@ TEST_F(RepairClipTest, AutoFindsAbsentAndBlackedFramesAndEveryIndexIsWritten) {
 TEST_F(RepairClipTest, WithoutAReferenceThePersonsOwnMotionServes) {
   // A 40-frame walk with frames 18-23 absent: the good runs either side
   // (frames 0-17 and 24-39, each most of a 24-frame cycle) are the
-  // reference candidates. Measured: IoU 0.96 over the gap; hold 0.37.
+  // reference candidates. Measured: IoU 0.963 over the gap; hold 0.37.
   puppet::SequenceOptions co;
   co.body = puppet::BodyPreset("stocky");
   co.frames = 40;
@@ -467,7 +467,7 @@ TEST_F(RepairClipTest, WithoutAReferenceThePersonsOwnMotionServes) {
     hold += CompareMasks(clip.masks[17], clip.masks[t]).iou / 6;
   }
   EXPECT_GT(iou, hold + 0.2) << iou << " vs hold " << hold;
-  EXPECT_GT(iou, 0.8) << iou;
+  EXPECT_GT(iou, 0.94) << iou;  // measured 0.963
 }
 
 TEST_F(RepairClipTest, AReferenceThatMatchesPoorlyGivesWayToThePersonsOwnMotion) {
@@ -500,7 +500,7 @@ TEST_F(RepairClipTest, AReferenceThatMatchesPoorlyGivesWayToThePersonsOwnMotion)
   EXPECT_NE(own.gaps[0].note.find("own frames"), std::string::npos) << own.gaps[0].note;
   double iou = 0;
   for (int t = 18; t <= 23; ++t) iou += CompareMasks(masks[t], clip.masks[t]).iou / 6;
-  EXPECT_GT(iou, 0.8) << iou;
+  EXPECT_GT(iou, 0.94) << iou;  // measured 0.963
 
   options.repair.own_motion_from = std::numeric_limits<double>::infinity();
   const ClipRepairReport given = RepairClip(ClipSource(dir_), &reference, options, sink);
@@ -561,12 +561,12 @@ TEST_F(RepairClipTest, ADamagedFrameKeepsItsOwnPictureAwayFromThePerson) {
     cv::Mat diff;
     cv::absdiff(frame, truth, diff);
     const double away_error = cv::mean(diff, away)[0];
-    EXPECT_GT(CompareMasks(mask, clip.masks[20]).iou, 0.8) << keep;
+    EXPECT_GT(CompareMasks(mask, clip.masks[20]).iou, 0.95) << keep;  // measured 0.973
     cv::Mat copy_diff;
     cv::absdiff(frame, truth, copy_diff);
     const double copy_error = cv::mean(copy_diff, clip.masks[0])[0];
     if (keep) {
-      EXPECT_LT(away_error, 2.0);
+      EXPECT_LT(away_error, 1.0);  // measured 0.003
       EXPECT_LT(copy_error, 4.0) << "the spliced copy of the person shows";
       EXPECT_EQ(frame.at<cv::Vec3b>(10, 10), cv::Vec3b(0, 0, 255));
       // Where the bar lay outside the repaired person, the median shows.
