@@ -12,6 +12,8 @@ class Progress {
   /// terminal.
   Progress(std::string label, int total, bool quiet = false);
   ~Progress();
+  /// The number of steps, when it is known only once the work has begun.
+  void SetTotal(int total) { total_ = total; }
   /// Marks `done` steps complete (redraws at most ~20 times a second).
   void Update(int done);
   /// Completes the bar and ends its line.

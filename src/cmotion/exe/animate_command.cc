@@ -3,6 +3,7 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <regex>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
@@ -216,6 +218,10 @@ int RunAnimate(int argc, char** argv) {
   app.add_flag("--no-loop", no_loop,
                "past the reference's end, extend the motion along its last step (neither "
                "looped nor held)");
+  app.add_option("--threads", options.threads,
+                 "threads making the frames (0: every core); the output is the same for any count")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
@@ -277,24 +283,58 @@ int RunAnimate(int argc, char** argv) {
   const std::vector<cv::Mat>& ref_images = ref.images;
   const double colours = ref_images.empty() ? 0.0 : options.reference_colour_weight;
 
+  // The frames are written as they are made (AnimateTo), never all held.
+  std::optional<VideoWriter> writer;
+  std::optional<OutputFolder> folder;
+  if (video_out)
+    writer.emplace(output, fps, inputs);
+  else
+    folder.emplace(output, inputs, force);
+  int written = 0;
+  // A folder's PNGs are encoded a few at a time on every core (a video is
+  // encoded in order as the frames come).
+  struct Pending {
+    int t;
+    cv::Mat frame, mask;
+  };
+  std::vector<Pending> pending;
+  const int batch = 2 * ThreadCount(options.threads);
+  auto flush = [&] {
+    ParallelFor(
+        static_cast<int>(pending.size()),
+        [&](int k) {
+          WritePng(*folder / FrameName(pending[k].t), pending[k].frame);
+          WritePng(*folder / MaskName(pending[k].t), pending[k].mask);
+        },
+        options.threads);
+    pending.clear();
+  };
   Progress bar("animate", static_cast<int>(ref.masks.size()), quiet);
   const auto start = std::chrono::steady_clock::now();
-  const AnimateResult result = Animate(image, mask, ref.masks, ref_images, options,
-                                       [&bar](int done, int) { bar.Update(done); });
+  const AnimateResult result = AnimateTo(
+      image, mask, ref.masks, ref_images, options,
+      [&](int t, const cv::Mat& frame, const cv::Mat& person) {
+        if (writer) {
+          writer->Write(frame);
+        } else {
+          pending.push_back({t, frame, person});
+          if (static_cast<int>(pending.size()) >= batch) flush();
+        }
+        ++written;
+      },
+      [&bar](int done, int total_frames) {
+        bar.SetTotal(total_frames);
+        bar.Update(done);
+      });
+  if (folder) flush();
   bar.Finish();
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (video_out) {
-    VideoWriter writer(output, fps, inputs);
-    for (const cv::Mat& f : result.frames) writer.Write(f);
-    writer.Finish();
+    writer->Finish();
   } else {
-    OutputFolder out(output, inputs, force);
-    for (std::size_t t = 0; t < result.frames.size(); ++t) {
-      WritePng(out / FrameName(static_cast<int>(t)), result.frames[t]);
-      WritePng(out / MaskName(static_cast<int>(t)), result.masks[t]);
-    }
+    OutputFolder& out = *folder;
     const AnimateTimings& tm = result.timings;
     nlohmann::json run = {{"command", "animate"},
                           {"image", image_path},
@@ -303,7 +343,7 @@ int RunAnimate(int argc, char** argv) {
                           {"person", person},
                           {"reference", reference},
                           {"reference_source", ref.info},
-                          {"frames", result.frames.size()},
+                          {"frames", written},
                           {"parameters",
                            {{"points", options.points},
                             {"background", background},
@@ -374,12 +414,12 @@ int RunAnimate(int argc, char** argv) {
     }
     std::cerr << "): from frame " << result.held_from
               << " on the person holds its last posture (--speed " << std::setprecision(3)
-              << (played - 1.0) / std::max(1, static_cast<int>(result.frames.size()) - 1)
-              << std::defaultfloat << " would stretch its " << played << " frames over them)\n";
+              << (played - 1.0) / std::max(1, written - 1) << std::defaultfloat
+              << " would stretch its " << played << " frames over them)\n";
   }
   if (!quiet) {
-    std::cerr << "cmotion animate: " << result.frames.size() << " frames in " << total << " s -> "
-              << output << "\n";
+    std::cerr << "cmotion animate: " << written << " frames in " << total << " s -> " << output
+              << "\n";
   }
   return 0;
 }

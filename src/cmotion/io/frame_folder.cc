@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <regex>
 
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/io/image_io.h"
 
 namespace cmotion {
@@ -104,16 +106,33 @@ std::vector<FrameEntry> ListFrameFolder(const fs::path& folder) {
 }
 
 MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
+  // Every file decoded first, on every core (decoding is most of the time
+  // of a long reference); then checked in order, so that the error named is
+  // the first frame's whatever the thread count.
+  const std::vector<FrameEntry> entries = ListFrameFolder(folder);
+  const int n = static_cast<int>(entries.size());
+  std::vector<cv::Mat> images(n), masks(n);
+  std::vector<std::exception_ptr> errors(n);
+  ParallelFor(n, [&](int i) {
+    try {
+      const FrameEntry& e = entries[i];
+      const bool from_image = e.mask.empty();
+      // The image is decoded once, for its colours and, without a mask of
+      // its own, for the mask it carries.
+      if ((with_images || from_image) && !e.image.empty()) images[i] = ReadImage(e.image);
+      masks[i] = from_image ? MaskFromImage(images[i]) : ReadMask(e.mask);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  });
   MaskSequence seq;
   bool colours = with_images;
   cv::Size size;
-  for (const FrameEntry& e : ListFrameFolder(folder)) {
+  for (int i = 0; i < n; ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    const FrameEntry& e = entries[i];
     const bool from_image = e.mask.empty();
-    // The image is decoded once, for its colours and, without a mask of
-    // its own, for the mask it carries.
-    cv::Mat image;
-    if ((colours || from_image) && !e.image.empty()) image = ReadImage(e.image);
-    cv::Mat mask = from_image ? MaskFromImage(image) : ReadMask(e.mask);
+    cv::Mat image = std::move(images[i]), mask = std::move(masks[i]);
     const fs::path& source = from_image ? e.image : e.mask;
     if (seq.masks.empty()) size = mask.size();
     CheckSameSize(mask, size, source, "the folder's first mask");

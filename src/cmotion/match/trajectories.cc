@@ -5,38 +5,49 @@
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/match/shape_context.h"
 
 namespace cmotion {
 
 namespace {
 
-// The chaining on frames given by `describe(t)` (frame t with its shape
-// contexts), each asked for once.
-template <class DescribeFn>
-std::vector<Points2> Chain(int count, const DescribeFn& describe,
+// The chaining through `described` (each frame with its shape contexts).
+std::vector<Points2> Chain(const std::vector<DescribedContour>& described,
                            const CorrespondenceOptions& options, ChainMode mode) {
+  const int count = static_cast<int>(described.size());
   CMOTION_CHECK_GE(count, 1);
   // Frame 0 is the anchor; each later frame is the target of one step and
   // the source of the next.
-  const DescribedContour first = describe(0);
+  const DescribedContour& first = described[0];
   const int n = static_cast<int>(first.points.cols());
   std::vector<Points2> frames = {first.points};
   std::vector<int> index(n);  // point i's sample index in the current frame
   for (int i = 0; i < n; ++i) index[i] = i;
   CorrespondenceOptions discrete = options;
   discrete.subsample = false;
-  DescribedContour current = first;
-  for (int t = 0; t + 1 < count; ++t) {
-    DescribedContour next = describe(t + 1);
-    if (mode == ChainMode::kTracked) {
-      frames.push_back(Correspond(Describe(frames.back(), options), next, options).target_points);
-      continue;
+  if (mode == ChainMode::kTracked) {
+    for (int t = 0; t + 1 < count; ++t) {
+      frames.push_back(
+          Correspond(Describe(frames.back(), options), described[t + 1], options).target_points);
     }
-    CMOTION_CHECK_EQ(next.points.cols(), n) << "chaining own samples needs equal point counts";
-    const Correspondence c = Correspond(current, next, discrete);
+    return frames;
+  }
+  // Own samples and anchored: the steps' matches between consecutive frames
+  // depend on the two frames alone, so they are computed first on every
+  // core; the chaining through them (and the anchored re-alignment, which
+  // follows the chain) is sequential.
+  for (const DescribedContour& d : described) {
+    CMOTION_CHECK_EQ(d.points.cols(), n) << "chaining own samples needs equal point counts";
+  }
+  std::vector<std::vector<int>> steps(count - 1);
+  ParallelFor(count - 1, [&](int t) {
+    steps[t] = Correspond(described[t], described[t + 1], discrete).corrected;
+  });
+  for (int t = 0; t + 1 < count; ++t) {
+    const DescribedContour& next = described[t + 1];
     for (int i = 0; i < n; ++i) {
-      index[i] = c.corrected[index[i]];
+      index[i] = steps[t][index[i]];
       CMOTION_CHECK_GE(index[i], 0);
     }
     if (mode == ChainMode::kOwnSamples) {
@@ -51,7 +62,6 @@ std::vector<Points2> Chain(int count, const DescribeFn& describe,
       }
       frames.push_back(near.target_points);
     }
-    current = std::move(next);
   }
   return frames;
 }
@@ -69,16 +79,16 @@ CorrespondenceOptions TrajectoryCorrespondenceOptions() {
 std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
                                        const CorrespondenceOptions& options, ChainMode mode) {
   CMOTION_CHECK(!contours.empty());
-  return Chain(
-      static_cast<int>(contours.size()), [&](int t) { return Describe(contours[t], options); },
-      options, mode);
+  std::vector<DescribedContour> described(contours.size());
+  ParallelFor(static_cast<int>(contours.size()),
+              [&](int t) { described[t] = Describe(contours[t], options); });
+  return Chain(described, options, mode);
 }
 
 std::vector<Points2> ChainTrajectories(const std::vector<DescribedContour>& contours,
                                        const CorrespondenceOptions& options, ChainMode mode) {
   CMOTION_CHECK(!contours.empty());
-  return Chain(
-      static_cast<int>(contours.size()), [&](int t) { return contours[t]; }, options, mode);
+  return Chain(contours, options, mode);
 }
 
 void SmoothAlongContours(std::vector<Points2>* trajectories, const std::vector<Contour>& contours,

@@ -10,6 +10,7 @@
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/manifold/contour_manifold.h"
 #include "cmotion/match/correspondence.h"
@@ -145,6 +146,23 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
                       const std::vector<cv::Mat>& reference,
                       const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                       const std::function<void(int, int)>& progress) {
+  std::vector<cv::Mat> frames, masks;
+  AnimateResult result = AnimateTo(
+      photo, photo_mask, reference, reference_images, options,
+      [&](int, const cv::Mat& frame, const cv::Mat& mask) {
+        frames.push_back(frame);
+        masks.push_back(mask);
+      },
+      progress);
+  result.frames = std::move(frames);
+  result.masks = std::move(masks);
+  return result;
+}
+
+AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
+                        const std::vector<cv::Mat>& reference,
+                        const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
+                        const FrameSink& sink, const std::function<void(int, int)>& progress) {
   options.Check();
   CMOTION_CHECK(photo.type() == CV_8UC3 || photo.type() == CV_8UC4);
   CMOTION_CHECK(photo_mask.type() == CV_8UC1 && photo_mask.size() == photo.size());
@@ -328,24 +346,24 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   TextureOptions to;
   to.supersample = options.supersample;
   const int frames = static_cast<int>(traj.size());
-  double outside_at_start = 0;
-  for (int t = 0; t < frames; ++t) {
+  // Each frame is made on its own (its targets, the ARAP solve, the
+  // texture, the carving, the composite), `threads` at a time in chunks,
+  // and handed to the sink in order: the output does not depend on the
+  // thread count, and at most a chunk of frames is held.
+  struct Made {
+    cv::Mat frame, mask;
+    double outside = 0;  // the share of mesh vertices outside the picture
+  };
+  auto make = [&](int t, Made* made) {
     const Points2 targets = synthesizer.Synthesize(traj[0], traj[t], root[t] - root[0]);
     const Points2 vertices = t == 0 ? mesh.vertices : arap.Solve(targets);
-    // Leaving the picture: a tenth more of the mesh's vertices outside it
-    // than in the photo itself (where a person cut by its edge already has
-    // some there, and would otherwise "leave" at the first move).
     if (vertices.cols() > 0) {
       int outside = 0;
       for (int v = 0; v < vertices.cols(); ++v) {
         outside += vertices(0, v) < -2 || vertices(1, v) < -2 || vertices(0, v) > photo.cols + 1 ||
                    vertices(1, v) > photo.rows + 1;
       }
-      const double share = static_cast<double>(outside) / vertices.cols();
-      if (t == 0) outside_at_start = share;
-      if (result.leaves_picture_at < 0 && share > outside_at_start + 0.1) {
-        result.leaves_picture_at = t;
-      }
+      made->outside = static_cast<double>(outside) / vertices.cols();
     }
     cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
     cv::Mat alpha;
@@ -383,14 +401,34 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
         cv::insertChannel(alpha, person, 3);
       }
     }
-    result.masks.push_back(alpha > 127);
-    cv::Mat frame = person;
+    made->mask = alpha > 127;
+    made->frame = person;
     if (options.background != BackgroundMode::kTransparent) {
-      cv::cvtColor(CompositeOver(person, background), frame, cv::COLOR_BGR2BGRA);
+      cv::cvtColor(CompositeOver(person, background), made->frame, cv::COLOR_BGR2BGRA);
     }
-    if (options.mesh_overlay) DrawMesh(mesh, vertices, &frame);
-    result.frames.push_back(frame);
-    if (progress) progress(t + 1, frames);
+    if (options.mesh_overlay) DrawMesh(mesh, vertices, &made->frame);
+  };
+  const int threads = ThreadCount(options.threads);
+  const int chunk = threads == 1 ? 1 : 2 * threads;
+  std::vector<Made> made(chunk);
+  double outside_at_start = 0;
+  for (int begin = 0; begin < frames; begin += chunk) {
+    const int end = std::min(frames, begin + chunk);
+    ParallelFor(
+        end - begin, [&](int k) { make(begin + k, &made[k]); }, threads);
+    for (int t = begin; t < end; ++t) {
+      Made& m = made[t - begin];
+      // Leaving the picture: a tenth more of the mesh's vertices outside it
+      // than in the photo itself (where a person cut by its edge already
+      // has some there, and would otherwise "leave" at the first move).
+      if (t == 0) outside_at_start = m.outside;
+      if (result.leaves_picture_at < 0 && m.outside > outside_at_start + 0.1) {
+        result.leaves_picture_at = t;
+      }
+      sink(t, m.frame, m.mask);
+      m = Made{};
+      if (progress) progress(t + 1, frames);
+    }
   }
   result.timings.frames = Since(t0);
   return result;

@@ -92,6 +92,9 @@ struct AnimateOptions {
   /// Resample on the contour manifold (its back-projected postures) rather
   /// than linearly between the trajectories' own frames.
   bool resample_on_manifold = false;
+  /// Threads making the output frames (0: every core); the frames are the
+  /// same for any count.
+  int threads = 0;
   void Check() const;
 };
 
@@ -156,6 +159,19 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
                       const std::vector<cv::Mat>& reference,
                       const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                       const std::function<void(int, int)>& progress = {});
+
+/// Receives each output frame as it is made: its index (0, 1, … in order),
+/// the frame (CV_8UC4) and the person's mask (CV_8UC1 0/255).
+using FrameSink = std::function<void(int, const cv::Mat&, const cv::Mat&)>;
+
+/// Animate, each frame handed to `sink` as it is made and not kept
+/// (`frames` and `masks` of the result stay empty): memory grows with the
+/// frame size, not the number of frames. Frames are made
+/// AnimateOptions::threads at a time; the output is the same for any count.
+AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
+                        const std::vector<cv::Mat>& reference,
+                        const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
+                        const FrameSink& sink, const std::function<void(int, int)>& progress = {});
 
 /// Trajectories (one 2 by n block per frame, m >= 2) at fractional `times`:
 /// on the contour manifold (ContourManifold::PostureAt: linear between its

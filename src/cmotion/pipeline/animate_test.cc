@@ -146,5 +146,40 @@ TEST(Animate, ACyclicReferenceIsPlayedRoundAgainPastItsEnd) {
   EXPECT_GT(a, b + 0.2) << a << " against " << b;
 }
 
+// The frames are made several at a time: the output is the same, byte for
+// byte, whatever the thread count; AnimateTo hands them over in order and
+// keeps none.
+TEST(Animate, TheFramesAreTheSameWhateverTheThreadCount) {
+  puppet::SequenceOptions ro;
+  ro.motion = "kick";
+  ro.frames = 11;
+  const puppet::RenderedSequence ref = puppet::RenderSequence(ro, true);
+  puppet::SequenceOptions po = ro;
+  po.body = puppet::BodyPreset("child");
+  po.frames = 1;
+  const puppet::RenderedSequence photo = puppet::RenderSequence(po, true);
+  AnimateOptions options;
+  options.threads = 1;
+  const AnimateResult one =
+      Animate(photo.images[0], photo.masks[0], ref.masks, ref.images, options);
+  ASSERT_EQ(one.frames.size(), 11u);
+  for (int threads : {2, 3}) {
+    options.threads = threads;
+    std::vector<int> order;
+    int same = 0;
+    const AnimateResult r =
+        AnimateTo(photo.images[0], photo.masks[0], ref.masks, ref.images, options,
+                  [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
+                    order.push_back(t);
+                    same += cv::norm(frame, one.frames[t], cv::NORM_INF) == 0 &&
+                            cv::norm(mask, one.masks[t], cv::NORM_INF) == 0;
+                  });
+    EXPECT_TRUE(r.frames.empty() && r.masks.empty());
+    ASSERT_EQ(order.size(), 11u);
+    for (int t = 0; t < 11; ++t) EXPECT_EQ(order[t], t);
+    EXPECT_EQ(same, 11) << threads << " threads";
+  }
+}
+
 }  // namespace
 }  // namespace cmotion
