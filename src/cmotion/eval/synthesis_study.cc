@@ -82,6 +82,10 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
       if (body != "adult") oo.root_from = puppet::BodyPreset("adult");
       const puppet::Sequence obj = body == "adult" ? ref : puppet::GenerateSequence(oo);
       const std::vector<cv::Mat> truth = body == "adult" ? ref_masks : Masks(obj, oo);
+      puppet::SequenceOptions own_options = ro;
+      own_options.body = oo.body;
+      const std::vector<cv::Mat> own_truth =
+          body == "adult" ? ref_masks : Masks(puppet::GenerateSequence(own_options), own_options);
       const Contour s1 = ExtractContour(truth[0], co);
       // Partners: animate's (eq. 1–4 and the final stage onto M_0) and the
       // truth (S_1's material on the adult at frame 0, on M_0's contour).
@@ -104,8 +108,10 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
       };
       for (int t = 1; t < options.frames; ++t) {
         const Eigen::Vector2d shift = root[t] - root[0];
-        const double e = iou(est.Synthesize(estimated[0], estimated[t], shift), t);
+        const Points2 synthesized = est.Synthesize(estimated[0], estimated[t], shift);
+        const double e = iou(synthesized, t);
         row.estimated += e;
+        row.own_motion += CompareMasks(RasterizeContour(synthesized, size), own_truth[t]).iou;
         row.worst = std::min(row.worst, e);
         row.true_partners += iou(tru.Synthesize(estimated[0], estimated[t], shift), t);
         row.true_paths +=
@@ -118,6 +124,7 @@ std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& op
         row.true_map += iou(est.PartnerPoints(carried), t);
       }
       row.estimated /= options.frames - 1;
+      row.own_motion /= options.frames - 1;
       row.true_partners /= options.frames - 1;
       row.true_paths /= options.frames - 1;
       row.true_map /= options.frames - 1;

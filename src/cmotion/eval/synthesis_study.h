@@ -47,6 +47,10 @@ struct SynthesisStudyRow {
   /// perfect transfer of the reference's points would give.
   double true_map = 0;
   double worst = 1;  // worst frame of `estimated`
+  /// `estimated` against the other reading of the truth: the object body
+  /// performing the motion with its own grounded root motion (the rest
+  /// against the adult's root motion scaled by the height ratio).
+  double own_motion = 0;
 };
 
 std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& options);

@@ -246,13 +246,15 @@ int RunMeasure(int argc, char** argv) {
           "body's true mask, frames 1-%d, n = %d; estimated = animate's trajectories and "
           "partners (reference colours %g, smoothing %g); then true partners; then the "
           "reference's true material trajectories; then the reference's points carried onto "
-          "the object body by their material (the ideal transfer)\n",
+          "the object body by their material (the ideal transfer); own = estimated against "
+          "the object body's own grounded motion (the rest: the adult's root motion scaled by "
+          "the height ratio)\n",
           synthesis.c_str(), so.frames - 1, so.points, so.reference_colour_weight,
           so.trajectory_smoothing);
-      std::printf("%-12s %-12s %9s %9s %9s %9s %9s\n", "motion", "body", "estimated", "worst",
-                  "true-part", "true-path", "true-map");
+      std::printf("%-12s %-12s %9s %9s %9s %9s %9s %9s\n", "motion", "body", "estimated", "worst",
+                  "true-part", "true-path", "true-map", "own");
     }
-    double sum[4] = {0, 0, 0, 0}, same[4] = {0, 0, 0, 0};
+    double sum[5] = {0, 0, 0, 0, 0}, same[5] = {0, 0, 0, 0, 0};
     int count = 0, same_count = 0;
     for (const auto& r : rows) {
       if (json) {
@@ -262,24 +264,26 @@ int RunMeasure(int argc, char** argv) {
                        {"worst", r.worst},
                        {"true_partners", r.true_partners},
                        {"true_paths", r.true_paths},
-                       {"true_map", r.true_map}});
+                       {"true_map", r.true_map},
+                       {"own_motion", r.own_motion}});
       } else {
-        std::printf("%-12s %-12s %9.3f %9.3f %9.3f %9.3f %9.3f\n", r.motion.c_str(), r.body.c_str(),
-                    r.estimated, r.worst, r.true_partners, r.true_paths, r.true_map);
+        std::printf("%-12s %-12s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", r.motion.c_str(),
+                    r.body.c_str(), r.estimated, r.worst, r.true_partners, r.true_paths, r.true_map,
+                    r.own_motion);
       }
       double* acc = r.body == "adult" ? same : sum;
       acc[0] += r.estimated, acc[1] += r.true_partners, acc[2] += r.true_paths;
-      acc[3] += r.true_map;
+      acc[3] += r.true_map, acc[4] += r.own_motion;
       ++(r.body == "adult" ? same_count : count);
     }
     if (json) {
       std::printf("%s\n", out.dump(2).c_str());
     } else if (count > 0 && same_count > 0) {
       std::printf(
-          "other bodies: estimated %.3f, true partners %.3f, true paths %.3f, true map %.3f; "
-          "the adult itself: %.3f, %.3f, %.3f, %.3f\n",
-          sum[0] / count, sum[1] / count, sum[2] / count, sum[3] / count, same[0] / same_count,
-          same[1] / same_count, same[2] / same_count, same[3] / same_count);
+          "other bodies: estimated %.3f, true partners %.3f, true paths %.3f, true map %.3f, "
+          "against their own motion %.3f; the adult itself: %.3f, %.3f, %.3f, %.3f\n",
+          sum[0] / count, sum[1] / count, sum[2] / count, sum[3] / count, sum[4] / count,
+          same[0] / same_count, same[1] / same_count, same[2] / same_count, same[3] / same_count);
     }
     return 0;
   }
@@ -403,12 +407,18 @@ int RunMeasure(int argc, char** argv) {
       "correspondence accuracy (match within one sample spacing of the truth), n = %d; "
       "(c) with the frames' colours on pairs of one sequence at weight %g (0: masks alone)\n",
       study.contour.points, study.correspondence.appearance_weight);
-  std::printf("%-12s %-12s %6s %11s %10s %7s %7s %6s %8s %6s\n", "motion/body", "pairs", "count",
-              "(a)assign", "(b)corr", "(c)final", "swapped", "points", "junction", "hidden");
+  std::printf(
+      "left out: the share of points not scored (junctions, where two parts' surfaces meet, "
+      "and hidden material); (c)all: (c) with those counted as misses\n");
+  std::printf("%-12s %-12s %6s %11s %10s %7s %7s %6s %8s %6s %8s %7s\n", "motion/body", "pairs",
+              "count", "(a)assign", "(b)corr", "(c)final", "swapped", "points", "junction",
+              "hidden", "left out", "(c)all");
   auto print = [](const std::string& motion, const char* kind, const StageAccuracy& a) {
-    std::printf("%-12s %-12s %6d %11.3f %10.3f %7.3f %7.3f %6d %8d %6d\n", motion.c_str(), kind,
-                a.pairs, a.assignment, a.corrected, a.final, a.swapped, a.points, a.junctions,
-                a.hidden);
+    const int all = a.points + a.junctions + a.hidden;
+    const double left_out = all > 0 ? static_cast<double>(a.junctions + a.hidden) / all : 0;
+    std::printf("%-12s %-12s %6d %11.3f %10.3f %7.3f %7.3f %6d %8d %6d %8.3f %7.3f\n",
+                motion.c_str(), kind, a.pairs, a.assignment, a.corrected, a.final, a.swapped,
+                a.points, a.junctions, a.hidden, left_out, a.final * (1 - left_out));
   };
   // Per motion (every body), per body (every motion), then everything.
   for (const std::string& motion : puppet::MotionNames()) {
