@@ -328,6 +328,16 @@ int RunAnimate(int argc, char** argv) {
       });
   if (folder) flush();
   bar.Finish();
+  // The photo's pose against the reference's (eq. 16): the same view and a
+  // like pose measure about 0.25 on the figures, a jumping jack's photo
+  // against a walk 0.44-0.47, a deep squat 0.71, real front-view photos
+  // against a side-view walk 0.68-0.91.
+  constexpr double kFarPose = 0.5, kBetterStart = 0.15;
+  const bool pose_known = !result.start_distances.empty();
+  const bool pose_far = pose_known && result.start_distances[result.nearest_frame] > kFarPose;
+  const bool better_start = pose_known && !pose_far &&
+                            result.start_distances[result.start] >
+                                result.start_distances[result.nearest_frame] + kBetterStart;
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -374,7 +384,15 @@ int RunAnimate(int argc, char** argv) {
                             {"mesh", tm.mesh},
                             {"frames", tm.frames},
                             {"total", total}}}};
-    if (!result.start_distances.empty()) run["start_distances"] = result.start_distances;
+    if (!result.start_distances.empty()) {
+      run["start_distances"] = result.start_distances;
+      run["pose_match"] = {{"start", result.start},
+                           {"start_distance", result.start_distances[result.start]},
+                           {"nearest_frame", result.nearest_frame},
+                           {"nearest_distance", result.start_distances[result.nearest_frame]},
+                           {"far", pose_far},
+                           {"better_start", better_start}};
+    }
     run["leaves_picture_at"] = result.leaves_picture_at;
     if (result.cycle.period > 0 || result.looped || result.held_from >= 0) {
       run["cycle"] = {{"period", result.cycle.period},
@@ -401,6 +419,22 @@ int RunAnimate(int argc, char** argv) {
               << (options.travel != 0 ? " (--travel 0 keeps them in place)"
                                       : " (moving up or down with the reference)")
               << "\n";
+  }
+  if (pose_far) {
+    std::cerr << "cmotion animate: warning: the photo's pose is far from every reference frame "
+                 "(eq. 16 distance "
+              << std::fixed << std::setprecision(2) << result.start_distances[result.nearest_frame]
+              << std::defaultfloat << " at best, frame " << result.nearest_frame
+              << "; the same view and a like pose measure about 0.25): the motion may not fit "
+                 "the person (a front view driven by a side view, a seated photo driven by a "
+                 "walk)\n";
+  } else if (better_start) {
+    std::cerr << "cmotion animate: warning: the reference's frame " << result.start
+              << " is far from the photo's pose (eq. 16 distance " << std::fixed
+              << std::setprecision(2) << result.start_distances[result.start] << "), frame "
+              << result.nearest_frame << " is nearer ("
+              << result.start_distances[result.nearest_frame] << std::defaultfloat
+              << "): --start auto starts there\n";
   }
   if (result.held_from >= 0) {
     const int played = static_cast<int>(ref.masks.size()) - result.start;

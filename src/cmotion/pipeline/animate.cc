@@ -196,16 +196,19 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
     described.push_back(Describe(m[t], correspondence));
     if (colours) described.back().appearance = ContourAppearance(m[t], reference_images[t]);
   }
-  // The start: given, or the reference frame nearest the photo (eq. 16).
+  // The start: given, or the reference frame nearest the photo (eq. 16);
+  // the distances also tell whether the photo's pose is near any of them.
   int start = options.start;
-  if (start < 0) {
-    start = 0;
-    for (std::size_t t = 0; t + 1 < m.size(); ++t) {
-      result.start_distances.push_back(
-          ShapeDistanceFromHistograms(photo_contour.histograms, described[t].histograms));
-      if (result.start_distances.back() < result.start_distances[start])
-        start = static_cast<int>(t);
-    }
+  if (start < 0 || options.pose_check) {
+    result.start_distances.resize(m.size() - 1);
+    ParallelFor(static_cast<int>(m.size()) - 1, [&](int t) {
+      result.start_distances[t] =
+          ShapeDistanceFromHistograms(photo_contour.histograms, described[t].histograms);
+    });
+    result.nearest_frame = static_cast<int>(
+        std::min_element(result.start_distances.begin(), result.start_distances.end()) -
+        result.start_distances.begin());
+    if (start < 0) start = result.nearest_frame;
   }
   if (start + 2 > static_cast<int>(m.size())) {
     throw InputError("--start", "frame " + std::to_string(start) +

@@ -95,6 +95,10 @@ struct AnimateOptions {
   /// Threads making the output frames (0: every core); the frames are the
   /// same for any count.
   int threads = 0;
+  /// Measure the photo's shape against every reference frame (eq. 16) even
+  /// when the start is given, so that a pose the reference never takes can
+  /// be warned of (AnimateResult::start_distances).
+  bool pose_check = true;
   void Check() const;
 };
 
@@ -123,9 +127,11 @@ struct AnimateResult {
   std::vector<cv::Mat> frames;  // CV_8UC4, the photo's size
   std::vector<cv::Mat> masks;   // CV_8UC1 0/255: the person's coverage
   int start = 0;                // the reference frame of output frame 0
-  /// Eq. 16 distance of the photo's shape to each reference frame (filled
-  /// when the start was chosen automatically).
+  /// Eq. 16 distance of the photo's shape to each reference frame but the
+  /// last (filled when the start was chosen automatically, or with
+  /// AnimateOptions::pose_check), and the nearest of them.
   std::vector<double> start_distances;
+  int nearest_frame = -1;
   /// Where the sides of the carved gaps lie, pixels beyond the carried
   /// reference silhouette (< 0: inside it; AnimateOptions::carve_width_gain).
   double carve_inner_margin = 0;

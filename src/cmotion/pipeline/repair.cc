@@ -267,6 +267,7 @@ std::vector<cv::Mat> SynthesizedLayers(const ClipFrame& from, const RepairRefere
   a.times = times;
   a.background = BackgroundMode::kTransparent;
   a.loop = false;  // the span's times are chosen by the search
+  a.pose_check = false;
   return Animate(from.image, from.mask, masks, images, a).frames;
 }
 
@@ -457,6 +458,7 @@ std::vector<cv::Mat> TemplateLayers(const GapContext& context, const RepairRefer
   a.times.clear();
   a.background = BackgroundMode::kTransparent;
   a.loop = false;
+  a.pose_check = false;
   const ClipFrame& s = context.before[0];
   const std::vector<cv::Mat> frames = Animate(s.image, s.mask, masks, images, a).frames;
   const cv::Point2d cs = Centroid(s.mask), ce = Centroid(context.after[0].mask);
