@@ -313,11 +313,11 @@ int RunAnimate(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const AnimateResult result = AnimateTo(
       image, mask, ref.masks, ref_images, options,
-      [&](int t, const cv::Mat& frame, const cv::Mat& person) {
+      [&](int t, const cv::Mat& frame, const cv::Mat& coverage) {
         if (writer) {
           writer->Write(frame);
         } else {
-          pending.push_back({t, frame, person});
+          pending.push_back({t, frame, coverage});
           if (static_cast<int>(pending.size()) >= batch) flush();
         }
         ++written;

@@ -42,8 +42,8 @@ int RunEval(int argc, char** argv) {
                  "red, both blue)");
   app.add_option("--tolerance", tolerance, "boundary match tolerance in pixels")
       ->capture_default_str();
-  std::string frames;
-  app.add_option("--frames", frames,
+  std::string only_frames;
+  app.add_option("--frames", only_frames,
                  "score only these frames: A-B[,C-D...] (inclusive, 0-based), e.g. 1-39 to "
                  "leave out an animation's frame 0 (the photo itself) or a repair's gaps alone");
   app.add_flag("--json", json, "print the scores as JSON on stdout");
@@ -58,9 +58,9 @@ int RunEval(int argc, char** argv) {
   options.boundary_tolerance_px = tolerance;
   if (!overlay.empty()) options.overlay_dir = overlay;
   options.force_overlay = force;
-  if (!frames.empty()) {
+  if (!only_frames.empty()) {
     std::vector<bool> wanted;
-    for (const FrameSpan& f : ParseFrameRanges("--frames", frames, 1000000000)) {
+    for (const FrameSpan& f : ParseFrameRanges("--frames", only_frames, 1000000000)) {
       if (static_cast<int>(wanted.size()) <= f.last) wanted.resize(f.last + 1, false);
       for (int i = f.first; i <= f.last; ++i) wanted[i] = true;
     }

@@ -420,16 +420,16 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
     ParallelFor(
         end - begin, [&](int k) { make(begin + k, &made[k]); }, threads);
     for (int t = begin; t < end; ++t) {
-      Made& m = made[t - begin];
+      Made& done = made[t - begin];
       // Leaving the picture: a tenth more of the mesh's vertices outside it
       // than in the photo itself (where a person cut by its edge already
       // has some there, and would otherwise "leave" at the first move).
-      if (t == 0) outside_at_start = m.outside;
-      if (result.leaves_picture_at < 0 && m.outside > outside_at_start + 0.1) {
+      if (t == 0) outside_at_start = done.outside;
+      if (result.leaves_picture_at < 0 && done.outside > outside_at_start + 0.1) {
         result.leaves_picture_at = t;
       }
-      sink(t, m.frame, m.mask);
-      m = Made{};
+      sink(t, done.frame, done.mask);
+      done = Made{};
       if (progress) progress(t + 1, frames);
     }
   }

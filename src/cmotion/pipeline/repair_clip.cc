@@ -272,7 +272,8 @@ cv::Mat KeepAroundPerson(const cv::Mat& damaged, const cv::Mat& repaired,
     for (int x = 0; x < out.cols; ++x) {
       for (int c = 0; c < 3; ++c) {
         const double inside = p[x] ? r[x][c] : r[x][c] + shift[c];
-        o[x][c] = cv::saturate_cast<uchar>(a[x] * inside + (1 - a[x]) * d[x][c]);
+        const double w = a[x];
+        o[x][c] = cv::saturate_cast<uchar>(w * inside + (1 - w) * d[x][c]);
       }
     }
   }

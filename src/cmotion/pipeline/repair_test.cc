@@ -383,6 +383,20 @@ class RepairClipTest : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // A 40-frame stocky walk written to the clip folder with frames 18-23
+  // absent.
+  Rendered WriteWalkWithAGap() {
+    puppet::SequenceOptions co;
+    co.body = puppet::BodyPreset("stocky");
+    co.frames = 40;
+    Rendered clip = puppet::RenderSequence(co, true);
+    for (int t = 0; t < 40; ++t) {
+      if (t >= 18 && t <= 23) continue;
+      WritePng(dir_ / FrameName(t), clip.images[t]);
+      WritePng(dir_ / MaskName(t), clip.masks[t]);
+    }
+    return clip;
+  }
   fs::path dir_;
 };
 
@@ -441,15 +455,7 @@ TEST_F(RepairClipTest, WithoutAReferenceThePersonsOwnMotionServes) {
   // A 40-frame walk with frames 18-23 absent: the good runs either side
   // (frames 0-17 and 24-39, each most of a 24-frame cycle) are the
   // reference candidates. Measured: IoU 0.963 over the gap; hold 0.37.
-  puppet::SequenceOptions co;
-  co.body = puppet::BodyPreset("stocky");
-  co.frames = 40;
-  const Rendered clip = puppet::RenderSequence(co, true);
-  for (int t = 0; t < 40; ++t) {
-    if (t >= 18 && t <= 23) continue;
-    WritePng(dir_ / FrameName(t), clip.images[t]);
-    WritePng(dir_ / MaskName(t), clip.masks[t]);
-  }
+  const Rendered clip = WriteWalkWithAGap();
   ClipRepairOptions options;
   options.repair.points = 120;
   std::vector<cv::Mat> masks(40);
@@ -475,15 +481,7 @@ TEST_F(RepairClipTest, AReferenceThatMatchesPoorlyGivesWayToThePersonsOwnMotion)
   // arm wave follows a stride (its best costs over own_motion_from), so the
   // person's own good frames serve instead and say so; with the fallback
   // off, the wave's span is the one used.
-  puppet::SequenceOptions co;
-  co.body = puppet::BodyPreset("stocky");
-  co.frames = 40;
-  const Rendered clip = puppet::RenderSequence(co, true);
-  for (int t = 0; t < 40; ++t) {
-    if (t >= 18 && t <= 23) continue;
-    WritePng(dir_ / FrameName(t), clip.images[t]);
-    WritePng(dir_ / MaskName(t), clip.masks[t]);
-  }
+  const Rendered clip = WriteWalkWithAGap();
   puppet::SequenceOptions ro;
   ro.motion = "wave";
   ro.frames = 40;
