@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
@@ -180,9 +181,21 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
 
   auto t0 = Clock::now();
   const Contour s1 = ExtractContour(photo_mask, co, "photo mask");
-  std::vector<Contour> m;
-  for (std::size_t t = 0; t < reference.size(); ++t) {
-    m.push_back(ExtractContour(reference[t], co, "reference frame " + std::to_string(t)));
+  // Each reference frame's contour on its own, on every core; a bad frame
+  // is reported as the first one in order, whatever the thread count.
+  std::vector<Contour> m(reference.size());
+  {
+    std::vector<std::exception_ptr> errors(reference.size());
+    ParallelFor(static_cast<int>(reference.size()), [&](int t) {
+      try {
+        m[t] = ExtractContour(reference[t], co, "reference frame " + std::to_string(t));
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+    for (const std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
   }
   result.timings.contours = Since(t0);
   // Every contour's shape contexts, computed once: for the start, the
@@ -190,12 +203,12 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   t0 = Clock::now();
   const CorrespondenceOptions correspondence;
   const DescribedContour photo_contour = Describe(s1, correspondence);
-  std::vector<DescribedContour> described;
+  std::vector<DescribedContour> described(m.size());
   const bool colours = options.reference_colour_weight > 0 && !reference_images.empty();
-  for (std::size_t t = 0; t < m.size(); ++t) {
-    described.push_back(Describe(m[t], correspondence));
-    if (colours) described.back().appearance = ContourAppearance(m[t], reference_images[t]);
-  }
+  ParallelFor(static_cast<int>(m.size()), [&](int t) {
+    described[t] = Describe(m[t], correspondence);
+    if (colours) described[t].appearance = ContourAppearance(m[t], reference_images[t]);
+  });
   // The start: given, or the reference frame nearest the photo (eq. 16);
   // the distances also tell whether the photo's pose is near any of them.
   int start = options.start;
