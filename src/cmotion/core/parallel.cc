@@ -20,6 +20,7 @@ void ParallelFor(int n, const std::function<void(int)>& f, int threads) {
   std::atomic<int> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
+  int error_index = n;
   std::mutex error_mutex;
   auto work = [&] {
     for (int i = next++; i < n && !failed; i = next++) {
@@ -27,7 +28,10 @@ void ParallelFor(int n, const std::function<void(int)>& f, int threads) {
         f(i);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
+        // Items are taken in order, so every index below i was taken before
+        // it and runs to its end: the lowest failing index is the one a
+        // loop in order would have stopped at.
+        if (i < error_index) error = std::current_exception(), error_index = i;
         failed = true;
       }
     }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <exception>
 #include <map>
 #include <regex>
 
@@ -107,29 +106,23 @@ std::vector<FrameEntry> ListFrameFolder(const fs::path& folder) {
 
 MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
   // Every file decoded first, on every core (decoding is most of the time
-  // of a long reference); then checked in order, so that the error named is
-  // the first frame's whatever the thread count.
+  // of a long reference; ParallelFor names the first bad file in order),
+  // then checked in order.
   const std::vector<FrameEntry> entries = ListFrameFolder(folder);
   const int n = static_cast<int>(entries.size());
   std::vector<cv::Mat> images(n), masks(n);
-  std::vector<std::exception_ptr> errors(n);
   ParallelFor(n, [&](int i) {
-    try {
-      const FrameEntry& e = entries[i];
-      const bool from_image = e.mask.empty();
-      // The image is decoded once, for its colours and, without a mask of
-      // its own, for the mask it carries.
-      if ((with_images || from_image) && !e.image.empty()) images[i] = ReadImage(e.image);
-      masks[i] = from_image ? MaskFromImage(images[i]) : ReadMask(e.mask);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
+    const FrameEntry& e = entries[i];
+    const bool from_image = e.mask.empty();
+    // The image is decoded once, for its colours and, without a mask of its
+    // own, for the mask it carries.
+    if ((with_images || from_image) && !e.image.empty()) images[i] = ReadImage(e.image);
+    masks[i] = from_image ? MaskFromImage(images[i]) : ReadMask(e.mask);
   });
   MaskSequence seq;
   bool colours = with_images;
   cv::Size size;
   for (int i = 0; i < n; ++i) {
-    if (errors[i]) std::rethrow_exception(errors[i]);
     const FrameEntry& e = entries[i];
     const bool from_image = e.mask.empty();
     cv::Mat image = std::move(images[i]), mask = std::move(masks[i]);

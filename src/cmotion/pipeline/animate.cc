@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
@@ -181,22 +180,12 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
 
   auto t0 = Clock::now();
   const Contour s1 = ExtractContour(photo_mask, co, "photo mask");
-  // Each reference frame's contour on its own, on every core; a bad frame
-  // is reported as the first one in order, whatever the thread count.
+  // Each reference frame's contour on its own, on every core (a bad frame
+  // is named as a loop in order would: ParallelFor).
   std::vector<Contour> m(reference.size());
-  {
-    std::vector<std::exception_ptr> errors(reference.size());
-    ParallelFor(static_cast<int>(reference.size()), [&](int t) {
-      try {
-        m[t] = ExtractContour(reference[t], co, "reference frame " + std::to_string(t));
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-    });
-    for (const std::exception_ptr& e : errors) {
-      if (e) std::rethrow_exception(e);
-    }
-  }
+  ParallelFor(static_cast<int>(reference.size()), [&](int t) {
+    m[t] = ExtractContour(reference[t], co, "reference frame " + std::to_string(t));
+  });
   result.timings.contours = Since(t0);
   // Every contour's shape contexts, computed once: for the start, the
   // trajectories and the photo's correspondence.
@@ -267,33 +256,31 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   // beyond the last frame taken back by whole periods, its root moved on by
   // as many periods' drift (taken off again for the carving, whose
   // reference mask stays where the reference is).
-  std::vector<Eigen::Vector2d> looped_shift;
+  // One entry per output frame (zero where not looped).
+  std::vector<Eigen::Vector2d> looped_shift(times.empty() ? traj.size() : times.size(),
+                                            Eigen::Vector2d::Zero());
   if (!times.empty()) {
     const int last = static_cast<int>(m.size()) - 1;
     if (options.loop && *std::max_element(times.begin(), times.end()) > last) {
       result.cycle = FindCycle(traj);
       result.looped = result.cycle.period > 0 && result.cycle.mismatch <= options.cycle_tolerance;
     }
-    if (result.looped) {
-      looped_shift.assign(times.size(), Eigen::Vector2d::Zero());
-      for (std::size_t k = 0; k < times.size(); ++k) {
-        if (times[k] <= last) continue;
+    for (std::size_t k = 0; k < times.size() && options.loop; ++k) {
+      if (times[k] <= last) continue;
+      if (result.looped) {
         const int rounds = static_cast<int>(std::ceil((times[k] - last) / result.cycle.period));
         times[k] -= rounds * result.cycle.period;
         looped_shift[k] = rounds * result.cycle.drift;
-      }
-    } else if (options.loop) {
-      // Not cyclic: the last posture held (extended along the last step,
-      // a posture soon degenerates: a person collapses within tens of
-      // frames).
-      for (std::size_t k = 0; k < times.size(); ++k) {
-        if (times[k] <= last) continue;
+      } else {
+        // Not cyclic: the last posture held (extended along the last step,
+        // a posture soon degenerates: a person collapses within tens of
+        // frames).
         if (result.held_from < 0) result.held_from = static_cast<int>(k);
         times[k] = last;
       }
     }
     traj = ResampleTrajectories(traj, times, options.resample_on_manifold);
-    for (std::size_t k = 0; k < looped_shift.size(); ++k) traj[k].colwise() += looped_shift[k];
+    for (std::size_t k = 0; k < traj.size(); ++k) traj[k].colwise() += looped_shift[k];
     nearest.clear();
     for (double t : times) {
       nearest.push_back(std::clamp(static_cast<int>(std::lround(t)), 0, last));
@@ -402,13 +389,12 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
         const cv::Rect roi =
             cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
             cv::Rect(0, 0, alpha.cols, alpha.rows);
-        const cv::Mat carried = CarryReferenceMask(
-            reference[start + nearest[t]], targets,
-            RestorePerspective(
-                result.perspective, nearest[t],
-                synthesizer.PartnerPoints(traj[t]).colwise() +
-                    (looped_shift.empty() ? untravelled[t] : untravelled[t] - looped_shift[t])),
-            roi, alpha.size(), 4);
+        const cv::Mat carried =
+            CarryReferenceMask(reference[start + nearest[t]], targets,
+                               RestorePerspective(result.perspective, nearest[t],
+                                                  synthesizer.PartnerPoints(traj[t]).colwise() +
+                                                      (untravelled[t] - looped_shift[t])),
+                               roi, alpha.size(), 4);
         keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
       }

@@ -988,8 +988,7 @@ GapResult RepairGapWithOwnMotion(const GapContext& context, const OwnMotion& own
   std::optional<GapResult> best;
   for (const auto* run : {&own.before, &own.after}) {
     if (static_cast<int>(run->size()) < options.own_min_frames) continue;
-    // The reference plays forward in time: the run before the gap is
-    // gathered nearest first, so it is turned round.
+    // The reference plays forward in time, in the order of the indices.
     std::vector<const ClipFrame*> ordered;
     for (const ClipFrame& f : *run) ordered.push_back(&f);
     std::sort(ordered.begin(), ordered.end(),

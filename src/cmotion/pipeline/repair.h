@@ -226,9 +226,10 @@ struct GapResult {
 GapResult RepairGap(const GapContext& context, const RepairReference& reference,
                     const RepairOptions& options);
 
-/// The person's own good frames either side of a gap, nearest the gap
-/// first: the runs up to the next missing frame (RepairClip gathers at most
-/// ClipRepairOptions::self_window on each side).
+/// The person's own good frames either side of a gap, in any order (they
+/// are played in the order of their indices): the runs up to the next
+/// missing frame (RepairClip gathers at most ClipRepairOptions::self_window
+/// on each side).
 struct OwnMotion {
   std::vector<ClipFrame> before, after;
 };

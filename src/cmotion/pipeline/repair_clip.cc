@@ -247,13 +247,12 @@ cv::Mat KeepAroundPerson(const cv::Mat& damaged, const cv::Mat& repaired,
       if (l[x] > 0 && b != nullptr && b[x]) explained[l[x]] = true;
     }
   }
-  for (int k = 1; k < count; ++k) touches[k] = touches[k] || !explained[k];
   cv::Mat region = repaired_mask.clone();
   for (int y = 0; y < labels.rows; ++y) {
     const int* l = labels.ptr<int>(y);
     uchar* r = region.ptr<uchar>(y);
     for (int x = 0; x < labels.cols; ++x) {
-      if (l[x] > 0 && touches[l[x]]) r[x] = 255;
+      if (l[x] > 0 && (touches[l[x]] || !explained[l[x]])) r[x] = 255;
     }
   }
   cv::dilate(region, region, cv::getStructuringElement(cv::MORPH_ELLIPSE, {11, 11}));
@@ -561,11 +560,9 @@ ClipRepairReport RepairClip(
   // Every frame to the sink, in order.
   std::size_t g = 0;
   int next = 0;
-  // A damaged frame being written: the frame as it is, kept outside the
-  // person (ClipRepairOptions::keep_damaged_background).
-  const cv::Mat* damaged = nullptr;
-  int damaged_index = -1;
-  auto emit_repaired_up_to = [&](int end) {  // frames next..end-1, all in gaps
+  // Frames next..end-1, all in gaps; `damaged` (may be null): frame end-1
+  // as it is, kept outside the person (keep_damaged_background).
+  auto emit_repaired_up_to = [&](int end, const cv::Mat* damaged = nullptr) {
     for (; next < end; ++next) {
       while (g < report.gaps.size() && report.gaps[g].gap.last < next) {
         report.gaps[g].frames.clear();
@@ -575,7 +572,7 @@ ClipRepairReport RepairClip(
       CMOTION_CHECK(g < report.gaps.size() && report.gaps[g].gap.first <= next);
       const int k = next - report.gaps[g].gap.first;
       const cv::Mat& mask = report.gaps[g].masks[k];
-      if (damaged != nullptr && damaged_index == next && cv::countNonZero(mask) > 0) {
+      if (damaged != nullptr && next == end - 1 && cv::countNonZero(mask) > 0) {
         sink(next,
              KeepAroundPerson(*damaged, report.gaps[g].frames[k], mask, background, besides[g]),
              mask, true);
@@ -588,12 +585,8 @@ ClipRepairReport RepairClip(
   clip.ForEach([&](int i, const cv::Mat& image) {
     emit_repaired_up_to(i);
     if (missing[i]) {
-      if (options.keep_damaged_background && !IsBlank(image, options)) {
-        damaged = &image;
-        damaged_index = i;
-      }
-      emit_repaired_up_to(i + 1);
-      damaged = nullptr;
+      const bool keep = options.keep_damaged_background && !IsBlank(image, options);
+      emit_repaired_up_to(i + 1, keep ? &image : nullptr);
     } else {
       sink(i, image, masks.Of(i, image), false);
       if (progress) progress(i + 1, n);

@@ -1,9 +1,11 @@
 #include "cmotion/pipeline/repair.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -294,6 +296,26 @@ TEST(ParallelFor, EveryIndexOnceAndTheFirstErrorRethrown) {
                    2),
                InputError);
   ParallelFor(0, [](int) { FAIL(); });
+}
+
+// Items 30 and 70 both fail, 30 only after a pause (so that with several
+// threads 70 throws first): the error rethrown is item 30's, as a loop in
+// order would give, whatever the thread count.
+TEST(ParallelFor, TheLowestFailingIndexIsTheErrorRethrown) {
+  for (int threads : {1, 2, 4}) {
+    try {
+      ParallelFor(
+          100,
+          [](int i) {
+            if (i == 30) std::this_thread::sleep_for(std::chrono::milliseconds(30));
+            if (i == 30 || i == 70) throw InputError("item " + std::to_string(i), "fails");
+          },
+          threads);
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("item 30"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(RepairGap, AGapAtTheClipsEndIsRepairedFromOneSide) {
