@@ -344,8 +344,14 @@ at = json.load(open(sys.argv[1]))["leaves_picture_at"]
 warn = open(sys.argv[2]).read()
 assert at >= 1, at
 assert "warning: the person leaves the picture at frame %d" % at in warn, warn
+# The self-check flags the frames at the picture's edge (frame 0 is not).
+check = json.load(open(sys.argv[1]))["self_check"]
+edge = [f["frame"] for f in check["findings"] if f["what"] == "border"]
+assert edge and min(edge) >= 1, check["findings"]
+assert all(c["ours"]["at_border"] for c in (check["frames"][k] for k in edge))
+assert "warning: self-check: " in warn and "at the edge at %d" % min(edge) in warn, warn
 PY2
-python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["leaves_picture_at"] == -1' "$work/anim_still/run.json" \
+python3 -c 'import json,sys; r = json.load(open(sys.argv[1])); assert r["leaves_picture_at"] == -1; assert not [f for f in r["self_check"]["findings"] if f["what"] == "border"]' "$work/anim_still/run.json" \
   && pass || fail "animate --travel 0 stays in the picture"
 expect_bad_input "animate bad travel" "$work/an11" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an11" --travel -1
 expect_bad_input "animate bad speed" "$work/an10" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an10" --speed 0

@@ -38,8 +38,8 @@ target_link_libraries(cmotion_mesh_cgal PRIVATE CGAL::CGAL)
 set_source_files_properties(render/triangulate_cgal.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 cmotion_add_library(cmotion_render
-  SOURCES render/arap.cc render/texture.cc
-  DEPS cmotion_mesh_cgal opencv_core)
+  SOURCES render/arap.cc render/texture.cc render/fill.cc
+  DEPS cmotion_mesh_cgal opencv_core opencv_imgproc opencv_photo)
 
 cmotion_add_library(cmotion_segment
   SOURCES segment/silhouettes.cc segment/vibe.cc segment/tracks.cc segment/photo_person.cc
@@ -51,7 +51,7 @@ cmotion_add_library(cmotion_synth
 
 cmotion_add_library(cmotion_pipeline
   SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc pipeline/repair.cc
-          pipeline/repair_clip.cc pipeline/video_person.cc
+          pipeline/repair_clip.cc pipeline/video_person.cc pipeline/self_check.cc
   DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth cmotion_segment
        opencv_photo opencv_video)
 
@@ -68,9 +68,10 @@ add_executable(cmotion
   exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc
   exe/measure_repair_command.cc exe/repair_command.cc exe/repair_flags.cc
   exe/reference_input.cc exe/measure_segmentation_command.cc
-  exe/measure_photo_command.cc)
+  exe/measure_photo_command.cc exe/measure_fill_command.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(cmotion PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
+# opencv_xphoto: `measure fill` compares OpenCV contrib's FSR inpainting.
+target_link_libraries(cmotion PRIVATE opencv_xphoto cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
   cmotion_render cmotion_pipeline cmotion_segment CLI11::CLI11
   nlohmann_json::nlohmann_json cmotion_build_flags)
 

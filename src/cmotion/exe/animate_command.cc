@@ -128,7 +128,9 @@ int RunAnimate(int argc, char** argv) {
   ReferenceFlags ref_flags;
   AddReferenceFlags(app, &ref_flags);
   app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
-  app.add_option("--background", background, "inpaint, transparent, original, or #RRGGBB")
+  app.add_option("--background", background,
+                 "inpaint (the person's place filled from the rest of the photo), smooth "
+                 "(cv::inpaint: faster, smears), transparent, original, or #RRGGBB")
       ->capture_default_str();
   app.add_option("--points", options.points, "contour points")->capture_default_str();
   app.add_option("--fps", fps, "frame rate of a video output")->capture_default_str();
@@ -251,6 +253,8 @@ int RunAnimate(int argc, char** argv) {
   std::smatch cm;
   if (background == "inpaint")
     options.background = BackgroundMode::kInpaint;
+  else if (background == "smooth")
+    options.background = BackgroundMode::kSmooth;
   else if (background == "transparent")
     options.background = BackgroundMode::kTransparent;
   else if (background == "original")
@@ -260,7 +264,7 @@ int RunAnimate(int argc, char** argv) {
     options.colour = cv::Scalar(std::stoi(cm[3], nullptr, 16), std::stoi(cm[2], nullptr, 16),
                                 std::stoi(cm[1], nullptr, 16));
   } else {
-    throw InputError("--background", "expected inpaint, transparent, original or #RRGGBB");
+    throw InputError("--background", "expected inpaint, smooth, transparent, original or #RRGGBB");
   }
   const bool video_out = IsVideoPath(output);
   const std::vector<std::filesystem::path> inputs = {image_path, mask_path, reference};
@@ -340,6 +344,9 @@ int RunAnimate(int argc, char** argv) {
                                 result.start_distances[result.nearest_frame] + kBetterStart;
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The self-check: frames whose silhouette changes where the reference's
+  // does not (pipeline/self_check.h).
+  const std::vector<SelfCheckFinding> findings = FindProblems(result.checks);
 
   if (video_out) {
     writer->Finish();
@@ -382,6 +389,7 @@ int RunAnimate(int argc, char** argv) {
                             {"correspondence", tm.correspondence},
                             {"manifold", tm.manifold},
                             {"mesh", tm.mesh},
+                            {"background_wait", tm.background},
                             {"frames", tm.frames},
                             {"total", total}}}};
     if (!result.start_distances.empty()) {
@@ -394,6 +402,26 @@ int RunAnimate(int argc, char** argv) {
                            {"better_start", better_start}};
     }
     run["leaves_picture_at"] = result.leaves_picture_at;
+    nlohmann::json checked = nlohmann::json::array(), found = nlohmann::json::array();
+    const auto figures = [](const SilhouetteFigures& f) {
+      return nlohmann::json{{"area", f.area},     {"components", f.components},
+                            {"holes", f.holes},   {"top", f.top},
+                            {"bottom", f.bottom}, {"at_border", f.at_border}};
+    };
+    for (const FrameCheck& c : result.checks) {
+      checked.push_back({{"ours", figures(c.ours)}, {"reference", figures(c.reference)}});
+    }
+    for (const SelfCheckFinding& f : findings) {
+      found.push_back(
+          {{"frame", f.frame}, {"what", f.what}, {"ours", f.ours}, {"reference", f.reference}});
+    }
+    const SelfCheckLimits limits;
+    run["self_check"] = {{"limits",
+                          {{"area_change", limits.area_change},
+                           {"area_slack", limits.area_slack},
+                           {"ground", limits.ground}}},
+                         {"findings", found},
+                         {"frames", checked}};
     if (result.cycle.period > 0 || result.looped || result.held_from >= 0) {
       run["cycle"] = {{"period", result.cycle.period},
                       {"mismatch", result.cycle.mismatch},
@@ -435,6 +463,12 @@ int RunAnimate(int argc, char** argv) {
               << result.nearest_frame << " is nearer ("
               << result.start_distances[result.nearest_frame] << std::defaultfloat
               << "): --start auto starts there\n";
+  }
+  if (!findings.empty()) {
+    std::cerr << "cmotion animate: warning: self-check: "
+              << SummarizeProblems(findings, static_cast<int>(result.checks.size()))
+              << ", where the reference's silhouette does not do so"
+              << (video_out ? "" : " (run.json's self_check has every frame's figures)") << "\n";
   }
   if (result.held_from >= 0) {
     const int played = static_cast<int>(ref.masks.size()) - result.start;

@@ -16,6 +16,7 @@ int RunSilhouettes(int argc, char** argv);
 int RunMeasureRepair(int argc, char** argv);
 int RunMeasureSegmentation(int argc, char** argv);
 int RunMeasurePhoto(int argc, char** argv);
+int RunMeasureFill(int argc, char** argv);
 int RunRepair(int argc, char** argv);
 
 }  // namespace cmotion

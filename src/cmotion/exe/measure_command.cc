@@ -21,6 +21,7 @@ namespace cmotion {
 int RunMeasure(int argc, char** argv) {
   if (argc >= 2 && std::string(argv[1]) == "repair") return RunMeasureRepair(argc - 1, argv + 1);
   if (argc >= 2 && std::string(argv[1]) == "photo") return RunMeasurePhoto(argc - 1, argv + 1);
+  if (argc >= 2 && std::string(argv[1]) == "fill") return RunMeasureFill(argc - 1, argv + 1);
   if (argc >= 2 && std::string(argv[1]) == "segmentation")
     return RunMeasureSegmentation(argc - 1, argv + 1);
   CLI::App app("Measure cmotion against the figure generator's ground truth.", "cmotion measure");
@@ -45,7 +46,7 @@ int RunMeasure(int argc, char** argv) {
   app.add_option(
          "what", what,
          "what to measure: correspondence, trajectories, manifold, synthesis (and, with flags of "
-         "their own: repair, segmentation, photo; cmotion measure repair --help)")
+         "their own: repair, segmentation, photo, fill; cmotion measure repair --help)")
       ->required();
   app.add_option("--frames", frames, "frames per sequence (trajectories, manifold, synthesis)")
       ->capture_default_str();

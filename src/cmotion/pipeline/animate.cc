@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
@@ -18,6 +19,7 @@
 #include "cmotion/match/trajectories.h"
 #include "cmotion/pipeline/carve.h"
 #include "cmotion/render/arap.h"
+#include "cmotion/render/fill.h"
 #include "cmotion/render/mesh.h"
 #include "cmotion/render/texture.h"
 
@@ -135,9 +137,10 @@ MotionCycle FindCycle(const std::vector<Points2>& trajectories) {
   return cycle;
 }
 
-cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask) {
+cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask, bool smooth) {
   cv::Mat grown, out;
   cv::dilate(mask, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9)));
+  if (!smooth) return FillHole(photo_bgr, grown);
   cv::inpaint(photo_bgr, grown, out, 5, cv::INPAINT_TELEA);
   return out;
 }
@@ -177,6 +180,33 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   AnimateResult result;
   ContourOptions co;
   co.points = options.points;
+
+  // The photo's background (with the person filled in: the slowest single
+  // step before the frames) made beside the reference's correspondence when
+  // there is a core to spare; the same image either way.
+  cv::Mat photo_bgr;
+  if (photo.channels() == 4)
+    cv::cvtColor(photo, photo_bgr, cv::COLOR_BGRA2BGR);
+  else
+    photo_bgr = photo;
+  const auto make_background = [&]() -> cv::Mat {
+    switch (options.background) {
+      case BackgroundMode::kInpaint:
+      case BackgroundMode::kSmooth:
+        return InpaintBackground(photo_bgr, photo_mask,
+                                 options.background == BackgroundMode::kSmooth);
+      case BackgroundMode::kOriginal:
+        return photo_bgr;
+      case BackgroundMode::kColour:
+        return cv::Mat(photo.size(), CV_8UC3, options.colour);
+      case BackgroundMode::kTransparent:
+        break;
+    }
+    return {};
+  };
+  std::future<cv::Mat> made_background =
+      std::async(ThreadCount(options.threads) > 1 ? std::launch::async : std::launch::deferred,
+                 make_background);
 
   auto t0 = Clock::now();
   const Contour s1 = ExtractContour(photo_mask, co, "photo mask");
@@ -327,25 +357,8 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   result.timings.mesh = Since(t0);
 
   t0 = Clock::now();
-  cv::Mat photo_bgr;
-  if (photo.channels() == 4)
-    cv::cvtColor(photo, photo_bgr, cv::COLOR_BGRA2BGR);
-  else
-    photo_bgr = photo;
-  cv::Mat background;
-  switch (options.background) {
-    case BackgroundMode::kInpaint:
-      background = InpaintBackground(photo_bgr, photo_mask);
-      break;
-    case BackgroundMode::kOriginal:
-      background = photo_bgr;
-      break;
-    case BackgroundMode::kColour:
-      background = cv::Mat(photo.size(), CV_8UC3, options.colour);
-      break;
-    case BackgroundMode::kTransparent:
-      break;
-  }
+  cv::Mat background = made_background.get();
+  result.timings.background = Since(t0);
   TextureOptions to;
   to.supersample = options.supersample;
   const int frames = static_cast<int>(traj.size());
@@ -356,6 +369,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   struct Made {
     cv::Mat frame, mask;
     double outside = 0;  // the share of mesh vertices outside the picture
+    FrameCheck check;
   };
   auto make = [&](int t, Made* made) {
     const Points2 targets = synthesizer.Synthesize(traj[0], traj[t], root[t] - root[0]);
@@ -404,6 +418,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
       }
     }
     made->mask = alpha > 127;
+    made->check = {MeasureSilhouette(made->mask), MeasureSilhouette(reference[start + nearest[t]])};
     made->frame = person;
     if (options.background != BackgroundMode::kTransparent) {
       cv::cvtColor(CompositeOver(person, background), made->frame, cv::COLOR_BGR2BGRA);
@@ -427,6 +442,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
       if (result.leaves_picture_at < 0 && done.outside > outside_at_start + 0.1) {
         result.leaves_picture_at = t;
       }
+      result.checks.push_back(done.check);
       sink(t, done.frame, done.mask);
       done = Made{};
       if (progress) progress(t + 1, frames);

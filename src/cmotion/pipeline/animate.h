@@ -12,11 +12,15 @@
 #include "cmotion/core/types.h"
 #include "cmotion/match/trajectories.h"
 #include "cmotion/pipeline/perspective.h"
+#include "cmotion/pipeline/self_check.h"
 #include "cmotion/synth/shape_synthesis.h"
 
 namespace cmotion {
 
-enum class BackgroundMode { kInpaint, kTransparent, kOriginal, kColour };
+/// kInpaint: the photo with the person removed by the exemplar fill
+/// (render/fill.h); kSmooth: by cv::inpaint (Telea), which smears over a
+/// large hole but takes a tenth of the time.
+enum class BackgroundMode { kInpaint, kSmooth, kTransparent, kOriginal, kColour };
 
 struct AnimateOptions {
   int points = 200;
@@ -121,6 +125,9 @@ MotionCycle FindCycle(const std::vector<Points2>& trajectories);
 /// Seconds spent in each stage.
 struct AnimateTimings {
   double contours = 0, correspondence = 0, manifold = 0, mesh = 0, frames = 0;
+  /// Waiting for the background (AnimateOptions::background): all of its
+  /// time on one thread, what the rest did not hide on more.
+  double background = 0;
 };
 
 struct AnimateResult {
@@ -148,6 +155,9 @@ struct AnimateResult {
   /// The first output frame that holds the last posture of a reference
   /// that is not cyclic; -1: none.
   int held_from = -1;
+  /// Per output frame, its silhouette's figures beside those of the
+  /// reference frame it follows (pipeline/self_check.h: FindProblems).
+  std::vector<FrameCheck> checks;
   AnimateTimings timings;
 };
 
@@ -187,8 +197,10 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
 std::vector<Points2> ResampleTrajectories(const std::vector<Points2>& trajectories,
                                           const std::vector<double>& times, bool on_manifold);
 
-/// The photo with the person removed: OpenCV inpainting over the mask
-/// dilated by a few pixels.
-cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask);
+/// The photo with the person removed: the mask dilated by a few pixels (the
+/// person's edge blends into the background) and filled from the rest of
+/// the photo by the exemplar fill, or, with `smooth`, by OpenCV's Telea
+/// inpainting.
+cv::Mat InpaintBackground(const cv::Mat& photo_bgr, const cv::Mat& mask, bool smooth = false);
 
 }  // namespace cmotion

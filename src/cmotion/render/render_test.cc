@@ -3,12 +3,14 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/error.h"
 #include "cmotion/eval/metrics.h"
 #include "cmotion/puppet/sequence.h"
 #include "cmotion/render/arap.h"
+#include "cmotion/render/fill.h"
 #include "cmotion/render/mesh.h"
 #include "cmotion/render/texture.h"
 
@@ -158,6 +160,72 @@ TEST(Texture, TranslationMovesTheTexture) {
   cv::extractChannel(out, alpha, 3);
   cv::Mat covered = alpha > 127;
   EXPECT_GT(CompareMasks(covered, shifted_mask).iou, 0.95);
+}
+
+double PsnrInside(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
+  double sum = 0;
+  for (int y = 0; y < a.rows; ++y)
+    for (int x = 0; x < a.cols; ++x) {
+      if (!mask.at<uchar>(y, x)) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double d = a.at<cv::Vec3b>(y, x)[c] - b.at<cv::Vec3b>(y, x)[c];
+        sum += d * d;
+      }
+    }
+  const double mse = sum / (3.0 * cv::countNonZero(mask));
+  return 10 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
+}
+
+// A checked floor under a smooth sky, a person-shaped hole across both.
+struct Scene {
+  cv::Mat truth, hole, cut;
+};
+Scene MakeScene() {
+  Scene s;
+  s.truth = cv::Mat(240, 200, CV_8UC3);
+  for (int y = 0; y < s.truth.rows; ++y)
+    for (int x = 0; x < s.truth.cols; ++x) {
+      const bool floor = y >= 140;
+      const bool dark = ((x / 10) + (y / 10)) % 2 == 0;
+      s.truth.at<cv::Vec3b>(y, x) = floor
+                                        ? (dark ? cv::Vec3b(60, 90, 120) : cv::Vec3b(150, 170, 190))
+                                        : cv::Vec3b(static_cast<uchar>(200 - y / 2), 180, 160);
+    }
+  s.hole = cv::Mat::zeros(s.truth.size(), CV_8UC1);
+  cv::ellipse(s.hole, cv::Point(100, 130), cv::Size(18, 50), 0, 0, 360, cv::Scalar(255), -1);
+  s.cut = s.truth.clone();
+  s.cut.setTo(cv::Scalar::all(0), s.hole);
+  return s;
+}
+
+TEST(FillHole, ContinuesAPatternThatSmoothInpaintingSmears) {
+  const Scene s = MakeScene();
+  const cv::Mat filled = FillHole(s.cut, s.hole);
+  cv::Mat smooth;
+  cv::inpaint(s.cut, s.hole, smooth, 5, cv::INPAINT_TELEA);
+  const double ours = PsnrInside(filled, s.truth, s.hole);
+  const double telea = PsnrInside(smooth, s.truth, s.hole);
+  RecordProperty("psnr", std::to_string(ours) + " vs telea " + std::to_string(telea));
+  EXPECT_GT(ours, telea + 4.0) << ours << " vs " << telea;
+  EXPECT_GT(ours, 24.0);
+  // Outside the hole the image is untouched.
+  cv::Mat outside;
+  cv::absdiff(filled, s.cut, outside);
+  outside.setTo(cv::Scalar::all(0), s.hole);
+  EXPECT_EQ(cv::norm(outside, cv::NORM_INF), 0.0);
+}
+
+TEST(FillHole, IsTheSameForASeedAndLeavesAnImageWithoutAHoleAlone) {
+  const Scene s = MakeScene();
+  EXPECT_EQ(cv::norm(FillHole(s.cut, s.hole), FillHole(s.cut, s.hole), cv::NORM_INF), 0.0);
+  const cv::Mat none = cv::Mat::zeros(s.hole.size(), CV_8UC1);
+  EXPECT_EQ(cv::norm(FillHole(s.truth, none), s.truth, cv::NORM_INF), 0.0);
+  // A hole over everything but a thin frame leaves no whole patch to copy:
+  // the smooth fill, not a failure.
+  cv::Mat most = cv::Mat::zeros(s.hole.size(), CV_8UC1);
+  most(cv::Rect(3, 3, most.cols - 6, most.rows - 6)).setTo(255);
+  const cv::Mat filled = FillHole(s.truth, most);
+  EXPECT_EQ(filled.size(), s.truth.size());
 }
 
 }  // namespace
