@@ -176,6 +176,11 @@ int RunAnimate(int argc, char** argv) {
   bool no_carve = false;
   app.add_flag("--no-carve", no_carve,
                "keep the whole moved photo where the reference shows background inside it");
+  bool carve_absolute = false;
+  app.add_flag("--carve-absolute", carve_absolute,
+               "carve wherever the reference shows background, even what its start frame already "
+               "leaves out of the photo (by default that is carried along, so that frame 1 "
+               "continues the photo)");
   app.add_option("--carve-width-gain", options.carve_width_gain,
                  "carving: how much of the photo's width difference to the reference widens or "
                  "narrows the gaps cut between its parts (0: the reference's gaps)")
@@ -232,6 +237,7 @@ int RunAnimate(int argc, char** argv) {
   options.synthesis.method = SynthesisByName(synthesis);
   options.synthesis.scale = !no_segment_scale;
   options.carve = !no_carve;
+  options.carve_from_start = !carve_absolute;
   options.perspective = perspective == "auto";
   options.chain = chain == "anchored" ? ChainMode::kAnchored
                   : chain == "own"    ? ChainMode::kOwnSamples
@@ -371,6 +377,7 @@ int RunAnimate(int argc, char** argv) {
                             {"segment_scale", options.synthesis.scale},
                             {"anchor_weight", options.synthesis.anchor_weight},
                             {"carve", options.carve},
+                            {"carve_from_start", options.carve_from_start},
                             {"carve_margin", options.carve_margin},
                             {"carve_width_gain", options.carve_width_gain},
                             {"perspective", perspective},

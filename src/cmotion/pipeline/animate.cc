@@ -366,6 +366,45 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   // texture, the carving, the composite), `threads` at a time in chunks,
   // and handed to the sink in order: the output does not depend on the
   // thread count, and at most a chunk of frames is held.
+  // What the carving keeps of frame t's render (coverage `alpha`) with the
+  // synthesized contour `targets`: the reference frame it follows, carried
+  // onto it (empty where the render is empty).
+  const auto CarveFrame = [&](int t, const Points2& targets, const cv::Mat& alpha) -> cv::Mat {
+    const cv::Rect box = cv::boundingRect(alpha);
+    if (box.area() == 0) return {};
+    // Where the reference shows background inside the moved photo (legs
+    // that touch in the photo and part in the motion, holes), the photo is
+    // cut.
+    const int pad = static_cast<int>(std::ceil(std::max({static_cast<double>(options.carve_margin),
+                                                         std::abs(result.carve_inner_margin),
+                                                         static_cast<double>(kCarveEdgeBand)}))) +
+                    2;
+    const cv::Rect roi =
+        cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
+        cv::Rect(0, 0, alpha.cols, alpha.rows);
+    const cv::Mat carried =
+        CarryReferenceMask(reference[start + nearest[t]], targets,
+                           RestorePerspective(result.perspective, nearest[t],
+                                              synthesizer.PartnerPoints(traj[t]).colwise() +
+                                                  (untravelled[t] - looped_shift[t])),
+                           roi, alpha.size(), 4);
+    return CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
+  };
+  // The photo's parts that the reference's start frame already leaves out
+  // (a stouter body, another pose of the arms, a mask that took some
+  // background): 255 there, as an image to carry with the texture.
+  cv::Mat start_excess;
+  if (options.carve && options.carve_from_start) {
+    cv::Mat rest = photo_mask > 127;
+    const cv::Mat keep0 = CarveFrame(0, synthesizer.Synthesize(traj[0], traj[0], {0, 0}), rest);
+    if (!keep0.empty()) {
+      // Grown by a few pixels, so that no seam opens between it and what
+      // the carving keeps.
+      cv::Mat excess = rest & (keep0 < 128);
+      cv::dilate(excess, excess, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7)));
+      cv::cvtColor(excess, start_excess, cv::COLOR_GRAY2BGR);
+    }
+  }
   struct Made {
     cv::Mat frame, mask;
     double outside = 0;  // the share of mesh vertices outside the picture
@@ -391,25 +430,17 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
         // The photo's own silhouette: holes (feet that touch enclose one)
         // are not in its outer contour, so not in the mesh.
         cv::GaussianBlur(photo_mask, keep, cv::Size(0, 0), 0.5);
-      } else if (const cv::Rect box = cv::boundingRect(alpha); box.area() > 0) {
-        // Where the reference shows background inside the moved photo
-        // (legs that touch in the photo and part in the motion, holes), the
-        // photo is cut.
-        const int pad =
-            static_cast<int>(std::ceil(std::max({static_cast<double>(options.carve_margin),
-                                                 std::abs(result.carve_inner_margin),
-                                                 static_cast<double>(kCarveEdgeBand)}))) +
-            2;
-        const cv::Rect roi =
-            cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
-            cv::Rect(0, 0, alpha.cols, alpha.rows);
-        const cv::Mat carried =
-            CarryReferenceMask(reference[start + nearest[t]], targets,
-                               RestorePerspective(result.perspective, nearest[t],
-                                                  synthesizer.PartnerPoints(traj[t]).colwise() +
-                                                      (untravelled[t] - looped_shift[t])),
-                               roi, alpha.size(), 4);
-        keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
+      } else if (!(keep = CarveFrame(t, targets, alpha)).empty()) {
+        if (!start_excess.empty()) {
+          // What the carving would already cut from the photo at the start
+          // stays (the photo is the first frame): carried to this frame.
+          cv::Mat carried_excess;
+          TextureOptions one;
+          one.supersample = 1;
+          cv::extractChannel(RenderTexture(start_excess, mesh, vertices, photo.size(), one),
+                             carried_excess, 0);
+          keep = cv::max(keep, carried_excess);
+        }
         cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
       }
       if (!keep.empty()) {

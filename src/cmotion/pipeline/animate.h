@@ -49,6 +49,11 @@ struct AnimateOptions {
   /// in pipeline/carve.h): a slimmer photo gets wider gaps (a stouter one
   /// the reference's, not narrower: that closes narrow gaps).
   bool carve = true;
+  /// Only what the reference leaves out after its start frame is cut: the
+  /// parts of the photo its start frame already leaves out (a stouter
+  /// body, arms held otherwise, background in the photo's mask) are carried
+  /// along uncut, so that frame 1 continues the photo.
+  bool carve_from_start = true;
   int carve_margin = 2;
   double carve_width_gain = 1.5;
   /// Draw the deformed mesh on the frames (white; the contour in red). The

@@ -181,5 +181,54 @@ TEST(Animate, TheFramesAreTheSameWhateverTheThreadCount) {
   }
 }
 
+// A photo whose mask took a piece of background beside the person (as an
+// automatic cut of a real photo does): the reference's start frame leaves
+// that piece out. Carved wherever the reference shows background, it is cut
+// away at frame 1 (the area jumping); carried from the start, frame 1
+// continues the photo.
+TEST(Animate, FrameOneContinuesAPhotoTheReferenceStartLeavesPartOf) {
+  puppet::SequenceOptions ro;
+  ro.frames = 12;
+  ro.render.size = cv::Size(480, 300);
+  ro.render.background = puppet::Background::kPlain;
+  const puppet::Sequence ref = puppet::GenerateSequence(ro);
+  std::vector<cv::Mat> masks;
+  for (const puppet::Pose& pose : ref.poses) {
+    cv::Mat mask;
+    puppet::RenderPose(pose, ro.render, nullptr, &mask);
+    masks.push_back(mask);
+  }
+  puppet::SequenceOptions po = ro;
+  po.body = puppet::BodyPreset("stocky");
+  po.frames = 1;
+  cv::Mat image, mask;
+  puppet::RenderPose(puppet::GenerateSequence(po).poses[0], po.render, &image, &mask);
+  cv::cvtColor(image, image, cv::COLOR_BGRA2BGR, 3);
+  const cv::Rect body = cv::boundingRect(mask);
+  mask(cv::Rect(body.x + body.width - 4, body.y + body.height / 4, 40, body.height / 3)).setTo(255);
+  auto run = [&](bool from_start) {
+    AnimateOptions options;
+    options.travel = 0;
+    options.carve_from_start = from_start;
+    options.background = BackgroundMode::kTransparent;
+    const AnimateResult r = Animate(image, mask, masks, {}, options);
+    return std::pair(
+        cv::countNonZero(r.masks[1]) / static_cast<double>(cv::countNonZero(r.masks[0])),
+        FindProblems(r.checks));
+  };
+  const auto [carried, carried_found] = run(true);
+  const auto [cut, cut_found] = run(false);
+  RecordProperty("frame_one_area",
+                 std::to_string(carried) + " carried, " + std::to_string(cut) + " cut");
+  EXPECT_GT(carried, 0.93);
+  EXPECT_LT(cut, carried - 0.05);
+  const auto area_jump_at_one = [](const std::vector<SelfCheckFinding>& found) {
+    for (const SelfCheckFinding& f : found)
+      if (f.frame == 1 && f.what == "area") return true;
+    return false;
+  };
+  EXPECT_FALSE(area_jump_at_one(carried_found));
+}
+
 }  // namespace
 }  // namespace cmotion
