@@ -392,6 +392,17 @@ expect_bad_input "animate onto reference" "" -- "$bin" animate --image "$work/ph
 python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["benchmarks"]; assert b and b[0]["name"].startswith("BM_LapjvRandom/200")' "$work/bench.json" \
   && pass || fail "bench JSON"
 expect_bad_input "bench unknown filter" "" -- "$bin" bench --filter 'NoSuchBenchmark' --repetitions 1
+"$bin" bench --table --repetitions 1 --frames 8 --threads 2 >"$work/table.txt" && python3 - "$work/table.txt" <<'PY' && pass || fail "bench --table: $(cat "$work/table.txt")"
+import re, sys
+text = open(sys.argv[1]).read()
+rows = re.findall(r"^(\d+x\d+) +\d+ \|(.*)$", text, re.M)
+assert [r[0] for r in rows] == ["549x554", "552x376", "300x387", "556x818", "500x333"], rows
+for size, rest in rows:
+    nums = [float(v.rstrip("x")) for v in rest.replace("|", " ").split()]
+    assert len(nums) == 14 and all(v > 0 for v in nums), (size, nums)
+assert re.search(r"^ +1 .*\n +2 .*x one thread$", text, re.M), text
+PY
+expect_bad_input "bench --table bad threads" "" -- "$bin" bench --table --threads -1
 expect_bad_input "measure unknown" "" -- "$bin" measure everything
 # The synthesis study, short: every motion x body; the adult driving itself
 # must come back close to its own masks (measured 0.94 at 6 frames, 100

@@ -58,7 +58,7 @@ cmotion_add_library(cmotion_pipeline
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
           eval/manifold_study.cc eval/synthesis_study.cc eval/repair_study.cc
-          eval/segmentation_study.cc eval/photo_person_study.cc
+          eval/segmentation_study.cc eval/photo_person_study.cc eval/speed_table.cc
   DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet cmotion_synth
        cmotion_pipeline cmotion_segment)
 

@@ -359,6 +359,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   t0 = Clock::now();
   cv::Mat background = made_background.get();
   result.timings.background = Since(t0);
+  t0 = Clock::now();
   TextureOptions to;
   to.supersample = options.supersample;
   const int frames = static_cast<int>(traj.size());

@@ -1,0 +1,187 @@
+#include "cmotion/eval/speed_table.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cmotion/contour/contour.h"
+#include "cmotion/core/check.h"
+#include "cmotion/manifold/contour_manifold.h"
+#include "cmotion/manifold/isomap_lle.h"
+#include "cmotion/match/trajectories.h"
+#include "cmotion/puppet/sequence.h"
+#include "cmotion/render/arap.h"
+#include "cmotion/render/mesh.h"
+#include "cmotion/render/texture.h"
+
+namespace cmotion {
+
+void SpeedTableOptions::Check() const {
+  CMOTION_CHECK_GE(repetitions, 1);
+  CMOTION_CHECK_GE(frames, 3);
+  CMOTION_CHECK_GE(points, 16);
+  CMOTION_CHECK_GE(shared_points, 16);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The median over `repetitions` runs of `work`, in milliseconds.
+double MedianMs(int repetitions, const std::function<void()>& work) {
+  std::vector<double> ms;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto t0 = Clock::now();
+    work();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + static_cast<long>(ms.size() / 2), ms.end());
+  return ms[ms.size() / 2];
+}
+
+struct Inputs {
+  std::vector<cv::Mat> reference;  // masks
+  cv::Mat photo, photo_mask;
+  cv::Mat photo_next;  // the photo's body one walk frame on (the OMS targets)
+  int stature = 0;
+};
+
+Inputs MakeInputs(cv::Size size, int frames) {
+  Inputs in;
+  puppet::SequenceOptions o;
+  o.frames = frames;
+  o.timing.travel = 0.3;
+  o.render.size = size;
+  o.render.background = puppet::Background::kPlain;
+  in.reference = puppet::RenderSequence(o).masks;
+  puppet::SequenceOptions p = o;
+  p.frames = 2;
+  p.body = puppet::BodyPreset("stocky");
+  p.render.background = puppet::Background::kTextured;
+  const puppet::RenderedSequence photo = puppet::RenderSequence(p, true);
+  in.photo = photo.images[0];
+  in.photo_mask = photo.masks[0];
+  in.photo_next = photo.masks[1];
+  in.stature = cv::boundingRect(in.reference[0]).height;
+  return in;
+}
+
+std::vector<Contour> Contours(const std::vector<cv::Mat>& masks, int points) {
+  ContourOptions co;
+  co.points = points;
+  std::vector<Contour> out;
+  for (const cv::Mat& m : masks) out.push_back(ExtractContour(m, co));
+  return out;
+}
+
+Neighbourhoods GraphNeighbours(int frames, int points) {
+  const Eigen::SparseMatrix<double> g = ContourGraph(frames, points);
+  Neighbourhoods neighbours(static_cast<std::size_t>(g.cols()));
+  for (int col = 0; col < g.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(g, col); it; ++it) {
+      neighbours[static_cast<std::size_t>(it.col())].push_back(static_cast<int>(it.row()));
+    }
+  }
+  return neighbours;
+}
+
+}  // namespace
+
+std::vector<SpeedRow> MeasureTableOne(const SpeedTableOptions& options) {
+  options.Check();
+  std::vector<SpeedRow> rows;
+  const double m = options.frames;
+  for (const cv::Size& size : options.sizes) {
+    const Inputs in = MakeInputs(size, options.frames);
+    SpeedRow row;
+    row.size = size;
+    row.stature = in.stature;
+    // CMC as animate builds it: the reference's contours, the chained
+    // correspondence, the manifold.
+    row.cmc_olpp = MedianMs(options.repetitions,
+                            [&] {
+                              const auto traj =
+                                  ChainTrajectories(Contours(in.reference, options.points), {},
+                                                    ChainMode::kOwnSamples);
+                              ContourManifold manifold(traj, {});
+                              (void)manifold.embedding();
+                            }) /
+                   m;
+    // The three embeddings on the same trajectories and graph: the shared
+    // part (contours, correspondence) timed once, each method's own part
+    // (features, embedding) on top.
+    std::vector<Points2> traj;
+    const double shared = MedianMs(options.repetitions, [&] {
+      traj = ChainTrajectories(Contours(in.reference, options.shared_points), {},
+                               ChainMode::kOwnSamples);
+    });
+    const Neighbourhoods neighbours = GraphNeighbours(options.frames, options.shared_points);
+    row.cmc_shared[0] =
+        (shared + MedianMs(options.repetitions, [&] { ContourManifold manifold(traj, {}); })) / m;
+    row.cmc_shared[1] =
+        (shared + MedianMs(options.repetitions,
+                           [&] { (void)IsomapEmbedding(NodeFeatures(traj, {}), neighbours, 6); })) /
+        m;
+    row.cmc_shared[2] =
+        (shared + MedianMs(options.repetitions,
+                           [&] { (void)LleEmbedding(NodeFeatures(traj, {}), neighbours, 6); })) /
+        m;
+    // OMS: the photo's mesh moved to its body's next walk posture (the
+    // handles' targets), ARAP and texture, per frame.
+    ContourOptions co;
+    co.points = options.points;
+    const Contour c0 = ExtractContour(in.photo_mask, co);
+    const TriangleMesh mesh = TriangulateContour(c0);
+    std::vector<int> handles(static_cast<std::size_t>(mesh.boundary_handles));
+    for (int i = 0; i < mesh.boundary_handles; ++i) handles[static_cast<std::size_t>(i)] = i;
+    const ArapDeformer arap(mesh, handles);
+    const Points2 targets = ExtractContour(in.photo_next, co);
+    row.vertices = static_cast<int>(mesh.vertices.cols());
+    for (int supersample : {2, 1}) {
+      TextureOptions to;
+      to.supersample = supersample;
+      const double ms = MedianMs(std::max(options.repetitions, 20), [&] {
+        const Points2 v = arap.Solve(targets);
+        (void)RenderTexture(in.photo, mesh, v, in.photo.size(), to);
+      });
+      (supersample == 2 ? row.oms : row.oms_plain) = ms;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+const std::vector<PaperRow>& PaperTableOne() {
+  static const std::vector<PaperRow> rows = {{{549, 554}, 14.22, 2.36, 0.60, 1.658},
+                                             {{552, 376}, 108.47, 2.28, 0.26, 2.232},
+                                             {{300, 387}, 66.92, 2.40, 0.45, 1.587},
+                                             {{556, 818}, 65.84, 2.34, 0.63, 3.585},
+                                             {{500, 333}, 68.13, 2.52, 0.57, 2.103}};
+  return rows;
+}
+
+EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions) {
+  const Inputs in = MakeInputs(size, frames);
+  AnimateOptions options;
+  options.threads = threads;
+  std::vector<EndToEndRun> runs;
+  for (int r = 0; r < std::max(1, repetitions); ++r) {
+    EndToEndRun run;
+    run.threads = threads;
+    const auto t0 = Clock::now();
+    const AnimateResult result =
+        AnimateTo(in.photo, in.photo_mask, in.reference, {}, options,
+                  [&](int, const cv::Mat&, const cv::Mat&) { ++run.frames; });
+    run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    run.timings = result.timings;
+    runs.push_back(run);
+  }
+  std::nth_element(
+      runs.begin(), runs.begin() + static_cast<long>(runs.size() / 2), runs.end(),
+      [](const EndToEndRun& a, const EndToEndRun& b) { return a.seconds < b.seconds; });
+  return runs[runs.size() / 2];
+}
+
+}  // namespace cmotion

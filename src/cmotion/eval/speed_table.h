@@ -1,0 +1,59 @@
+// The paper's Table I on the figure generator's inputs: per-frame times of
+// the contour manifold's construction (CMC) with OLPP, Isomap and LLE, and
+// of the object motion synthesis (OMS), at the paper's five object sizes;
+// and animate end to end at one and several threads.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "cmotion/pipeline/animate.h"
+
+namespace cmotion {
+
+struct SpeedTableOptions {
+  int repetitions = 5;  // each time the median of this many runs
+  int frames = 20;      // reference frames m
+  int points = 200;     // contour points n of the OLPP column (animate's)
+  /// n of the three-method columns: Isomap's geodesics and LLE's
+  /// eigenproblem are dense in the m n nodes.
+  int shared_points = 50;
+  std::vector<cv::Size> sizes = {{549, 554}, {552, 376}, {300, 387}, {556, 818}, {500, 333}};
+  void Check() const;
+};
+
+/// Milliseconds per frame, medians.
+struct SpeedRow {
+  cv::Size size;
+  int stature = 0;                   // the figure's height in pixels
+  double cmc_olpp = 0;               // contours, chained correspondence, OLPP manifold; n = points
+  double cmc_shared[3] = {0, 0, 0};  // OLPP, Isomap, LLE on the same trajectories, n = shared
+  double oms = 0;                    // ARAP solve and texture (2 x 2 supersampling)
+  double oms_plain = 0;              // the same, one sample per pixel
+  int vertices = 0;                  // of the photo's mesh
+};
+
+/// One row per size. The reference is the adult figure walking (travel 0.3),
+/// the photo the stocky figure's first frame, both at that size.
+std::vector<SpeedRow> MeasureTableOne(const SpeedTableOptions& options);
+
+/// The paper's Table I (seconds per frame): Isomap, LLE, ours (CMC) and OMS.
+struct PaperRow {
+  cv::Size size;
+  double isomap, lle, cmc, oms;
+};
+const std::vector<PaperRow>& PaperTableOne();
+
+/// Animate end to end, frames handed to a sink that keeps nothing: the
+/// median over `repetitions` runs of the whole call, and that run's stage
+/// times.
+struct EndToEndRun {
+  int threads = 1;
+  int frames = 0;
+  double seconds = 0;
+  AnimateTimings timings;
+};
+EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions);
+
+}  // namespace cmotion
