@@ -48,11 +48,11 @@ struct Inputs {
   int stature = 0;
 };
 
-Inputs MakeInputs(cv::Size size, int frames) {
+Inputs MakeInputs(cv::Size size, int frames, double travel) {
   Inputs in;
   puppet::SequenceOptions o;
   o.frames = frames;
-  o.timing.travel = 0.3;
+  o.timing.travel = travel;
   o.render.size = size;
   o.render.background = puppet::Background::kPlain;
   in.reference = puppet::RenderSequence(o).masks;
@@ -94,7 +94,7 @@ std::vector<SpeedRow> MeasureTableOne(const SpeedTableOptions& options) {
   std::vector<SpeedRow> rows;
   const double m = options.frames;
   for (const cv::Size& size : options.sizes) {
-    const Inputs in = MakeInputs(size, options.frames);
+    const Inputs in = MakeInputs(size, options.frames, 0.3);
     SpeedRow row;
     row.size = size;
     row.stature = in.stature;
@@ -163,7 +163,8 @@ const std::vector<PaperRow>& PaperTableOne() {
 }
 
 EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions) {
-  const Inputs in = MakeInputs(size, frames);
+  // On the spot: a long reference would walk out of the picture.
+  const Inputs in = MakeInputs(size, frames, 0);
   AnimateOptions options;
   options.threads = threads;
   std::vector<EndToEndRun> runs;

@@ -45,7 +45,7 @@ struct PaperRow {
 };
 const std::vector<PaperRow>& PaperTableOne();
 
-/// Animate end to end, frames handed to a sink that keeps nothing: the
+/// Animate end to end (the walk on the spot), frames handed to a sink that keeps nothing: the
 /// median over `repetitions` runs of the whole call, and that run's stage
 /// times.
 struct EndToEndRun {
