@@ -398,7 +398,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   if (options.carve && options.carve_from_start) {
     cv::Mat rest = photo_mask > 127;
     const cv::Mat keep0 = CarveFrame(0, synthesizer.Synthesize(traj[0], traj[0], {0, 0}), rest);
-    if (!keep0.empty()) {
+    if (!keep0.empty() && cv::countNonZero(rest & (keep0 < 128)) > 0) {
       // Grown by a few pixels, so that no seam opens between it and what
       // the carving keeps.
       cv::Mat excess = rest & (keep0 < 128);
@@ -406,6 +406,12 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
       cv::cvtColor(excess, start_excess, cv::COLOR_GRAY2BGR);
     }
   }
+  // The self-check's figures of each reference frame the output follows.
+  std::vector<SilhouetteFigures> reference_figures(m.size());
+  ParallelFor(
+      static_cast<int>(m.size()),
+      [&](int k) { reference_figures[k] = MeasureSilhouette(reference[start + k]); },
+      options.threads);
   struct Made {
     cv::Mat frame, mask;
     double outside = 0;  // the share of mesh vertices outside the picture
@@ -450,7 +456,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
       }
     }
     made->mask = alpha > 127;
-    made->check = {MeasureSilhouette(made->mask), MeasureSilhouette(reference[start + nearest[t]])};
+    made->check = {MeasureSilhouette(made->mask), reference_figures[nearest[t]]};
     made->frame = person;
     if (options.background != BackgroundMode::kTransparent) {
       cv::cvtColor(CompositeOver(person, background), made->frame, cv::COLOR_BGR2BGRA);

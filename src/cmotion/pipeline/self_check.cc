@@ -31,20 +31,20 @@ int CountPieces(const cv::Mat& binary, int connectivity, int least, bool skip_to
 SilhouetteFigures MeasureSilhouette(const cv::Mat& mask) {
   CV_Assert(mask.type() == CV_8UC1);
   SilhouetteFigures f;
-  const cv::Mat on = mask != 0;
-  f.area = cv::countNonZero(on);
-  if (f.area == 0) return f;
-  const cv::Rect box = cv::boundingRect(on);
+  const cv::Rect box = cv::boundingRect(mask);
+  if (box.area() == 0) return f;
   f.top = box.y;
   f.bottom = box.y + box.height - 1;
   f.at_border =
       box.x == 0 || box.y == 0 || box.x + box.width == mask.cols || box.y + box.height == mask.rows;
-  f.components = CountPieces(on, 8, std::max(12, f.area / 200), false);
-  // Holes: the background's pieces inside the person's box (one pixel of
-  // margin) that do not reach that margin.
+  // Everything else inside the person's box with a pixel of margin: the
+  // background's pieces there that do not reach the margin are holes.
   const cv::Rect padded = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) &
                           cv::Rect(0, 0, mask.cols, mask.rows);
-  cv::Mat background = on(padded) == 0;
+  const cv::Mat on = mask(padded) != 0;
+  f.area = cv::countNonZero(on);
+  f.components = CountPieces(on, 8, std::max(12, f.area / 200), false);
+  const cv::Mat background = on == 0;
   f.holes = CountPieces(background, 4, std::max(12, f.area / 500), true);
   return f;
 }
