@@ -351,6 +351,23 @@ assert edge and min(edge) >= 1, check["findings"]
 assert all(c["ours"]["at_border"] for c in (check["frames"][k] for k in edge))
 assert "warning: self-check: " in warn and "at the edge at %d" % min(edge) in warn, warn
 PY2
+# --canvas fit grows the frames so that the same run stays whole in them.
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/a" --output "$work/anim_fit" --travel 5 --canvas fit -q 2>"$work/warn_fit" && pass || fail "animate --canvas fit"
+python3 - "$work/anim_fit" "$work/anim_far" "$work/warn_fit" <<'PY2' && pass || fail "animate --canvas fit: $(cat "$work/warn_fit")"
+import glob, json, struct, sys
+def size(png):
+    with open(png, "rb") as f:
+        return struct.unpack(">II", f.read(24)[16:24])
+fit, far = json.load(open(sys.argv[1] + "/run.json")), json.load(open(sys.argv[2] + "/run.json"))
+assert fit["leaves_picture_at"] == -1 and fit["canvas"]["mode"] == "fit", fit["canvas"]
+assert not [f for f in fit["self_check"]["findings"] if f["what"] == "border"]
+frames = sorted(glob.glob(sys.argv[1] + "/frame_*.png"))
+w, h = size(frames[-1]); w0, h0 = size(sorted(glob.glob(sys.argv[2] + "/frame_*.png"))[-1])
+assert w > w0 and h >= h0 and all(size(f) == (w, h) for f in frames), (w, h, w0, h0)
+assert "leaves the picture" not in open(sys.argv[3]).read()
+PY2
+expect_bad_input "animate bad canvas" "$work/an12" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an12" --canvas huge
 python3 -c 'import json,sys; r = json.load(open(sys.argv[1])); assert r["leaves_picture_at"] == -1; assert not [f for f in r["self_check"]["findings"] if f["what"] == "border"]' "$work/anim_still/run.json" \
   && pass || fail "animate --travel 0 stays in the picture"
 expect_bad_input "animate bad travel" "$work/an11" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an11" --travel -1

@@ -176,6 +176,11 @@ int RunAnimate(int argc, char** argv) {
   bool no_carve = false;
   app.add_flag("--no-carve", no_carve,
                "keep the whole moved photo where the reference shows background inside it");
+  std::string canvas = "photo";
+  app.add_option("--canvas", canvas,
+                 "photo: the frames are the photo's size; fit: grown so that every frame holds "
+                 "the whole person (the background mirrored out to the new edges)")
+      ->capture_default_str();
   bool carve_absolute = false;
   app.add_flag("--carve-absolute", carve_absolute,
                "carve wherever the reference shows background, even what its start frame already "
@@ -238,6 +243,9 @@ int RunAnimate(int argc, char** argv) {
   options.synthesis.scale = !no_segment_scale;
   options.carve = !no_carve;
   options.carve_from_start = !carve_absolute;
+  if (canvas != "photo" && canvas != "fit")
+    throw InputError("--canvas", "expected photo or fit, got '" + canvas + "'");
+  options.canvas_fit = canvas == "fit";
   options.perspective = perspective == "auto";
   options.chain = chain == "anchored" ? ChainMode::kAnchored
                   : chain == "own"    ? ChainMode::kOwnSamples
@@ -409,6 +417,8 @@ int RunAnimate(int argc, char** argv) {
                            {"better_start", better_start}};
     }
     run["leaves_picture_at"] = result.leaves_picture_at;
+    run["canvas"] = {{"mode", canvas},
+                     {"offset", {result.canvas_offset.x, result.canvas_offset.y}}};
     nlohmann::json checked = nlohmann::json::array(), found = nlohmann::json::array();
     const auto figures = [](const SilhouetteFigures& f) {
       return nlohmann::json{{"area", f.area},     {"components", f.components},
@@ -451,8 +461,9 @@ int RunAnimate(int argc, char** argv) {
     // A warning, quiet or not: the frames are written, but the person is cut.
     std::cerr << "cmotion animate: warning: the person leaves the picture at frame "
               << result.leaves_picture_at
-              << (options.travel != 0 ? " (--travel 0 keeps them in place)"
-                                      : " (moving up or down with the reference)")
+              << (options.travel != 0
+                      ? " (--travel 0 keeps them in place, --canvas fit grows the picture)"
+                      : " (moving up or down with the reference; --canvas fit grows the picture)")
               << "\n";
   }
   if (pose_far) {

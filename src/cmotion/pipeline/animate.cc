@@ -169,6 +169,10 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   options.Check();
   CMOTION_CHECK(photo.type() == CV_8UC3 || photo.type() == CV_8UC4);
   CMOTION_CHECK(photo_mask.type() == CV_8UC1 && photo_mask.size() == photo.size());
+  CMOTION_CHECK(options.background_image.empty() ||
+                (options.background_image.type() == CV_8UC3 &&
+                 options.background_image.size() == photo.size()))
+      << "AnimateOptions.background_image: CV_8UC3, the photo's size";
   if (reference.size() < 2) throw InputError("--reference", "needs at least two frames");
   CMOTION_CHECK(reference_images.empty() || reference_images.size() == reference.size())
       << "one reference image per mask";
@@ -190,6 +194,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   else
     photo_bgr = photo;
   const auto make_background = [&]() -> cv::Mat {
+    if (!options.background_image.empty()) return options.background_image;
     switch (options.background) {
       case BackgroundMode::kInpaint:
       case BackgroundMode::kSmooth:
@@ -204,8 +209,10 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
     }
     return {};
   };
+  // (Not begun when the canvas may grow: that run makes its own.)
   std::future<cv::Mat> made_background =
-      std::async(ThreadCount(options.threads) > 1 ? std::launch::async : std::launch::deferred,
+      std::async(ThreadCount(options.threads) > 1 && !options.canvas_fit ? std::launch::async
+                                                                         : std::launch::deferred,
                  make_background);
 
   auto t0 = Clock::now();
@@ -335,6 +342,49 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
       traj[t].colwise() -= untravelled[t];
       root[t] -= untravelled[t];
     }
+  }
+  // A canvas grown to hold every frame: the photo, its mask and its
+  // background padded, and the whole run made again on them (the photo's
+  // contour, so every target, moves with the padding).
+  if (options.canvas_fit) {
+    cv::Rect2d extent(0, 0, photo.cols, photo.rows);
+    for (std::size_t t = 0; t < traj.size(); ++t) {
+      const Points2 p = synthesizer.Synthesize(traj[0], traj[t], root[t] - root[0]);
+      if (p.cols() == 0) continue;
+      const Eigen::Vector2d lo = p.rowwise().minCoeff(), hi = p.rowwise().maxCoeff();
+      extent |= cv::Rect2d(lo.x(), lo.y(), hi.x() - lo.x(), hi.y() - lo.y());
+    }
+    constexpr int kMargin = 4;
+    const auto grow = [](double beyond) {
+      return beyond > 0 ? static_cast<int>(std::ceil(beyond)) + kMargin : 0;
+    };
+    const int left = grow(-extent.x), top = grow(-extent.y),
+              right = grow(extent.br().x - photo.cols), bottom = grow(extent.br().y - photo.rows);
+    constexpr int kMostSide = 8192;
+    if (photo.cols + left + right > kMostSide || photo.rows + top + bottom > kMostSide) {
+      throw InputError("--canvas", "the frames would need a canvas over " +
+                                       std::to_string(kMostSide) +
+                                       " pixels a side (--travel 0 keeps the person in place)");
+    }
+    AnimateOptions grown = options;
+    grown.canvas_fit = false;
+    cv::Mat padded_photo, padded_mask;
+    cv::copyMakeBorder(photo, padded_photo, top, bottom, left, right, cv::BORDER_REFLECT);
+    cv::copyMakeBorder(photo_mask, padded_mask, top, bottom, left, right, cv::BORDER_CONSTANT,
+                       cv::Scalar(0));
+    const cv::Mat background = make_background();
+    if (!background.empty()) {
+      // The background (the person's place filled) mirrored out to the new
+      // edges; a colour stays a colour.
+      cv::copyMakeBorder(
+          background, grown.background_image, top, bottom, left, right,
+          options.background == BackgroundMode::kColour ? cv::BORDER_CONSTANT : cv::BORDER_REFLECT,
+          options.colour);
+    }
+    AnimateResult padded =
+        AnimateTo(padded_photo, padded_mask, reference, reference_images, grown, sink, progress);
+    padded.canvas_offset = cv::Point(left, top);
+    return padded;
   }
   // Where the sides of the carved gaps lie, from the two bodies' widths: a
   // slimmer photo's gaps are widened (by at most 5% of its height); a

@@ -98,6 +98,14 @@ struct AnimateOptions {
   /// place, 0.5 half as far. Its vertical motion (a squat's hips going
   /// down, a jump) is kept whatever the travel.
   double travel = 1.0;
+  /// Grow the canvas so that every frame holds the whole person: the photo
+  /// padded on the sides the motion goes past (its background mirrored out
+  /// to the new edges); AnimateResult::canvas_offset says where the photo's
+  /// corner is.
+  bool canvas_fit = false;
+  /// When set (a CV_8UC3 image of the photo's size): the frames are
+  /// composited over it, whatever `background` says.
+  cv::Mat background_image;
   /// Resample on the contour manifold (its back-projected postures) rather
   /// than linearly between the trajectories' own frames.
   bool resample_on_manifold = false;
@@ -153,6 +161,9 @@ struct AnimateResult {
   /// of the deformed mesh's vertices past its edge (by more than 2 px) than
   /// in the photo itself; -1: never.
   int leaves_picture_at = -1;
+  /// Where the photo's top-left corner is in the frames (AnimateOptions::
+  /// canvas_fit; (0, 0) when the canvas is the photo's).
+  cv::Point canvas_offset{0, 0};
   /// The reference's cycle (found when the output plays past its end), and
   /// whether it was played round again.
   MotionCycle cycle;
