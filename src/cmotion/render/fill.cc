@@ -18,6 +18,7 @@ void FillOptions::Check() const {
   CMOTION_CHECK_GE(fine_rounds, 1);
   CMOTION_CHECK_GE(passes, 1);
   CMOTION_CHECK_GT(coarsest_depth, 0.0);
+  CMOTION_CHECK_GE(most_refined, 1);
 }
 
 namespace {
@@ -257,7 +258,13 @@ cv::Mat FillHole(const cv::Mat& image, const cv::Mat& hole, const FillOptions& o
   std::mt19937_64 random(options.seed);
   cv::Mat filled, matches;
   const int levels = static_cast<int>(images.size());
-  for (int l = levels - 1; l >= 0; --l) {
+  // The finest level refined: the first whose hole is small enough (the
+  // coarsest always).
+  int finest = 0;
+  while (finest < levels - 1 &&
+         cv::countNonZero(holes[static_cast<size_t>(finest)]) > options.most_refined)
+    ++finest;
+  for (int l = levels - 1; l >= finest; --l) {
     cv::Mat start = images[static_cast<size_t>(l)].clone();
     const cv::Mat& h = holes[static_cast<size_t>(l)];
     if (filled.empty()) {
@@ -289,6 +296,7 @@ cv::Mat FillHole(const cv::Mat& image, const cv::Mat& hole, const FillOptions& o
     matches = completion.Matches();
     filled = level.image(cv::Rect(r, r, level.size.width, level.size.height)).clone();
   }
+  if (finest > 0) cv::resize(filled, filled, image.size(), 0, 0, cv::INTER_LINEAR);
   cv::Mat out;
   filled.convertTo(out, CV_8UC3);
   image.copyTo(out, binary == 0);

@@ -26,6 +26,10 @@ struct FillOptions {
   /// far from known pixels (or the image's short side would fall below
   /// four patches).
   double coarsest_depth = 4.0;
+  /// Levels whose hole has more pixels than this are not refined: the
+  /// finest level that is is scaled up into the hole (a large photo's fill
+  /// a little softer, in a second or two instead of ten).
+  int most_refined = 60000;
   std::uint64_t seed = 1;
   void Check() const;
 };

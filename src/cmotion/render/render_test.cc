@@ -208,6 +208,13 @@ TEST(FillHole, ContinuesAPatternThatSmoothInpaintingSmears) {
   RecordProperty("psnr", std::to_string(ours) + " vs telea " + std::to_string(telea));
   EXPECT_GT(ours, telea + 4.0) << ours << " vs " << telea;
   EXPECT_GT(ours, 24.0);
+  // A hole too large to refine at full size (as a large photo's is) is
+  // filled at a coarser level and scaled up into it: softer, still the
+  // pattern.
+  FillOptions coarse;
+  coarse.most_refined = 1000;
+  const double scaled = PsnrInside(FillHole(s.cut, s.hole, coarse), s.truth, s.hole);
+  EXPECT_GT(scaled, telea + 2.0) << scaled << " vs " << telea;
   // Outside the hole the image is untouched.
   cv::Mat outside;
   cv::absdiff(filled, s.cut, outside);
