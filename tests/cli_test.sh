@@ -420,6 +420,7 @@ for size, rest in rows:
 assert re.search(r"^ +1 .*\n +2 .*x one thread$", text, re.M), text
 PY
 expect_bad_input "bench --table bad threads" "" -- "$bin" bench --table --threads -1
+expect_bad_input "bench --plots without --scaling" "$work/plots_none" -- "$bin" bench --table --plots "$work/plots_none"
 expect_bad_input "measure unknown" "" -- "$bin" measure everything
 # The synthesis study, short: every motion x body; the adult driving itself
 # must come back close to its own masks (measured 0.94 at 6 frames, 100

@@ -185,4 +185,51 @@ EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int r
   return runs[runs.size() / 2];
 }
 
+std::vector<ScalingRow> MeasureScaling(const std::string& what, int repetitions) {
+  std::vector<ScalingRow> rows;
+  const cv::Size base(556, 818);
+  const auto cmc = [&](const Inputs& in, int points) {
+    return MedianMs(repetitions,
+                    [&] {
+                      const auto traj = ChainTrajectories(Contours(in.reference, points), {},
+                                                          ChainMode::kOwnSamples);
+                      ContourManifold manifold(traj, {});
+                      (void)manifold.embedding();
+                    }) /
+           static_cast<double>(in.reference.size());
+  };
+  const auto oms = [&](const Inputs& in, int points) {
+    ContourOptions co;
+    co.points = points;
+    const Contour c0 = ExtractContour(in.photo_mask, co);
+    const TriangleMesh mesh = TriangulateContour(c0);
+    std::vector<int> handles(static_cast<std::size_t>(mesh.boundary_handles));
+    for (int i = 0; i < mesh.boundary_handles; ++i) handles[static_cast<std::size_t>(i)] = i;
+    const ArapDeformer arap(mesh, handles);
+    const Points2 targets = ExtractContour(in.photo_next, co);
+    TextureOptions to;
+    return MedianMs(std::max(repetitions, 10), [&] {
+      const Points2 v = arap.Solve(targets);
+      (void)RenderTexture(in.photo, mesh, v, in.photo.size(), to);
+    });
+  };
+  if (what == "points") {
+    const Inputs in = MakeInputs(base, 20, 0.3);
+    for (int n : {100, 200, 400, 800}) rows.push_back({n, cmc(in, n), oms(in, n)});
+  } else if (what == "frames") {
+    for (int m : {25, 50, 100, 200, 400}) {
+      const Inputs in = MakeInputs(base, m, 0);
+      rows.push_back({m, cmc(in, 200), oms(in, 200)});
+    }
+  } else {
+    CMOTION_CHECK(what == "size") << "MeasureScaling: points, frames or size";
+    for (int percent : {50, 100, 150, 200}) {
+      const cv::Size size(base.width * percent / 100, base.height * percent / 100);
+      const Inputs in = MakeInputs(size, 20, 0.3);
+      rows.push_back({percent, cmc(in, 200), oms(in, 200)});
+    }
+  }
+  return rows;
+}
+
 }  // namespace cmotion

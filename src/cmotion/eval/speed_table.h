@@ -4,6 +4,7 @@
 // and animate end to end at one and several threads.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -55,5 +56,15 @@ struct EndToEndRun {
   AnimateTimings timings;
 };
 EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions);
+
+/// Per-frame costs (ms, medians, one core) as one input grows, the others
+/// as in Table I's 556 x 818 row: `what` = "points" (contour points n:
+/// 100-800), "frames" (reference frames m: 25-400, the walk on the spot) or
+/// "size" (the photo and reference at 50-200 % of 556 x 818).
+struct ScalingRow {
+  int value = 0;  // n, m, or the size in percent
+  double cmc = 0, oms = 0;
+};
+std::vector<ScalingRow> MeasureScaling(const std::string& what, int repetitions);
 
 }  // namespace cmotion

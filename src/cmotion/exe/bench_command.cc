@@ -1,17 +1,22 @@
 // cmotion bench: the Google Benchmark suite (bench/*.cc) built into the
 // binary, on one core.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
 #include "cmotion/core/parallel.h"
 #include "cmotion/eval/speed_table.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/io/image_io.h"
 
 #ifdef CMOTION_HAVE_BENCHMARKS
 #include <benchmark/benchmark.h>
@@ -20,8 +25,70 @@
 namespace cmotion {
 namespace {
 
+// A round step for about `count` ticks up to `top`: 1, 2 or 5 times a power
+// of ten.
+double TickStep(double top, int count) {
+  const double raw = std::max(top, 1e-9) / count;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double f : {1.0, 2.0, 5.0})
+    if (f * power >= raw) return f * power;
+  return 10 * power;
+}
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, v >= 10 || v == std::floor(v) ? "%.0f" : "%.1f", v);
+  return text;
+}
+
+// A line chart (from zero on both axes) of each series over `xs`, as a PNG.
+void WritePlot(const std::filesystem::path& file, const std::string& title,
+               const std::string& x_label, const std::vector<double>& xs,
+               const std::vector<std::pair<std::string, std::vector<double>>>& series) {
+  const int width = 640, height = 440, left = 64, right = 24, top = 84, bottom = 48;
+  cv::Mat canvas(height, width, CV_8UC3, cv::Scalar::all(255));
+  double x_top = *std::max_element(xs.begin(), xs.end()), y_top = 0;
+  for (const auto& s : series)
+    y_top = std::max(y_top, *std::max_element(s.second.begin(), s.second.end()));
+  const double x_step = TickStep(x_top, 5), y_step = TickStep(y_top, 5);
+  x_top = std::ceil(x_top / x_step) * x_step;
+  y_top = std::ceil(y_top / y_step) * y_step;
+  const auto at = [&](double x, double y) {
+    return cv::Point(
+        left + static_cast<int>(std::lround(x / x_top * (width - left - right))),
+        height - bottom - static_cast<int>(std::lround(y / y_top * (height - top - bottom))));
+  };
+  const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
+  const auto font = cv::FONT_HERSHEY_SIMPLEX;
+  for (double y = 0; y <= y_top + 1e-9; y += y_step) {
+    cv::line(canvas, at(0, y), at(x_top, y), grey, 1);
+    cv::putText(canvas, Number(y), at(0, y) + cv::Point(-44, 4), font, 0.4, black, 1, cv::LINE_AA);
+  }
+  for (double x = 0; x <= x_top + 1e-9; x += x_step) {
+    cv::line(canvas, at(x, 0), at(x, y_top), grey, 1);
+    cv::putText(canvas, Number(x), at(x, 0) + cv::Point(-10, 18), font, 0.4, black, 1, cv::LINE_AA);
+  }
+  cv::rectangle(canvas, at(0, y_top), at(x_top, 0), black, 1);
+  cv::putText(canvas, title, cv::Point(left, 20), font, 0.5, black, 1, cv::LINE_AA);
+  cv::putText(canvas, x_label, cv::Point(width / 2 - 80, height - 10), font, 0.45, black, 1,
+              cv::LINE_AA);
+  const std::vector<cv::Scalar> colours = {{200, 80, 0}, {0, 120, 220}, {60, 160, 60}};
+  std::vector<LegendEntry> legend;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const cv::Scalar& c = colours[k % colours.size()];
+    legend.push_back({c, series[k].first});
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const cv::Point p = at(xs[i], series[k].second[i]);
+      cv::circle(canvas, p, 3, c, cv::FILLED, cv::LINE_AA);
+      if (i > 0) cv::line(canvas, at(xs[i - 1], series[k].second[i - 1]), p, c, 2, cv::LINE_AA);
+    }
+  }
+  DrawLegend(&canvas, width - left - right, cv::Point(left, 32), legend);
+  WritePng(file, canvas);
+}
+
 // The paper's Table I beside ours, then animate end to end.
-int RunTable(int repetitions, int threads, int frames) {
+int RunTable(int repetitions, int threads, int frames, bool scaling, const std::string& plots) {
   cv::setNumThreads(1);
   SpeedTableOptions options;
   options.repetitions = repetitions;
@@ -69,6 +136,41 @@ int RunTable(int repetitions, int threads, int frames) {
     std::printf("\n");
     if (threads == 1) break;
   }
+  if (!scaling) return 0;
+  // How the per-frame costs grow with each input, the others as in the
+  // 556 x 818 row.
+  struct Axis {
+    const char* what;
+    const char* label;
+    const char* file;
+  };
+  for (const Axis& axis :
+       {Axis{"points", "contour points n", "scaling_points.png"},
+        Axis{"frames", "reference frames m", "scaling_frames.png"},
+        Axis{"size", "photo and reference size, % of 556 x 818", "scaling_size.png"}}) {
+    const std::vector<ScalingRow> grown = MeasureScaling(axis.what, repetitions);
+    std::printf("\nper frame, ms, as the %s grows%s\n%8s %9s %9s\n", axis.label,
+                std::string(axis.what) == "frames" ? " (the walk on the spot)" : "", axis.what,
+                "CMC", "OMS");
+    std::vector<double> xs, cmc, oms;
+    for (const ScalingRow& r : grown) {
+      std::printf("%8d %9.2f %9.2f\n", r.value, r.cmc, r.oms);
+      xs.push_back(r.value);
+      cmc.push_back(r.cmc);
+      oms.push_back(r.oms);
+    }
+    if (!plots.empty()) {
+      // Made once there is something to put in it.
+      std::error_code ec;
+      std::filesystem::create_directories(plots, ec);
+      if (ec) throw InputError("--plots", "cannot make the folder " + plots + ": " + ec.message());
+      WritePlot(
+          std::filesystem::path(plots) / axis.file,
+          std::string("cmotion: ms per frame against the ") + axis.label, axis.label, xs,
+          {{"CMC (contours, correspondence, OLPP)", cmc}, {"OMS (ARAP + texture, 2x2)", oms}});
+    }
+  }
+  if (!plots.empty()) std::printf("\nplots written to %s\n", plots.c_str());
   return 0;
 }
 
@@ -97,12 +199,24 @@ int RunBench(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--frames", frames, "--table: the end-to-end runs' reference frames")
       ->capture_default_str();
+  bool scaling = false;
+  std::string plots;
+  app.add_flag("--scaling", scaling,
+               "--table: then the per-frame costs as the contour points, the reference's length "
+               "and the frame size grow");
+  app.add_option("--plots", plots, "--table --scaling: write them as PNG plots into this folder");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   if (repetitions < 1 || repetitions > 1000) throw InputError("--repetitions", "must be 1..1000");
   if (threads < 0 || threads > 256) throw InputError("--threads", "must be 0..256");
   if (frames < 3 || frames > 2000) throw InputError("--frames", "must be 3..2000");
-  if (table) return RunTable(repetitions, ThreadCount(threads), frames);
+  if (!plots.empty()) {
+    if (!table || !scaling) throw InputError("--plots", "needs --table --scaling");
+    if (std::filesystem::exists(plots) && !std::filesystem::is_directory(plots))
+      throw InputError("--plots", plots + " is not a folder");
+  }
+  if (scaling && !table) throw InputError("--scaling", "needs --table");
+  if (table) return RunTable(repetitions, ThreadCount(threads), frames, scaling, plots);
 #ifdef CMOTION_HAVE_BENCHMARKS
   cv::setNumThreads(1);
   std::vector<std::string> args = {"cmotion bench", "--benchmark_filter=" + filter,
