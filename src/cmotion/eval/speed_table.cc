@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -87,6 +88,36 @@ Neighbourhoods GraphNeighbours(int frames, int points) {
   return neighbours;
 }
 
+// OMS: the photo's mesh moved to its body's next walk posture (the
+// handles' targets), ARAP and texture, per frame.
+class Oms {
+ public:
+  Oms(const Inputs& in, int points) : in_(in) {
+    ContourOptions co;
+    co.points = points;
+    mesh_ = TriangulateContour(ExtractContour(in.photo_mask, co));
+    std::vector<int> handles(static_cast<std::size_t>(mesh_.boundary_handles));
+    for (int i = 0; i < mesh_.boundary_handles; ++i) handles[static_cast<std::size_t>(i)] = i;
+    arap_.emplace(mesh_, handles);
+    targets_ = ExtractContour(in.photo_next, co);
+  }
+  int Vertices() const { return static_cast<int>(mesh_.vertices.cols()); }
+  double Ms(int supersample, int repetitions) const {
+    TextureOptions to;
+    to.supersample = supersample;
+    return MedianMs(repetitions, [&] {
+      const Points2 v = arap_->Solve(targets_);
+      (void)RenderTexture(in_.photo, mesh_, v, in_.photo.size(), to);
+    });
+  }
+
+ private:
+  const Inputs& in_;
+  TriangleMesh mesh_;
+  std::optional<ArapDeformer> arap_;
+  Points2 targets_;
+};
+
 }  // namespace
 
 std::vector<SpeedRow> MeasureTableOne(const SpeedTableOptions& options) {
@@ -128,26 +159,10 @@ std::vector<SpeedRow> MeasureTableOne(const SpeedTableOptions& options) {
         (shared + MedianMs(options.repetitions,
                            [&] { (void)LleEmbedding(NodeFeatures(traj, {}), neighbours, 6); })) /
         m;
-    // OMS: the photo's mesh moved to its body's next walk posture (the
-    // handles' targets), ARAP and texture, per frame.
-    ContourOptions co;
-    co.points = options.points;
-    const Contour c0 = ExtractContour(in.photo_mask, co);
-    const TriangleMesh mesh = TriangulateContour(c0);
-    std::vector<int> handles(static_cast<std::size_t>(mesh.boundary_handles));
-    for (int i = 0; i < mesh.boundary_handles; ++i) handles[static_cast<std::size_t>(i)] = i;
-    const ArapDeformer arap(mesh, handles);
-    const Points2 targets = ExtractContour(in.photo_next, co);
-    row.vertices = static_cast<int>(mesh.vertices.cols());
-    for (int supersample : {2, 1}) {
-      TextureOptions to;
-      to.supersample = supersample;
-      const double ms = MedianMs(std::max(options.repetitions, 20), [&] {
-        const Points2 v = arap.Solve(targets);
-        (void)RenderTexture(in.photo, mesh, v, in.photo.size(), to);
-      });
-      (supersample == 2 ? row.oms : row.oms_plain) = ms;
-    }
+    const Oms oms(in, options.points);
+    row.vertices = oms.Vertices();
+    row.oms = oms.Ms(2, std::max(options.repetitions, 20));
+    row.oms_plain = oms.Ms(1, std::max(options.repetitions, 20));
     rows.push_back(row);
   }
   return rows;
@@ -199,19 +214,7 @@ std::vector<ScalingRow> MeasureScaling(const std::string& what, int repetitions)
            static_cast<double>(in.reference.size());
   };
   const auto oms = [&](const Inputs& in, int points) {
-    ContourOptions co;
-    co.points = points;
-    const Contour c0 = ExtractContour(in.photo_mask, co);
-    const TriangleMesh mesh = TriangulateContour(c0);
-    std::vector<int> handles(static_cast<std::size_t>(mesh.boundary_handles));
-    for (int i = 0; i < mesh.boundary_handles; ++i) handles[static_cast<std::size_t>(i)] = i;
-    const ArapDeformer arap(mesh, handles);
-    const Points2 targets = ExtractContour(in.photo_next, co);
-    TextureOptions to;
-    return MedianMs(std::max(repetitions, 10), [&] {
-      const Points2 v = arap.Solve(targets);
-      (void)RenderTexture(in.photo, mesh, v, in.photo.size(), to);
-    });
+    return Oms(in, points).Ms(2, std::max(repetitions, 10));
   };
   if (what == "points") {
     const Inputs in = MakeInputs(base, 20, 0.3);

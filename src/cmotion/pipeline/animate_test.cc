@@ -46,25 +46,34 @@ TEST(Animate, CarvingMarginFollowsTheLimbWidthDifference) {
 // walks on the spot (its centroid within a tenth of its height of where it
 // starts), with 1 it travels as the reference does, scaled (measured over
 // the 12 frames: 0.4 px and 52.9 px for a figure 184 px tall).
-TEST(Animate, TravelZeroWalksOnTheSpot) {
-  puppet::SequenceOptions ro;
-  ro.frames = 12;
-  ro.timing.travel = 1;
-  ro.render.size = cv::Size(480, 300);
-  ro.render.background = puppet::Background::kPlain;
-  const puppet::Sequence ref = puppet::GenerateSequence(ro);
+// The adult's 12-frame walk (masks) on a 480 x 300 canvas and the stocky
+// figure's first frame as the photo.
+struct WalkAndPhoto {
   std::vector<cv::Mat> masks;
-  for (const puppet::Pose& pose : ref.poses) {
-    cv::Mat mask;
-    puppet::RenderPose(pose, ro.render, nullptr, &mask);
-    masks.push_back(mask);
-  }
-  puppet::SequenceOptions po = ro;
-  po.body = puppet::BodyPreset("stocky");
-  po.frames = 1;
   cv::Mat image, mask;
-  puppet::RenderPose(puppet::GenerateSequence(po).poses[0], po.render, &image, &mask);
-  cv::cvtColor(image, image, cv::COLOR_BGRA2BGR, 3);
+  WalkAndPhoto() {
+    puppet::SequenceOptions ro;
+    ro.frames = 12;
+    ro.timing.travel = 1;
+    ro.render.size = cv::Size(480, 300);
+    ro.render.background = puppet::Background::kPlain;
+    for (const puppet::Pose& pose : puppet::GenerateSequence(ro).poses) {
+      cv::Mat m;
+      puppet::RenderPose(pose, ro.render, nullptr, &m);
+      masks.push_back(m);
+    }
+    puppet::SequenceOptions po = ro;
+    po.body = puppet::BodyPreset("stocky");
+    po.frames = 1;
+    puppet::RenderPose(puppet::GenerateSequence(po).poses[0], po.render, &image, &mask);
+    cv::cvtColor(image, image, cv::COLOR_BGRA2BGR, 3);
+  }
+};
+
+TEST(Animate, TravelZeroWalksOnTheSpot) {
+  const WalkAndPhoto walk;
+  const std::vector<cv::Mat>& masks = walk.masks;
+  const cv::Mat &image = walk.image, &mask = walk.mask;
   auto run = [&](double travel) {
     AnimateOptions options;
     options.travel = travel;
@@ -187,23 +196,10 @@ TEST(Animate, TheFramesAreTheSameWhateverTheThreadCount) {
 // away at frame 1 (the area jumping); carried from the start, frame 1
 // continues the photo.
 TEST(Animate, FrameOneContinuesAPhotoTheReferenceStartLeavesPartOf) {
-  puppet::SequenceOptions ro;
-  ro.frames = 12;
-  ro.render.size = cv::Size(480, 300);
-  ro.render.background = puppet::Background::kPlain;
-  const puppet::Sequence ref = puppet::GenerateSequence(ro);
-  std::vector<cv::Mat> masks;
-  for (const puppet::Pose& pose : ref.poses) {
-    cv::Mat mask;
-    puppet::RenderPose(pose, ro.render, nullptr, &mask);
-    masks.push_back(mask);
-  }
-  puppet::SequenceOptions po = ro;
-  po.body = puppet::BodyPreset("stocky");
-  po.frames = 1;
-  cv::Mat image, mask;
-  puppet::RenderPose(puppet::GenerateSequence(po).poses[0], po.render, &image, &mask);
-  cv::cvtColor(image, image, cv::COLOR_BGRA2BGR, 3);
+  WalkAndPhoto walk;
+  const std::vector<cv::Mat>& masks = walk.masks;
+  const cv::Mat& image = walk.image;
+  cv::Mat& mask = walk.mask;
   const cv::Rect body = cv::boundingRect(mask);
   mask(cv::Rect(body.x + body.width - 4, body.y + body.height / 4, 40, body.height / 3)).setTo(255);
   auto run = [&](bool from_start) {
