@@ -198,28 +198,39 @@ Scene MakeScene() {
   return s;
 }
 
+// The fill depends on PatchMatch's random start (on this scene, seeds 1-12
+// measured 23.2-33.5 dB, the checks lining up or not): every seed beats the
+// smooth fill, and their mean by far.
 TEST(FillHole, ContinuesAPatternThatSmoothInpaintingSmears) {
   const Scene s = MakeScene();
-  const cv::Mat filled = FillHole(s.cut, s.hole);
   cv::Mat smooth;
   cv::inpaint(s.cut, s.hole, smooth, 5, cv::INPAINT_TELEA);
-  const double ours = PsnrInside(filled, s.truth, s.hole);
   const double telea = PsnrInside(smooth, s.truth, s.hole);
-  RecordProperty("psnr", std::to_string(ours) + " vs telea " + std::to_string(telea));
-  EXPECT_GT(ours, telea + 4.0) << ours << " vs " << telea;
-  EXPECT_GT(ours, 24.0);
-  // A hole too large to refine at full size (as a large photo's is) is
-  // filled at a coarser level and scaled up into it: softer, still the
-  // pattern.
-  FillOptions coarse;
-  coarse.most_refined = 1000;
-  const double scaled = PsnrInside(FillHole(s.cut, s.hole, coarse), s.truth, s.hole);
-  EXPECT_GT(scaled, telea + 2.0) << scaled << " vs " << telea;
-  // Outside the hole the image is untouched.
-  cv::Mat outside;
-  cv::absdiff(filled, s.cut, outside);
-  outside.setTo(cv::Scalar::all(0), s.hole);
-  EXPECT_EQ(cv::norm(outside, cv::NORM_INF), 0.0);
+  double sum = 0, scaled_sum = 0;
+  constexpr int kSeeds = 6;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    FillOptions options;
+    options.seed = static_cast<std::uint64_t>(seed);
+    const cv::Mat filled = FillHole(s.cut, s.hole, options);
+    const double ours = PsnrInside(filled, s.truth, s.hole);
+    EXPECT_GT(ours, telea + 2.0) << "seed " << seed << ": " << ours << " vs " << telea;
+    sum += ours;
+    // Outside the hole the image is untouched.
+    cv::Mat outside;
+    cv::absdiff(filled, s.cut, outside);
+    outside.setTo(cv::Scalar::all(0), s.hole);
+    EXPECT_EQ(cv::norm(outside, cv::NORM_INF), 0.0);
+    // A hole too large to refine at full size (as a large photo's is) is
+    // filled at a coarser level and scaled up into it: softer, still the
+    // pattern.
+    options.most_refined = 1000;
+    scaled_sum += PsnrInside(FillHole(s.cut, s.hole, options), s.truth, s.hole);
+  }
+  RecordProperty("psnr", std::to_string(sum / kSeeds) + " mean, scaled " +
+                             std::to_string(scaled_sum / kSeeds) + ", telea " +
+                             std::to_string(telea));
+  EXPECT_GT(sum / kSeeds, telea + 6.0);
+  EXPECT_GT(scaled_sum / kSeeds, telea + 3.0);
 }
 
 TEST(FillHole, IsTheSameForASeedAndLeavesAnImageWithoutAHoleAlone) {
