@@ -166,7 +166,7 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
       if (ec) throw InputError("--plots", "cannot make the folder " + plots + ": " + ec.message());
       WritePlot(
           std::filesystem::path(plots) / axis.file,
-          std::string("cmotion: ms per frame against the ") + axis.label, axis.label, xs,
+          "cmotion bench --table --scaling: ms per frame, one core, medians", axis.label, xs,
           {{"CMC (contours, correspondence, OLPP)", cmc}, {"OMS (ARAP + texture, 2x2)", oms}});
     }
   }
