@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -19,6 +20,7 @@ void FillOptions::Check() const {
   CMOTION_CHECK_GE(passes, 1);
   CMOTION_CHECK_GT(coarsest_depth, 0.0);
   CMOTION_CHECK_GE(most_refined, 1);
+  CMOTION_CHECK_GE(starts, 1);
 }
 
 namespace {
@@ -175,6 +177,12 @@ class Completion {
       distance_[t] = Distance(targets_[t], match_[t], std::numeric_limits<float>::max());
   }
 
+  double TotalDistance() const {
+    double total = 0;
+    for (float d : distance_) total += static_cast<double>(d);
+    return total;
+  }
+
   // The matches in unpadded coordinates, -1 where the pixel is no target.
   cv::Mat Matches() const {
     cv::Mat out(level_.size, CV_32SC2, cv::Scalar(-1, -1));
@@ -277,24 +285,35 @@ cv::Mat FillHole(const cv::Mat& image, const cv::Mat& hole, const FillOptions& o
       cv::resize(filled, up, start.size(), 0, 0, cv::INTER_LINEAR);
       up.copyTo(start, h);
     }
-    Level level = MakeLevel(start, h, r);
-    if (level.sources.empty()) {
-      cv::Mat out;
-      cv::inpaint(image, binary, out, 5, cv::INPAINT_TELEA);
-      return out;
-    }
-    Completion completion(&level, r, &random);
-    completion.Start(matches);
     const int rounds = levels == 1
                            ? options.fine_rounds
                            : options.fine_rounds +
                                  (options.coarse_rounds - options.fine_rounds) * l / (levels - 1);
-    for (int round = 0; round < rounds; ++round) {
-      completion.Match(options.passes);
-      completion.Vote();
+    // At the coarsest level, from several random starts: the completion
+    // whose patches match best is kept (where a pattern's phase is taken
+    // matters there, and it is cheap).
+    const int starts = filled.empty() ? options.starts : 1;
+    double best = std::numeric_limits<double>::max();
+    for (int attempt = 0; attempt < starts; ++attempt) {
+      Level level = MakeLevel(start, h, r);
+      if (level.sources.empty()) {
+        cv::Mat out;
+        cv::inpaint(image, binary, out, 5, cv::INPAINT_TELEA);
+        return out;
+      }
+      Completion completion(&level, r, &random);
+      completion.Start(matches);
+      for (int round = 0; round < rounds; ++round) {
+        completion.Match(options.passes);
+        completion.Vote();
+      }
+      const double total = completion.TotalDistance();
+      if (total < best) {
+        best = total;
+        matches = completion.Matches();
+        filled = level.image(cv::Rect(r, r, level.size.width, level.size.height)).clone();
+      }
     }
-    matches = completion.Matches();
-    filled = level.image(cv::Rect(r, r, level.size.width, level.size.height)).clone();
   }
   if (finest > 0) cv::resize(filled, filled, image.size(), 0, 0, cv::INTER_LINEAR);
   cv::Mat out;

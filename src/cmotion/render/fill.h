@@ -30,6 +30,8 @@ struct FillOptions {
   /// finest level that is is scaled up into the hole (a large photo's fill
   /// a little softer, in a second or two instead of ten).
   int most_refined = 60000;
+  /// Random starts at the coarsest level; the best matched is refined.
+  int starts = 4;
   std::uint64_t seed = 1;
   void Check() const;
 };
