@@ -199,8 +199,9 @@ Scene MakeScene() {
 }
 
 // The fill depends on PatchMatch's random start (on this scene, seeds 1-12
-// measured 23.2-33.5 dB, the checks lining up or not): every seed beats the
-// smooth fill, and their mean by far.
+// measured 25.6-33.7 dB with four starts at the coarsest level, 23.2-33.5
+// with one: the checks lining up or not): every seed beats the smooth fill,
+// and their mean by far.
 TEST(FillHole, ContinuesAPatternThatSmoothInpaintingSmears) {
   const Scene s = MakeScene();
   cv::Mat smooth;
