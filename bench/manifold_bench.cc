@@ -73,13 +73,7 @@ struct GraphProblem {
   std::vector<Points2> traj;
   GraphProblem() : traj(WalkTrajectories(20, 50)) {
     features = NodeFeatures(traj, {});
-    const Eigen::SparseMatrix<double> g = ContourGraph(20, 50);
-    neighbours.resize(g.cols());
-    for (int col = 0; col < g.outerSize(); ++col) {
-      for (Eigen::SparseMatrix<double>::InnerIterator it(g, col); it; ++it) {
-        neighbours[it.col()].push_back(static_cast<int>(it.row()));
-      }
-    }
+    neighbours = GraphNeighbourhoods(ContourGraph(20, 50));
   }
 };
 const GraphProblem& Problem() {

@@ -189,4 +189,19 @@ FolderEvaluation EvaluateFolders(const fs::path& pred_dir, const fs::path& truth
   return result;
 }
 
+double PsnrInside(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
+  CMOTION_CHECK(a.type() == CV_8UC3 && b.type() == CV_8UC3 && a.size() == b.size() &&
+                mask.type() == CV_8UC1 && mask.size() == a.size());
+  const int count = cv::countNonZero(mask);
+  CMOTION_CHECK_GT(count, 0) << "PsnrInside: an empty mask";
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  diff.convertTo(diff, CV_32FC3);
+  diff = diff.mul(diff);
+  diff.setTo(cv::Scalar::all(0), mask == 0);
+  const cv::Scalar sum = cv::sum(diff);
+  const double mse = (sum[0] + sum[1] + sum[2]) / (3.0 * count);
+  return 10 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
+}
+
 }  // namespace cmotion

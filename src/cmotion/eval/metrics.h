@@ -34,6 +34,10 @@ MaskScores CompareMasks(const cv::Mat& pred, const cv::Mat& truth,
 std::optional<double> TextureError(const cv::Mat& pred_image, const cv::Mat& truth_image,
                                    const cv::Mat& pred_mask, const cv::Mat& truth_mask);
 
+/// PSNR (dB, peak 255) of `a` against `b` (both CV_8UC3) over the pixels
+/// where `mask` (CV_8UC1) is set; the mask must not be empty.
+double PsnrInside(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask);
+
 /// The paper's Fig. 14 picture: truth only black, prediction only red, both
 /// blue, neither white (CV_8UC3).
 cv::Mat OverlayPicture(const cv::Mat& pred, const cv::Mat& truth);

@@ -77,17 +77,6 @@ std::vector<Contour> Contours(const std::vector<cv::Mat>& masks, int points) {
   return out;
 }
 
-Neighbourhoods GraphNeighbours(int frames, int points) {
-  const Eigen::SparseMatrix<double> g = ContourGraph(frames, points);
-  Neighbourhoods neighbours(static_cast<std::size_t>(g.cols()));
-  for (int col = 0; col < g.outerSize(); ++col) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(g, col); it; ++it) {
-      neighbours[static_cast<std::size_t>(it.col())].push_back(static_cast<int>(it.row()));
-    }
-  }
-  return neighbours;
-}
-
 // OMS: the photo's mesh moved to its body's next walk posture (the
 // handles' targets), ARAP and texture, per frame.
 class Oms {
@@ -148,7 +137,8 @@ std::vector<SpeedRow> MeasureTableOne(const SpeedTableOptions& options) {
       traj = ChainTrajectories(Contours(in.reference, options.shared_points), {},
                                ChainMode::kOwnSamples);
     });
-    const Neighbourhoods neighbours = GraphNeighbours(options.frames, options.shared_points);
+    const Neighbourhoods neighbours =
+        GraphNeighbourhoods(ContourGraph(options.frames, options.shared_points));
     row.cmc_shared[0] =
         (shared + MedianMs(options.repetitions, [&] { ContourManifold manifold(traj, {}); })) / m;
     row.cmc_shared[1] =

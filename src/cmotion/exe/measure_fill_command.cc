@@ -15,6 +15,7 @@
 #include <opencv2/xphoto/inpainting.hpp>
 
 #include "cmotion/core/error.h"
+#include "cmotion/eval/metrics.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
 #include "cmotion/io/image_io.h"
@@ -25,20 +26,6 @@
 #include "cmotion/render/fill.h"
 
 namespace cmotion {
-namespace {
-
-double PsnrInside(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
-  cv::Mat diff;
-  cv::absdiff(a, b, diff);
-  diff.convertTo(diff, CV_32FC3);
-  diff = diff.mul(diff);
-  const cv::Scalar sum = cv::sum(diff.setTo(cv::Scalar::all(0), mask == 0));
-  const double mse = (sum[0] + sum[1] + sum[2]) / (3.0 * cv::countNonZero(mask));
-  return 10 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
-}
-
-}  // namespace
-
 int RunMeasureFill(int argc, char** argv) {
   CLI::App app(
       "The background behind a person: figure-generator people cut out of their textured scene "

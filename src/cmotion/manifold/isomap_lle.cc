@@ -29,6 +29,16 @@ Neighbourhoods NearestNeighbours(const Eigen::MatrixXd& x, int k) {
   return out;
 }
 
+Neighbourhoods GraphNeighbourhoods(const Eigen::SparseMatrix<double>& graph) {
+  Neighbourhoods neighbours(static_cast<std::size_t>(graph.cols()));
+  for (int col = 0; col < graph.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(graph, col); it; ++it) {
+      neighbours[static_cast<std::size_t>(it.col())].push_back(static_cast<int>(it.row()));
+    }
+  }
+  return neighbours;
+}
+
 Neighbourhoods Symmetrize(const Neighbourhoods& neighbours) {
   Neighbourhoods out = neighbours;
   for (std::size_t i = 0; i < neighbours.size(); ++i) {

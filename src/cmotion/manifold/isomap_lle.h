@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 namespace cmotion {
 
@@ -14,6 +15,10 @@ using Neighbourhoods = std::vector<std::vector<int>>;
 
 /// The k nearest neighbours of every column of `x` (d by N), brute force.
 Neighbourhoods NearestNeighbours(const Eigen::MatrixXd& x, int k);
+
+/// The neighbour lists of a graph's adjacency (its non-zero entries), e.g.
+/// ContourGraph's: the same neighbourhoods as OLPP's for the baselines.
+Neighbourhoods GraphNeighbourhoods(const Eigen::SparseMatrix<double>& graph);
 
 /// Symmetrized: j in neighbours[i] implies i in neighbours[j].
 Neighbourhoods Symmetrize(const Neighbourhoods& neighbours);

@@ -209,7 +209,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
     }
     return {};
   };
-  // (Not begun when the canvas may grow: that run makes its own.)
+  // (Deferred when the canvas may grow: a grown run makes its own.)
   std::future<cv::Mat> made_background =
       std::async(ThreadCount(options.threads) > 1 && !options.canvas_fit ? std::launch::async
                                                                          : std::launch::deferred,
@@ -360,31 +360,34 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
     };
     const int left = grow(-extent.x), top = grow(-extent.y),
               right = grow(extent.br().x - photo.cols), bottom = grow(extent.br().y - photo.rows);
-    constexpr int kMostSide = 8192;
-    if (photo.cols + left + right > kMostSide || photo.rows + top + bottom > kMostSide) {
-      throw InputError("--canvas", "the frames would need a canvas over " +
-                                       std::to_string(kMostSide) +
-                                       " pixels a side (--travel 0 keeps the person in place)");
+    // (A canvas that already holds every frame is kept: the run goes on.)
+    if (left + top + right + bottom > 0) {
+      constexpr int kMostSide = 8192;
+      if (photo.cols + left + right > kMostSide || photo.rows + top + bottom > kMostSide) {
+        throw InputError("--canvas", "the frames would need a canvas over " +
+                                         std::to_string(kMostSide) +
+                                         " pixels a side (--travel 0 keeps the person in place)");
+      }
+      AnimateOptions grown = options;
+      grown.canvas_fit = false;
+      cv::Mat padded_photo, padded_mask;
+      cv::copyMakeBorder(photo, padded_photo, top, bottom, left, right, cv::BORDER_REFLECT);
+      cv::copyMakeBorder(photo_mask, padded_mask, top, bottom, left, right, cv::BORDER_CONSTANT,
+                         cv::Scalar(0));
+      const cv::Mat background = make_background();
+      if (!background.empty()) {
+        // The background (the person's place filled) mirrored out to the new
+        // edges; a colour stays a colour.
+        cv::copyMakeBorder(background, grown.background_image, top, bottom, left, right,
+                           options.background == BackgroundMode::kColour ? cv::BORDER_CONSTANT
+                                                                         : cv::BORDER_REFLECT,
+                           options.colour);
+      }
+      AnimateResult padded =
+          AnimateTo(padded_photo, padded_mask, reference, reference_images, grown, sink, progress);
+      padded.canvas_offset = cv::Point(left, top);
+      return padded;
     }
-    AnimateOptions grown = options;
-    grown.canvas_fit = false;
-    cv::Mat padded_photo, padded_mask;
-    cv::copyMakeBorder(photo, padded_photo, top, bottom, left, right, cv::BORDER_REFLECT);
-    cv::copyMakeBorder(photo_mask, padded_mask, top, bottom, left, right, cv::BORDER_CONSTANT,
-                       cv::Scalar(0));
-    const cv::Mat background = make_background();
-    if (!background.empty()) {
-      // The background (the person's place filled) mirrored out to the new
-      // edges; a colour stays a colour.
-      cv::copyMakeBorder(
-          background, grown.background_image, top, bottom, left, right,
-          options.background == BackgroundMode::kColour ? cv::BORDER_CONSTANT : cv::BORDER_REFLECT,
-          options.colour);
-    }
-    AnimateResult padded =
-        AnimateTo(padded_photo, padded_mask, reference, reference_images, grown, sink, progress);
-    padded.canvas_offset = cv::Point(left, top);
-    return padded;
   }
   // Where the sides of the carved gaps lie, from the two bodies' widths: a
   // slimmer photo's gaps are widened (by at most 5% of its height); a

@@ -162,20 +162,6 @@ TEST(Texture, TranslationMovesTheTexture) {
   EXPECT_GT(CompareMasks(covered, shifted_mask).iou, 0.95);
 }
 
-double PsnrInside(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
-  double sum = 0;
-  for (int y = 0; y < a.rows; ++y)
-    for (int x = 0; x < a.cols; ++x) {
-      if (!mask.at<uchar>(y, x)) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double d = a.at<cv::Vec3b>(y, x)[c] - b.at<cv::Vec3b>(y, x)[c];
-        sum += d * d;
-      }
-    }
-  const double mse = sum / (3.0 * cv::countNonZero(mask));
-  return 10 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
-}
-
 // A checked floor under a smooth sky, a person-shaped hole across both.
 struct Scene {
   cv::Mat truth, hole, cut;
