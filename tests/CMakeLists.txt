@@ -4,6 +4,7 @@ include(GoogleTest)
 set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/core/check_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/core/fast_log_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/core/parallel_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/atomic_output_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/image_io_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/frame_folder_test.cc

@@ -178,7 +178,7 @@ EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int r
     run.threads = threads;
     const auto t0 = Clock::now();
     const AnimateResult result =
-        AnimateTo(in.photo, in.photo_mask, in.reference, {}, options,
+        AnimateTo(in.photo, in.photo_mask, in.reference, ReferenceImages{}, options,
                   [&](int, const cv::Mat&, const cv::Mat&) { ++run.frames; });
     run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     run.timings = result.timings;

@@ -296,10 +296,13 @@ int RunAnimate(int argc, char** argv) {
   nlohmann::json person;
   const cv::Mat mask = PhotoMask(image, image_path, mask_path, bbox, &person, quiet);
 
-  const ReferenceMotion ref =
-      LoadReference(reference, ref_flags, options.reference_colour_weight > 0, quiet);
-  const std::vector<cv::Mat>& ref_images = ref.images;
-  const double colours = ref_images.empty() ? 0.0 : options.reference_colour_weight;
+  const ReferenceMotion ref = LoadReference(
+      reference, ref_flags,
+      options.reference_colour_weight > 0 ? ColourFrames::kLater : ColourFrames::kNone, quiet,
+      options.threads);
+  // The colour frames read as each is matched, not all held.
+  const ReferenceImages ref_images = ref.Images();
+  const double colours = ref_images.count == 0 ? 0.0 : options.reference_colour_weight;
 
   // The frames are written as they are made (AnimateTo), never all held.
   std::optional<VideoWriter> writer;
@@ -309,24 +312,12 @@ int RunAnimate(int argc, char** argv) {
   else
     folder.emplace(output, inputs, force);
   int written = 0;
-  // A folder's PNGs are encoded a few at a time on every core (a video is
-  // encoded in order as the frames come).
-  struct Pending {
-    int t;
-    cv::Mat frame, mask;
-  };
-  std::vector<Pending> pending;
-  const int batch = 2 * ThreadCount(options.threads);
-  auto flush = [&] {
-    ParallelFor(
-        static_cast<int>(pending.size()),
-        [&](int k) {
-          WritePng(*folder / FrameName(pending[k].t), pending[k].frame);
-          WritePng(*folder / MaskName(pending[k].t), pending[k].mask);
-        },
-        options.threads);
-    pending.clear();
-  };
+  // A folder's PNGs are encoded on every core, beside the making of the
+  // next frames (a few queued at most); a video is encoded in order as the
+  // frames come. One thread: each written in turn.
+  const int threads = ThreadCount(options.threads);
+  std::optional<TaskQueue> encoders;
+  if (folder && threads > 1) encoders.emplace(threads, 2 * threads);
   Progress bar("animate", static_cast<int>(ref.masks.size()), quiet);
   const auto start = std::chrono::steady_clock::now();
   const AnimateResult result = AnimateTo(
@@ -335,8 +326,14 @@ int RunAnimate(int argc, char** argv) {
         if (writer) {
           writer->Write(frame);
         } else {
-          pending.push_back({t, frame, coverage});
-          if (static_cast<int>(pending.size()) >= batch) flush();
+          auto write = [dir = folder->staging(), t, frame, coverage] {
+            WritePng(dir / FrameName(t), frame);
+            WritePng(dir / MaskName(t), coverage);
+          };
+          if (encoders)
+            encoders->Submit(write);
+          else
+            write();
         }
         ++written;
       },
@@ -344,7 +341,7 @@ int RunAnimate(int argc, char** argv) {
         bar.SetTotal(total_frames);
         bar.Update(done);
       });
-  if (folder) flush();
+  if (encoders) encoders->Finish();
   bar.Finish();
   // The photo's pose against the reference's (eq. 16): the same view and a
   // like pose measure about 0.25 on the figures, a jumping jack's photo
@@ -406,6 +403,14 @@ int RunAnimate(int argc, char** argv) {
                             {"mesh", tm.mesh},
                             {"background_wait", tm.background},
                             {"frames", tm.frames},
+                            {"frame_parts",
+                             {{"synthesis", tm.synthesis},
+                              {"arap_solve", tm.arap_solve},
+                              {"texture", tm.texture},
+                              {"carve", tm.carve},
+                              {"check", tm.check},
+                              {"composite", tm.composite},
+                              {"sink", tm.sink}}},
                             {"total", total}}}};
     if (!result.start_distances.empty()) {
       run["start_distances"] = result.start_distances;

@@ -51,8 +51,17 @@ void AddReferenceFlags(CLI::App& app, ReferenceFlags* flags) {
                  "person who stands still is then found too (median and vibe)");
 }
 
+ReferenceImages ReferenceMotion::Images() const {
+  if (!images.empty()) return HeldImages(images);
+  if (image_files.empty()) return {};
+  const cv::Size size = masks.at(0).size();
+  return {static_cast<int>(image_files.size()),
+          [this, size](int i) { return ReadImageOfSize(image_files[i], size); }};
+}
+
 ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& flags,
-                              bool with_images, bool quiet) {
+                              ColourFrames colours, bool quiet, int threads) {
+  const bool with_images = colours != ColourFrames::kNone;
   ReferenceMotion out;
   const bool video = IsVideoPath(path);
   if (!video && !std::filesystem::is_directory(path)) {
@@ -67,9 +76,10 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
                        "applies to a reference video or a folder of frames without masks; " + path +
                            " holds masks");
     }
-    MaskSequence ref = ReadMaskFolder(path, with_images);
+    MaskSequence ref = ReadMaskFolder(path, colours, threads);
     out.masks = std::move(ref.masks);
     out.images = std::move(ref.images);
+    out.image_files = std::move(ref.image_files);
     out.info = {{"from", "masks"}};
     return out;
   }

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "cmotion/io/frame_folder.h"
+#include "cmotion/pipeline/animate.h"
 #include "cmotion/segment/silhouettes.h"
 
 namespace cmotion {
@@ -35,6 +37,12 @@ void AddReferenceFlags(CLI::App& app, ReferenceFlags* flags);
 struct ReferenceMotion {
   std::vector<cv::Mat> masks;   // CV_8UC1 0/255, one size
   std::vector<cv::Mat> images;  // CV_8UC3, one per mask, or none
+  /// ColourFrames::kLater from a folder: the colour frames' files, read
+  /// when needed (`images` then empty).
+  std::vector<std::filesystem::path> image_files;
+  /// The colour frames as AnimateTo reads them (held or read from their
+  /// files; none when there are neither); valid while this lives.
+  ReferenceImages Images() const;
   /// For run.json: where the masks came from ("masks" or "extracted"),
   /// and for an extracted person the track, why it was chosen, the frames
   /// used and its flaws in the range.
@@ -43,9 +51,11 @@ struct ReferenceMotion {
 
 /// Reads `path`. A folder holding mask_NNNN.png is read as it is (the
 /// video flags are then refused); a video file or a folder of frames
-/// alone has its person extracted. `with_images`: keep the colour frames.
+/// alone has its person extracted. `colours`: the colour frames kept
+/// (kNow), or from a folder of masks and frames named to be read later
+/// (kLater); a folder is read on up to ThreadCount(threads) threads.
 /// Throws InputError naming the input or the flag at fault.
 ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& flags,
-                              bool with_images, bool quiet);
+                              ColourFrames colours, bool quiet, int threads = 0);
 
 }  // namespace cmotion

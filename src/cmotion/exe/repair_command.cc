@@ -97,7 +97,7 @@ int RunRepair(int argc, char** argv) {
   std::optional<RepairReference> ref_motion;
   nlohmann::json reference_info = {{"from", self ? "self" : "masks"}};
   if (!self) {
-    const ReferenceMotion ref = LoadReference(reference, ref_flags, true, quiet);
+    const ReferenceMotion ref = LoadReference(reference, ref_flags, ColourFrames::kNow, quiet);
     reference_info = ref.info;
     ref_motion.emplace(ref.masks, ref.images, options.repair.points);
   }

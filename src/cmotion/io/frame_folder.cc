@@ -105,20 +105,35 @@ std::vector<FrameEntry> ListFrameFolder(const fs::path& folder) {
 }
 
 MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
+  return ReadMaskFolder(folder, with_images ? ColourFrames::kNow : ColourFrames::kNone);
+}
+
+MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, int threads) {
   // Every file decoded first, on every core (decoding is most of the time
   // of a long reference; ParallelFor names the first bad file in order),
   // then checked in order.
   const std::vector<FrameEntry> entries = ListFrameFolder(folder);
   const int n = static_cast<int>(entries.size());
+  const bool with_images = colour_frames != ColourFrames::kNone;
+  // Named, not decoded: every frame has a mask and an image of its own.
+  const bool later = colour_frames == ColourFrames::kLater &&
+                     std::all_of(entries.begin(), entries.end(), [](const FrameEntry& e) {
+                       return !e.mask.empty() && !e.image.empty();
+                     });
   std::vector<cv::Mat> images(n), masks(n);
-  ParallelFor(n, [&](int i) {
-    const FrameEntry& e = entries[i];
-    const bool from_image = e.mask.empty();
-    // The image is decoded once, for its colours and, without a mask of its
-    // own, for the mask it carries.
-    if ((with_images || from_image) && !e.image.empty()) images[i] = ReadImage(e.image);
-    masks[i] = from_image ? MaskFromImage(images[i]) : ReadMask(e.mask);
-  });
+  ParallelFor(
+      n,
+      [&](int i) {
+        const FrameEntry& e = entries[i];
+        const bool from_image = e.mask.empty();
+        // The image is decoded once, for its colours and, without a mask of
+        // its own, for the mask it carries.
+        if (((with_images && !later) || from_image) && !e.image.empty()) {
+          images[i] = ReadImage(e.image);
+        }
+        masks[i] = from_image ? MaskFromImage(images[i]) : ReadMask(e.mask);
+      },
+      threads);
   MaskSequence seq;
   bool colours = with_images;
   cv::Size size;
@@ -129,7 +144,9 @@ MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
     const fs::path& source = from_image ? e.image : e.mask;
     if (seq.masks.empty()) size = mask.size();
     CheckSameSize(mask, size, source, "the folder's first mask");
-    if (colours) {
+    if (colours && later) {
+      seq.image_files.push_back(e.image);
+    } else if (colours) {
       // No colours for the sequence when a frame has none: a mask without
       // its image, or an image without alpha taken as the mask itself.
       if (image.empty() || (from_image && image.channels() != 4)) {
@@ -144,6 +161,12 @@ MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
     seq.masks.push_back(std::move(mask));
   }
   return seq;
+}
+
+cv::Mat ReadImageOfSize(const fs::path& path, cv::Size size) {
+  cv::Mat image = ReadImage(path);
+  CheckSameSize(image, size, path, "its mask");
+  return image;
 }
 
 }  // namespace cmotion

@@ -41,11 +41,23 @@ bool HasImageExtension(const std::filesystem::path& path);
 /// of masks alone, or grey images taken as masks). Throws InputError on an
 /// unreadable file, masks of different sizes, or an image of another size
 /// than its mask.
+/// ColourFrames::kLater: where every frame has a mask file and an image
+/// file of its own, the images are not decoded but named (`image_files`),
+/// to be read when they are needed (ReadImageOfSize); otherwise as kNow.
+enum class ColourFrames { kNone, kNow, kLater };
 struct MaskSequence {
   std::vector<int> indices;
-  std::vector<cv::Mat> masks;   // CV_8UC1, 0/255
-  std::vector<cv::Mat> images;  // with_images: one per mask, or none
+  std::vector<cv::Mat> masks;                      // CV_8UC1, 0/255
+  std::vector<cv::Mat> images;                     // with_images: one per mask, or none
+  std::vector<std::filesystem::path> image_files;  // ColourFrames::kLater
 };
 MaskSequence ReadMaskFolder(const std::filesystem::path& folder, bool with_images = false);
+/// The same on up to ThreadCount(threads) threads.
+MaskSequence ReadMaskFolder(const std::filesystem::path& folder, ColourFrames colours,
+                            int threads = 0);
+
+/// An image file of `size` (as its mask), CV_8UC3 or CV_8UC4; InputError
+/// naming the file when it cannot be read or is of another size.
+cv::Mat ReadImageOfSize(const std::filesystem::path& path, cv::Size size);
 
 }  // namespace cmotion

@@ -101,6 +101,20 @@ TEST(FrameFolder, FrameImagesBesideTheMasks) {
   ASSERT_EQ(images.size(), 2u);
   EXPECT_EQ(images[1].type(), CV_8UC3);
   EXPECT_EQ(images[1].at<cv::Vec3b>(0, 0), cv::Vec3b(10, 20, 30));
+  // Named to be read later: the same images, read from their files; one of
+  // another size than its mask is an input error naming it.
+  const MaskSequence later = ReadMaskFolder(dir, ColourFrames::kLater, 2);
+  EXPECT_TRUE(later.images.empty());
+  ASSERT_EQ(later.image_files.size(), 2u);
+  EXPECT_EQ(later.masks.size(), 2u);
+  EXPECT_EQ(
+      cv::norm(ReadImageOfSize(later.image_files[1], cv::Size(4, 4)), images[1], cv::NORM_INF), 0);
+  try {
+    ReadImageOfSize(later.image_files[0], cv::Size(5, 4));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(FrameName(0)), std::string::npos) << e.what();
+  }
   // A frame with a mask and no image: no colours for the sequence.
   cv::imwrite((dir / MaskName(2)).string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
   EXPECT_TRUE(ReadMaskFolder(dir, true).images.empty());

@@ -14,7 +14,7 @@ namespace {
 
 // The chaining through `described` (each frame with its shape contexts).
 std::vector<Points2> Chain(const std::vector<DescribedContour>& described,
-                           const CorrespondenceOptions& options, ChainMode mode) {
+                           const CorrespondenceOptions& options, ChainMode mode, int threads) {
   const int count = static_cast<int>(described.size());
   CMOTION_CHECK_GE(count, 1);
   // Frame 0 is the anchor; each later frame is the target of one step and
@@ -41,9 +41,10 @@ std::vector<Points2> Chain(const std::vector<DescribedContour>& described,
     CMOTION_CHECK_EQ(d.points.cols(), n) << "chaining own samples needs equal point counts";
   }
   std::vector<std::vector<int>> steps(count - 1);
-  ParallelFor(count - 1, [&](int t) {
-    steps[t] = Correspond(described[t], described[t + 1], discrete).corrected;
-  });
+  ParallelFor(
+      count - 1,
+      [&](int t) { steps[t] = Correspond(described[t], described[t + 1], discrete).corrected; },
+      threads);
   for (int t = 0; t + 1 < count; ++t) {
     const DescribedContour& next = described[t + 1];
     for (int i = 0; i < n; ++i) {
@@ -82,13 +83,14 @@ std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
   std::vector<DescribedContour> described(contours.size());
   ParallelFor(static_cast<int>(contours.size()),
               [&](int t) { described[t] = Describe(contours[t], options); });
-  return Chain(described, options, mode);
+  return Chain(described, options, mode, 0);
 }
 
 std::vector<Points2> ChainTrajectories(const std::vector<DescribedContour>& contours,
-                                       const CorrespondenceOptions& options, ChainMode mode) {
+                                       const CorrespondenceOptions& options, ChainMode mode,
+                                       int threads) {
   CMOTION_CHECK(!contours.empty());
-  return Chain(contours, options, mode);
+  return Chain(contours, options, mode, threads);
 }
 
 void SmoothAlongContours(std::vector<Points2>* trajectories, const std::vector<Contour>& contours,

@@ -43,9 +43,12 @@ std::vector<Points2> ChainTrajectories(const std::vector<Contour>& contours,
                                        const CorrespondenceOptions& options, ChainMode mode);
 
 /// The same on contours already described with `options` (Describe), for
-/// callers that use the shape contexts elsewhere too.
+/// callers that use the shape contexts elsewhere too; the consecutive
+/// frames' matches on up to ThreadCount(threads) threads (the result is the
+/// same for any count).
 std::vector<Points2> ChainTrajectories(const std::vector<DescribedContour>& contours,
-                                       const CorrespondenceOptions& options, ChainMode mode);
+                                       const CorrespondenceOptions& options, ChainMode mode,
+                                       int threads = 0);
 
 /// Takes the frame-to-frame sliding out of `trajectories` (one 2 by n block
 /// per frame, each point on `contours[t]`): each point's positions are

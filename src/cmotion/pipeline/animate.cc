@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <future>
 
 #include <opencv2/imgproc.hpp>
@@ -27,6 +28,29 @@ namespace cmotion {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// `image` blurred by a Gaussian of `sigma` (at most 2), inside `box`
+// alone: the same pixels as blurring the whole image, from a part grown by
+// the kernel's reach (a filter on a part of an image treats its edge as the
+// image's edge).
+cv::Mat BlurInside(const cv::Mat& image, const cv::Rect& box, double sigma) {
+  CMOTION_CHECK(sigma > 0 && sigma <= 2);
+  constexpr int kReach = 8;
+  const cv::Rect grown =
+      cv::Rect(box.x - kReach, box.y - kReach, box.width + 2 * kReach, box.height + 2 * kReach) &
+      cv::Rect(0, 0, image.cols, image.rows);
+  cv::Mat blurred;
+  cv::GaussianBlur(image(grown).clone(), blurred, cv::Size(0, 0), sigma);
+  return blurred(box - grown.tl()).clone();
+}
+
+// The calling thread's processor time: the frames' parts are timed by it,
+// so that threads sharing a core do not count each other's work.
+double ThreadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -162,9 +186,21 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
   return result;
 }
 
+ReferenceImages HeldImages(const std::vector<cv::Mat>& images) {
+  return {static_cast<int>(images.size()), [&images](int i) { return images[i]; }};
+}
+
 AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                         const std::vector<cv::Mat>& reference,
                         const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
+                        const FrameSink& sink, const std::function<void(int, int)>& progress) {
+  return AnimateTo(photo, photo_mask, reference, HeldImages(reference_images), options, sink,
+                   progress);
+}
+
+AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
+                        const std::vector<cv::Mat>& reference,
+                        const ReferenceImages& reference_images, const AnimateOptions& options,
                         const FrameSink& sink, const std::function<void(int, int)>& progress) {
   options.Check();
   CMOTION_CHECK(photo.type() == CV_8UC3 || photo.type() == CV_8UC4);
@@ -174,13 +210,10 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                  options.background_image.size() == photo.size()))
       << "AnimateOptions.background_image: CV_8UC3, the photo's size";
   if (reference.size() < 2) throw InputError("--reference", "needs at least two frames");
-  CMOTION_CHECK(reference_images.empty() || reference_images.size() == reference.size())
+  CMOTION_CHECK(reference_images.count == 0 ||
+                reference_images.count == static_cast<int>(reference.size()))
       << "one reference image per mask";
-  for (const cv::Mat& im : reference_images) {
-    CMOTION_CHECK(im.size() == reference[0].size() &&
-                  (im.type() == CV_8UC3 || im.type() == CV_8UC4))
-        << "reference images: the masks' size, 8-bit colour";
-  }
+  const int threads = ThreadCount(options.threads);
   AnimateResult result;
   ContourOptions co;
   co.points = options.points;
@@ -211,8 +244,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   };
   // (Deferred when the canvas may grow: a grown run makes its own.)
   std::future<cv::Mat> made_background =
-      std::async(ThreadCount(options.threads) > 1 && !options.canvas_fit ? std::launch::async
-                                                                         : std::launch::deferred,
+      std::async(threads > 1 && !options.canvas_fit ? std::launch::async : std::launch::deferred,
                  make_background);
 
   auto t0 = Clock::now();
@@ -220,9 +252,12 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   // Each reference frame's contour on its own, on every core (a bad frame
   // is named as a loop in order would: ParallelFor).
   std::vector<Contour> m(reference.size());
-  ParallelFor(static_cast<int>(reference.size()), [&](int t) {
-    m[t] = ExtractContour(reference[t], co, "reference frame " + std::to_string(t));
-  });
+  ParallelFor(
+      static_cast<int>(reference.size()),
+      [&](int t) {
+        m[t] = ExtractContour(reference[t], co, "reference frame " + std::to_string(t));
+      },
+      threads);
   result.timings.contours = Since(t0);
   // Every contour's shape contexts, computed once: for the start, the
   // trajectories and the photo's correspondence.
@@ -230,20 +265,31 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   const CorrespondenceOptions correspondence;
   const DescribedContour photo_contour = Describe(s1, correspondence);
   std::vector<DescribedContour> described(m.size());
-  const bool colours = options.reference_colour_weight > 0 && !reference_images.empty();
-  ParallelFor(static_cast<int>(m.size()), [&](int t) {
-    described[t] = Describe(m[t], correspondence);
-    if (colours) described[t].appearance = ContourAppearance(m[t], reference_images[t]);
-  });
+  const bool colours = options.reference_colour_weight > 0 && reference_images.count > 0;
+  ParallelFor(
+      static_cast<int>(m.size()),
+      [&](int t) {
+        described[t] = Describe(m[t], correspondence);
+        if (!colours) return;
+        const cv::Mat image = reference_images.frame(t);
+        CMOTION_CHECK(image.size() == reference[0].size() &&
+                      (image.type() == CV_8UC3 || image.type() == CV_8UC4))
+            << "reference images: the masks' size, 8-bit colour";
+        described[t].appearance = ContourAppearance(m[t], image);
+      },
+      threads);
   // The start: given, or the reference frame nearest the photo (eq. 16);
   // the distances also tell whether the photo's pose is near any of them.
   int start = options.start;
   if (start < 0 || options.pose_check) {
     result.start_distances.resize(m.size() - 1);
-    ParallelFor(static_cast<int>(m.size()) - 1, [&](int t) {
-      result.start_distances[t] =
-          ShapeDistanceFromHistograms(photo_contour.histograms, described[t].histograms);
-    });
+    ParallelFor(
+        static_cast<int>(m.size()) - 1,
+        [&](int t) {
+          result.start_distances[t] =
+              ShapeDistanceFromHistograms(photo_contour.histograms, described[t].histograms);
+        },
+        threads);
     result.nearest_frame = static_cast<int>(
         std::min_element(result.start_distances.begin(), result.start_distances.end()) -
         result.start_distances.begin());
@@ -262,7 +308,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   // matched onto M_0 (eq. 1-4 and the final alignment).
   CorrespondenceOptions chaining = TrajectoryCorrespondenceOptions();
   chaining.appearance_weight = options.reference_colour_weight;
-  std::vector<Points2> traj = ChainTrajectories(described, chaining, options.chain);
+  std::vector<Points2> traj = ChainTrajectories(described, chaining, options.chain, threads);
   const Correspondence photo_to_ref = Correspond(photo_contour, described[0], correspondence);
   described.clear();
   result.timings.correspondence = Since(t0);
@@ -410,7 +456,9 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   result.timings.mesh = Since(t0);
 
   t0 = Clock::now();
-  cv::Mat background = made_background.get();
+  const cv::Mat background = made_background.get();
+  cv::Mat background_bgra;
+  if (!background.empty()) cv::cvtColor(background, background_bgra, cv::COLOR_BGR2BGRA);
   result.timings.background = Since(t0);
   t0 = Clock::now();
   TextureOptions to;
@@ -441,7 +489,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                            RestorePerspective(result.perspective, nearest[t],
                                               synthesizer.PartnerPoints(traj[t]).colwise() +
                                                   (untravelled[t] - looped_shift[t])),
-                           roi, alpha.size(), 4);
+                           roi, alpha.size(), 8);
     return CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
   };
   // The photo's parts that the reference's start frame already leaves out
@@ -456,23 +504,28 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
       // the carving keeps.
       cv::Mat excess = rest & (keep0 < 128);
       cv::dilate(excess, excess, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7)));
-      cv::cvtColor(excess, start_excess, cv::COLOR_GRAY2BGR);
+      start_excess = excess;
     }
   }
   // The self-check's figures of each reference frame the output follows.
   std::vector<SilhouetteFigures> reference_figures(m.size());
   ParallelFor(
       static_cast<int>(m.size()),
-      [&](int k) { reference_figures[k] = MeasureSilhouette(reference[start + k]); },
-      options.threads);
+      [&](int k) { reference_figures[k] = MeasureSilhouette(reference[start + k]); }, threads);
   struct Made {
     cv::Mat frame, mask;
     double outside = 0;  // the share of mesh vertices outside the picture
     FrameCheck check;
+    // Seconds of each part (AnimateTimings).
+    double synthesis = 0, arap_solve = 0, texture = 0, carve = 0, check_seconds = 0, composite = 0;
   };
   auto make = [&](int t, Made* made) {
+    double t1 = ThreadSeconds();
     const Points2 targets = synthesizer.Synthesize(traj[0], traj[t], root[t] - root[0]);
+    made->synthesis = ThreadSeconds() - t1;
+    t1 = ThreadSeconds();
     const Points2 vertices = t == 0 ? mesh.vertices : arap.Solve(targets);
+    made->arap_solve = ThreadSeconds() - t1;
     if (vertices.cols() > 0) {
       int outside = 0;
       for (int v = 0; v < vertices.cols(); ++v) {
@@ -481,64 +534,90 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
       }
       made->outside = static_cast<double>(outside) / vertices.cols();
     }
-    cv::Mat person = RenderTexture(photo_bgr, mesh, vertices, photo.size(), to);
+    t1 = ThreadSeconds();
+    // (What the start frame leaves out of the photo, carried with it.)
+    cv::Mat carried_excess;
+    cv::Mat person = start_excess.empty()
+                         ? RenderTexture(photo_bgr, mesh, vertices, photo.size(), to)
+                         : RenderTexture(photo_bgr, mesh, vertices, photo.size(), to, start_excess,
+                                         &carried_excess);
     cv::Mat alpha;
     cv::extractChannel(person, alpha, 3);
-    if (options.carve) {
+    made->texture = ThreadSeconds() - t1;
+    t1 = ThreadSeconds();
+    // Outside the render's box the frame is the background: the carving
+    // and the composite work inside it alone (filters on a part of an image
+    // read its neighbours, so the box's pixels are as for the whole frame).
+    const cv::Rect box = cv::boundingRect(alpha);
+    if (options.carve && box.area() > 0) {
       cv::Mat keep;
       if (t == 0) {
         // The photo's own silhouette: holes (feet that touch enclose one)
         // are not in its outer contour, so not in the mesh.
-        cv::GaussianBlur(photo_mask, keep, cv::Size(0, 0), 0.5);
-      } else if (!(keep = CarveFrame(t, targets, alpha)).empty()) {
-        if (!start_excess.empty()) {
-          // What the carving would already cut from the photo at the start
-          // stays (the photo is the first frame): carried to this frame.
-          cv::Mat carried_excess;
-          TextureOptions one;
-          one.supersample = 1;
-          cv::extractChannel(RenderTexture(start_excess, mesh, vertices, photo.size(), one),
-                             carried_excess, 0);
-          keep = cv::max(keep, carried_excess);
-        }
-        cv::GaussianBlur(keep, keep, cv::Size(0, 0), 1.0);
+        keep = BlurInside(photo_mask, box, 0.5);
+      } else if (cv::Mat carved = CarveFrame(t, targets, alpha); !carved.empty()) {
+        // What the carving would already cut from the photo at the start
+        // stays (the photo is the first frame): carried to this frame.
+        if (!carried_excess.empty()) carved = cv::max(carved, carried_excess);
+        keep = BlurInside(carved, box, 1.0);
       }
       if (!keep.empty()) {
-        cv::multiply(alpha, keep, alpha, 1.0 / 255);
+        cv::Mat alpha_box = alpha(box);
+        cv::multiply(alpha_box, keep, alpha_box, 1.0 / 255);
         cv::insertChannel(alpha, person, 3);
       }
     }
+    made->carve = ThreadSeconds() - t1;
+    t1 = ThreadSeconds();
     made->mask = alpha > 127;
     made->check = {MeasureSilhouette(made->mask), reference_figures[nearest[t]]};
-    made->frame = person;
-    if (options.background != BackgroundMode::kTransparent) {
-      cv::cvtColor(CompositeOver(person, background), made->frame, cv::COLOR_BGR2BGRA);
+    made->check_seconds = ThreadSeconds() - t1;
+    t1 = ThreadSeconds();
+    if (options.background == BackgroundMode::kTransparent) {
+      made->frame = person;
+    } else {
+      made->frame = background_bgra.clone();
+      if (box.area() > 0) {
+        cv::Mat inside = made->frame(box);
+        cv::cvtColor(CompositeOver(person(box), background(box)), inside, cv::COLOR_BGR2BGRA);
+      }
     }
     if (options.mesh_overlay) DrawMesh(mesh, vertices, &made->frame);
+    made->composite = ThreadSeconds() - t1;
   };
-  const int threads = ThreadCount(options.threads);
-  const int chunk = threads == 1 ? 1 : 2 * threads;
-  std::vector<Made> made(chunk);
+  // The frames are made `threads` at a time, a few ahead of the one the
+  // sink has, and handed to it in order as each is ready (the sink's
+  // writing overlaps the making of the next ones).
+  const int window = threads == 1 ? 1 : 3 * threads;
+  std::vector<Made> made(window);
   double outside_at_start = 0;
-  for (int begin = 0; begin < frames; begin += chunk) {
-    const int end = std::min(frames, begin + chunk);
-    ParallelFor(
-        end - begin, [&](int k) { make(begin + k, &made[k]); }, threads);
-    for (int t = begin; t < end; ++t) {
-      Made& done = made[t - begin];
-      // Leaving the picture: a tenth more of the mesh's vertices outside it
-      // than in the photo itself (where a person cut by its edge already
-      // has some there, and would otherwise "leave" at the first move).
-      if (t == 0) outside_at_start = done.outside;
-      if (result.leaves_picture_at < 0 && done.outside > outside_at_start + 0.1) {
-        result.leaves_picture_at = t;
-      }
-      result.checks.push_back(done.check);
-      sink(t, done.frame, done.mask);
-      done = Made{};
-      if (progress) progress(t + 1, frames);
-    }
-  }
+  OrderedParallelFor(
+      frames, window, [&](int t) { make(t, &made[t % window]); },
+      [&](int t) {
+        Made& done = made[t % window];
+        // Leaving the picture: a tenth more of the mesh's vertices outside
+        // it than in the photo itself (where a person cut by its edge
+        // already has some there, and would otherwise "leave" at the first
+        // move).
+        if (t == 0) outside_at_start = done.outside;
+        if (result.leaves_picture_at < 0 && done.outside > outside_at_start + 0.1) {
+          result.leaves_picture_at = t;
+        }
+        result.checks.push_back(done.check);
+        AnimateTimings& tm = result.timings;
+        tm.synthesis += done.synthesis;
+        tm.arap_solve += done.arap_solve;
+        tm.texture += done.texture;
+        tm.carve += done.carve;
+        tm.check += done.check_seconds;
+        tm.composite += done.composite;
+        const auto t1 = Clock::now();
+        sink(t, done.frame, done.mask);
+        tm.sink += Since(t1);
+        done = Made{};
+        if (progress) progress(t + 1, frames);
+      },
+      threads);
   result.timings.frames = Since(t0);
   return result;
 }

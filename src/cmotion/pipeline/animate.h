@@ -141,6 +141,14 @@ struct AnimateTimings {
   /// Waiting for the background (AnimateOptions::background): all of its
   /// time on one thread, what the rest did not hide on more.
   double background = 0;
+  /// The frames stage's parts, each summed over the frames (processor
+  /// seconds of the threads that made them): the synthesized contour, the ARAP
+  /// solve, the texture, the carving (the reference frame carried onto the
+  /// frame, and the start's excess), the self-check's figures and the
+  /// composite over the background; `sink`: the time the sink took (its
+  /// writing), on the thread that hands the frames over.
+  double synthesis = 0, arap_solve = 0, texture = 0, carve = 0, check = 0, composite = 0;
+  double sink = 0;
 };
 
 struct AnimateResult {
@@ -192,6 +200,18 @@ AnimateResult Animate(const cv::Mat& photo, const cv::Mat& photo_mask,
                       const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                       const std::function<void(int, int)>& progress = {});
 
+/// The reference's colour frames, each read when its colours are sampled
+/// (along its contour, for the matching) and let go: `count` frames (0:
+/// none, or one per mask), `frame(i)` frame i (CV_8UC3/4, the masks' size;
+/// it may be called from several threads at once).
+struct ReferenceImages {
+  int count = 0;
+  std::function<cv::Mat(int)> frame;
+};
+
+/// Frames already in memory as ReferenceImages (they must outlive it).
+ReferenceImages HeldImages(const std::vector<cv::Mat>& images);
+
 /// Receives each output frame as it is made: its index (0, 1, … in order),
 /// the frame (CV_8UC4) and the person's mask (CV_8UC1 0/255).
 using FrameSink = std::function<void(int, const cv::Mat&, const cv::Mat&)>;
@@ -203,6 +223,13 @@ using FrameSink = std::function<void(int, const cv::Mat&, const cv::Mat&)>;
 AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                         const std::vector<cv::Mat>& reference,
                         const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
+                        const FrameSink& sink, const std::function<void(int, int)>& progress = {});
+
+/// AnimateTo with the reference's colour frames read as they are needed:
+/// the reference's masks are all the run holds of it.
+AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
+                        const std::vector<cv::Mat>& reference,
+                        const ReferenceImages& reference_images, const AnimateOptions& options,
                         const FrameSink& sink, const std::function<void(int, int)>& progress = {});
 
 /// Trajectories (one 2 by n block per frame, m >= 2) at fractional `times`:

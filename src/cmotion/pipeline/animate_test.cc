@@ -1,5 +1,7 @@
 #include "cmotion/pipeline/animate.h"
 
+#include <atomic>
+
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -188,6 +190,44 @@ TEST(Animate, TheFramesAreTheSameWhateverTheThreadCount) {
     for (int t = 0; t < 11; ++t) EXPECT_EQ(order[t], t);
     EXPECT_EQ(same, 11) << threads << " threads";
   }
+}
+
+// The reference's colour frames read one at a time as they are needed
+// (ReferenceImages) give the frames of the same frames held, each read
+// once; without them the colours are not used and the frames differ.
+TEST(Animate, ColourFramesReadWhenNeededGiveTheFramesOfColourFramesHeld) {
+  puppet::SequenceOptions ro;
+  ro.motion = "walk";
+  ro.frames = 9;
+  const puppet::RenderedSequence ref = puppet::RenderSequence(ro, true);
+  puppet::SequenceOptions po = ro;
+  po.body = puppet::BodyPreset("stocky");
+  po.frames = 1;
+  const puppet::RenderedSequence photo = puppet::RenderSequence(po, true);
+  AnimateOptions options;
+  options.threads = 2;
+  const AnimateResult held =
+      Animate(photo.images[0], photo.masks[0], ref.masks, ref.images, options);
+  std::vector<std::atomic<int>> reads(ref.images.size());
+  const ReferenceImages lazy{static_cast<int>(ref.images.size()), [&](int i) {
+                               ++reads[i];
+                               return ref.images[i].clone();
+                             }};
+  int same = 0, frames = 0;
+  AnimateTo(photo.images[0], photo.masks[0], ref.masks, lazy, options,
+            [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
+              ++frames;
+              same += cv::norm(frame, held.frames[t], cv::NORM_INF) == 0 &&
+                      cv::norm(mask, held.masks[t], cv::NORM_INF) == 0;
+            });
+  EXPECT_EQ(frames, 9);
+  EXPECT_EQ(same, 9);
+  for (const std::atomic<int>& r : reads) EXPECT_EQ(r.load(), 1);
+  const AnimateResult without = Animate(photo.images[0], photo.masks[0], ref.masks, {}, options);
+  int differ = 0;
+  for (int t = 1; t < 9; ++t)
+    differ += cv::norm(without.frames[t], held.frames[t], cv::NORM_INF) > 0;
+  EXPECT_GT(differ, 0);
 }
 
 // A photo whose mask took a piece of background beside the person (as an

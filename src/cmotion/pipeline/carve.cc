@@ -29,23 +29,28 @@ cv::Mat CarryReferenceMask(const cv::Mat& ref_mask, const Points2& synthesized,
   }
   const Points2 mapped = tps.Apply(grid);
   cv::Mat out = cv::Mat::zeros(size, CV_8UC1);
+  // Per row, the grid's two rows around it blended once; per pixel, the
+  // two grid columns around it.
+  std::vector<double> row_x(gw), row_y(gw);
   for (int y = box.y; y < box.y + box.height; ++y) {
     const double fy = static_cast<double>(y - box.y) / step;
     const int gy = std::min(gh - 2, static_cast<int>(fy));
     const double wy = fy - gy;
+    for (int gx = 0; gx < gw; ++gx) {
+      const int above = gy * gw + gx, below = above + gw;
+      row_x[gx] = (1 - wy) * mapped(0, above) + wy * mapped(0, below);
+      row_y[gx] = (1 - wy) * mapped(1, above) + wy * mapped(1, below);
+    }
+    uchar* o = out.ptr<uchar>(y);
     for (int x = box.x; x < box.x + box.width; ++x) {
       const double fx = static_cast<double>(x - box.x) / step;
       const int gx = std::min(gw - 2, static_cast<int>(fx));
       const double wx = fx - gx;
-      const Eigen::Vector2d p =
-          (1 - wy) * ((1 - wx) * mapped.col(gy * gw + gx) + wx * mapped.col(gy * gw + gx + 1)) +
-          wy *
-              ((1 - wx) * mapped.col((gy + 1) * gw + gx) + wx * mapped.col((gy + 1) * gw + gx + 1));
-      const int rx = static_cast<int>(std::lround(p.x())),
-                ry = static_cast<int>(std::lround(p.y()));
+      const int rx = static_cast<int>(std::lround((1 - wx) * row_x[gx] + wx * row_x[gx + 1]));
+      const int ry = static_cast<int>(std::lround((1 - wx) * row_y[gx] + wx * row_y[gx + 1]));
       if (rx >= 0 && ry >= 0 && rx < ref_mask.cols && ry < ref_mask.rows &&
           ref_mask.at<uchar>(ry, rx)) {
-        out.at<uchar>(y, x) = 255;
+        o[x] = 255;
       }
     }
   }

@@ -29,6 +29,18 @@ cv::Vec4f Bilinear(const cv::Mat& photo, double x, double y) {
   return out;
 }
 
+float BilinearGrey(const cv::Mat& image, double x, double y) {
+  const double fx = std::clamp(x - 0.5, 0.0, image.cols - 1.0);
+  const double fy = std::clamp(y - 0.5, 0.0, image.rows - 1.0);
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  const int x1 = std::min(x0 + 1, image.cols - 1), y1 = std::min(y0 + 1, image.rows - 1);
+  const double ax = fx - x0, ay = fy - y0;
+  const uchar* r0 = image.ptr<uchar>(y0);
+  const uchar* r1 = image.ptr<uchar>(y1);
+  return static_cast<float>((1 - ay) * ((1 - ax) * r0[x0] + ax * r0[x1]) +
+                            ay * ((1 - ax) * r1[x0] + ax * r1[x1]));
+}
+
 }  // namespace
 
 void TextureOptions::Check() const {
@@ -37,7 +49,17 @@ void TextureOptions::Check() const {
 
 cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Points2& deformed,
                       const cv::Size& canvas, const TextureOptions& options) {
+  return RenderTexture(photo, rest, deformed, canvas, options, cv::Mat(), nullptr);
+}
+
+cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Points2& deformed,
+                      const cv::Size& canvas, const TextureOptions& options, const cv::Mat& carried,
+                      cv::Mat* carried_out) {
   options.Check();
+  const bool carry = carried_out != nullptr;
+  CMOTION_CHECK(!carry || (carried.type() == CV_8UC1 && carried.size() == photo.size()))
+      << "RenderTexture: the carried image is CV_8UC1, the photo's size";
+  if (carry) *carried_out = cv::Mat::zeros(canvas, CV_8UC1);
   CMOTION_CHECK(photo.type() == CV_8UC3 || photo.type() == CV_8UC4);
   CMOTION_CHECK_EQ(deformed.cols(), rest.vertices.cols());
   const int ss = options.supersample;
@@ -124,6 +146,10 @@ cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Poin
       const cv::Vec4f colour = Bilinear(photo, src.x(), src.y());
       for (int k = 0; k < 3; ++k) o[x][k] = cv::saturate_cast<uchar>(colour[k]);
       o[x][3] = cv::saturate_cast<uchar>(colour[3] * covered / (ss * ss));
+      if (carry) {
+        carried_out->at<uchar>(by0 + y, bx0 + x) =
+            cv::saturate_cast<uchar>(BilinearGrey(carried, src.x(), src.y()));
+      }
     }
   }
   return out;

@@ -26,4 +26,12 @@ struct TextureOptions {
 cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Points2& deformed,
                       const cv::Size& canvas, const TextureOptions& options = {});
 
+/// RenderTexture, and `carried` (CV_8UC1, the photo's size) carried along
+/// with the colours into `carried_out` (CV_8UC1, the canvas's size; 0 where
+/// the mesh is not), sampled where they are: an image that moves with the
+/// person for the price of one more sample a pixel.
+cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Points2& deformed,
+                      const cv::Size& canvas, const TextureOptions& options, const cv::Mat& carried,
+                      cv::Mat* carried_out);
+
 }  // namespace cmotion
