@@ -417,7 +417,12 @@ assert [r[0] for r in rows] == ["549x554", "552x376", "300x387", "556x818", "500
 for size, rest in rows:
     nums = [float(v.rstrip("x")) for v in rest.replace("|", " ").split()]
     assert len(nums) == 14 and all(v > 0 for v in nums), (size, nums)
-assert re.search(r"^ +1 .*\n +2 .*x one thread$", text, re.M), text
+# animate, then repair: each output at 1 and 2 threads, positive times.
+runs = re.findall(r"^(none|folder|mp4) +([12]) +([0-9.]+) +([0-9.]+)", text, re.M)
+assert [(o, t) for o, t, _, _ in runs] == [(o, t) for o in ("none", "folder", "mp4") for t in "12"] * 2, runs
+assert all(float(s) > 0 and float(f) > 0 for _, _, s, f in runs), runs
+assert len(re.findall(r"x one thread$", text, re.M)) == 6, text
+assert re.search(r"^per frame, ms of processor time: synthesis [0-9.]+, ARAP solve [0-9.]+, texture [0-9.]+", text, re.M), text
 PY
 expect_bad_input "bench --table bad threads" "" -- "$bin" bench --table --threads -1
 expect_bad_input "bench --plots without --scaling" "$work/plots_none" -- "$bin" bench --table --plots "$work/plots_none"

@@ -7,7 +7,7 @@ cmotion_add_library(cmotion_core
   DEPS Eigen3::Eigen Threads::Threads)
 
 cmotion_add_library(cmotion_io
-  SOURCES io/atomic_output.cc io/image_io.cc io/frame_folder.cc io/video_io.cc
+  SOURCES io/atomic_output.cc io/image_io.cc io/frame_folder.cc io/video_io.cc io/frame_output.cc
   DEPS cmotion_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio GIF::GIF)
 
 cmotion_add_library(cmotion_puppet

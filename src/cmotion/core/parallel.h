@@ -48,6 +48,7 @@ class TaskQueue {
   TaskQueue& operator=(const TaskQueue&) = delete;
   void Submit(std::function<void()> task);
   void Finish();
+  int threads() const { return static_cast<int>(threads_.size()); }
 
  private:
   void Work();

@@ -2,16 +2,25 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <optional>
+#include <string>
+
+#include <unistd.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
+#include "cmotion/io/frame_folder.h"
+#include "cmotion/io/frame_output.h"
+#include "cmotion/io/image_io.h"
 #include "cmotion/manifold/contour_manifold.h"
 #include "cmotion/manifold/isomap_lle.h"
 #include "cmotion/match/trajectories.h"
+#include "cmotion/pipeline/repair.h"
+#include "cmotion/pipeline/repair_clip.h"
 #include "cmotion/puppet/sequence.h"
 #include "cmotion/render/arap.h"
 #include "cmotion/render/mesh.h"
@@ -167,27 +176,119 @@ const std::vector<PaperRow>& PaperTableOne() {
   return rows;
 }
 
-EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions) {
+namespace {
+
+// A fresh temporary output of `kind` ("folder" or "mp4"), removed on
+// destruction; `path` empty for "none".
+struct ScratchOutput {
+  explicit ScratchOutput(const std::string& kind) {
+    CMOTION_CHECK(kind == "none" || kind == "folder" || kind == "mp4")
+        << "end-to-end output: none, folder or mp4";
+    if (kind == "none") return;
+    dir = std::filesystem::temp_directory_path() /
+          ("cmotion-bench-" + std::to_string(::getpid()) + "-" + std::to_string(++count));
+    std::filesystem::create_directories(dir);
+    path = kind == "mp4" ? dir / "out.mp4" : dir / "out";
+  }
+  ~ScratchOutput() {
+    std::error_code ignored;
+    if (!dir.empty()) std::filesystem::remove_all(dir, ignored);
+  }
+  std::filesystem::path dir, path;
+  static inline int count = 0;
+};
+
+EndToEndRun MedianRun(std::vector<EndToEndRun> runs) {
+  std::nth_element(
+      runs.begin(), runs.begin() + static_cast<long>(runs.size() / 2), runs.end(),
+      [](const EndToEndRun& a, const EndToEndRun& b) { return a.seconds < b.seconds; });
+  return runs[runs.size() / 2];
+}
+
+}  // namespace
+
+EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions,
+                                   const std::string& output) {
   // On the spot: a long reference would walk out of the picture.
   const Inputs in = MakeInputs(size, frames, 0);
   AnimateOptions options;
   options.threads = threads;
   std::vector<EndToEndRun> runs;
   for (int r = 0; r < std::max(1, repetitions); ++r) {
+    const ScratchOutput scratch(output);
     EndToEndRun run;
     run.threads = threads;
     const auto t0 = Clock::now();
+    std::optional<FrameOutput> out;
+    if (!scratch.path.empty())
+      out.emplace(scratch.path, std::vector<std::filesystem::path>{}, false, 25.0, threads);
     const AnimateResult result =
         AnimateTo(in.photo, in.photo_mask, in.reference, ReferenceImages{}, options,
-                  [&](int, const cv::Mat&, const cv::Mat&) { ++run.frames; });
+                  [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
+                    if (out) out->Write(t, frame, mask);
+                    ++run.frames;
+                  });
+    if (out) out->Finish("{}\n");
     run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     run.timings = result.timings;
     runs.push_back(run);
   }
-  std::nth_element(
-      runs.begin(), runs.begin() + static_cast<long>(runs.size() / 2), runs.end(),
-      [](const EndToEndRun& a, const EndToEndRun& b) { return a.seconds < b.seconds; });
-  return runs[runs.size() / 2];
+  return MedianRun(runs);
+}
+
+EndToEndRun MeasureRepairEndToEnd(cv::Size size, int frames, int threads, int repetitions,
+                                  const std::string& output) {
+  puppet::SequenceOptions o;
+  o.frames = frames;
+  o.timing.travel = 0;
+  o.render.size = size;
+  o.render.background = puppet::Background::kTextured;
+  o.body = puppet::BodyPreset("stocky");
+  const puppet::RenderedSequence clip_frames = puppet::RenderSequence(o, true);
+  puppet::SequenceOptions r = o;
+  r.body = puppet::BodyPreset("adult");
+  r.frames = std::min(frames, 60);
+  r.render.background = puppet::Background::kPlain;
+  const puppet::RenderedSequence ref = puppet::RenderSequence(r, true);
+  const ScratchOutput clip_dir("folder");
+  std::filesystem::create_directories(clip_dir.path);
+  std::string missing;
+  for (int k = 0; k < frames; ++k) {
+    const bool gap = k % 40 >= 20 && k % 40 < 28 && k + 8 < frames;
+    if (gap) {
+      if (k % 40 == 20) {
+        missing += (missing.empty() ? "" : ",") + std::to_string(k) + "-" + std::to_string(k + 7);
+      }
+      continue;  // absent from the folder
+    }
+    WritePng(clip_dir.path / FrameName(k), clip_frames.images[k]);
+    WritePng(clip_dir.path / MaskName(k), clip_frames.masks[k]);
+  }
+  CMOTION_CHECK(!missing.empty()) << "MeasureRepairEndToEnd: at least 29 frames";
+  ClipRepairOptions options;
+  options.missing = missing;
+  options.repair.threads = threads;
+  std::vector<EndToEndRun> runs;
+  for (int k = 0; k < std::max(1, repetitions); ++k) {
+    const ScratchOutput scratch(output);
+    EndToEndRun run;
+    run.threads = threads;
+    const auto t0 = Clock::now();
+    const ClipSource clip(clip_dir.path);
+    const RepairReference reference(ref.masks, ref.images, options.repair.points, threads);
+    std::optional<FrameOutput> out;
+    if (!scratch.path.empty())
+      out.emplace(scratch.path, std::vector<std::filesystem::path>{}, false, 25.0, threads);
+    RepairClip(clip, &reference, options,
+               [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {
+                 if (out) out->Write(index, frame, mask);
+                 ++run.frames;
+               });
+    if (out) out->Finish("{}\n");
+    run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    runs.push_back(run);
+  }
+  return MedianRun(runs);
 }
 
 std::vector<ScalingRow> MeasureScaling(const std::string& what, int repetitions) {

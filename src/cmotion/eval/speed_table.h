@@ -46,16 +46,27 @@ struct PaperRow {
 };
 const std::vector<PaperRow>& PaperTableOne();
 
-/// Animate end to end (the walk on the spot), frames handed to a sink that keeps nothing: the
-/// median over `repetitions` runs of the whole call, and that run's stage
-/// times.
+/// Animate end to end (the walk on the spot, a `frames`-frame reference
+/// in memory), its frames handed to a sink that keeps nothing (`output`
+/// "none") or written by FrameOutput to a fresh temporary folder ("folder":
+/// PNGs) or video ("mp4"): the median over `repetitions` runs of the whole
+/// call and the writing, and that run's stage times.
 struct EndToEndRun {
   int threads = 1;
   int frames = 0;
   double seconds = 0;
   AnimateTimings timings;
 };
-EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions);
+EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions,
+                                   const std::string& output = "none");
+
+/// Repair end to end: a `frames`-frame clip of the stocky figure walking
+/// (a folder of frames and masks at `size`) with an 8-frame gap every 40
+/// frames, repaired by the paper's method with the adult's walk as the
+/// reference, the frames handed to a sink that keeps nothing or written as
+/// for MeasureAnimateEndToEnd. `frames` (of EndToEndRun): the clip's.
+EndToEndRun MeasureRepairEndToEnd(cv::Size size, int frames, int threads, int repetitions,
+                                  const std::string& output = "none");
 
 /// Per-frame costs (ms, medians, one core) as one input grows, the others
 /// as in Table I's 556 x 818 row: `what` = "points" (contour points n:

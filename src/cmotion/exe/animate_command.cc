@@ -18,6 +18,7 @@
 #include "cmotion/exe/reference_input.h"
 #include "cmotion/io/atomic_output.h"
 #include "cmotion/io/frame_folder.h"
+#include "cmotion/io/frame_output.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
 #include "cmotion/pipeline/animate.h"
@@ -231,7 +232,8 @@ int RunAnimate(int argc, char** argv) {
                "past the reference's end, extend the motion along its last step (neither "
                "looped nor held)");
   app.add_option("--threads", options.threads,
-                 "threads making the frames (0: every core); the output is the same for any count")
+                 "threads reading the reference, making the frames and writing a folder's PNGs (0: "
+                 "every core); the output is the same for any count")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));
   app.add_flag("--quiet,-q", quiet, "no progress bar");
@@ -305,43 +307,21 @@ int RunAnimate(int argc, char** argv) {
   const double colours = ref_images.count == 0 ? 0.0 : options.reference_colour_weight;
 
   // The frames are written as they are made (AnimateTo), never all held.
-  std::optional<VideoWriter> writer;
-  std::optional<OutputFolder> folder;
-  if (video_out)
-    writer.emplace(output, fps, inputs);
-  else
-    folder.emplace(output, inputs, force);
+  FrameOutput out(output, inputs, force, fps, options.threads);
   int written = 0;
-  // A folder's PNGs are encoded on every core, beside the making of the
-  // next frames (a few queued at most); a video is encoded in order as the
-  // frames come. One thread: each written in turn.
-  const int threads = ThreadCount(options.threads);
-  std::optional<TaskQueue> encoders;
-  if (folder && threads > 1) encoders.emplace(threads, 2 * threads);
   Progress bar("animate", static_cast<int>(ref.masks.size()), quiet);
   const auto start = std::chrono::steady_clock::now();
   const AnimateResult result = AnimateTo(
       image, mask, ref.masks, ref_images, options,
       [&](int t, const cv::Mat& frame, const cv::Mat& coverage) {
-        if (writer) {
-          writer->Write(frame);
-        } else {
-          auto write = [dir = folder->staging(), t, frame, coverage] {
-            WritePng(dir / FrameName(t), frame);
-            WritePng(dir / MaskName(t), coverage);
-          };
-          if (encoders)
-            encoders->Submit(write);
-          else
-            write();
-        }
+        out.Write(t, frame, coverage);
         ++written;
       },
       [&bar](int done, int total_frames) {
         bar.SetTotal(total_frames);
         bar.Update(done);
       });
-  if (encoders) encoders->Finish();
+  out.Flush();
   bar.Finish();
   // The photo's pose against the reference's (eq. 16): the same view and a
   // like pose measure about 0.25 on the figures, a jumping jack's photo
@@ -359,10 +339,7 @@ int RunAnimate(int argc, char** argv) {
   // does not (pipeline/self_check.h).
   const std::vector<SelfCheckFinding> findings = FindProblems(result.checks);
 
-  if (video_out) {
-    writer->Finish();
-  } else {
-    OutputFolder& out = *folder;
+  {
     const AnimateTimings& tm = result.timings;
     nlohmann::json run = {{"command", "animate"},
                           {"image", image_path},
@@ -399,6 +376,10 @@ int RunAnimate(int argc, char** argv) {
                           {"seconds",
                            {{"contours", tm.contours},
                             {"correspondence", tm.correspondence},
+                            {"describe", tm.describe},
+                            {"chaining", tm.chaining},
+                            {"triangulation", tm.triangulation},
+                            {"arap_factor", tm.arap_factor},
                             {"manifold", tm.manifold},
                             {"mesh", tm.mesh},
                             {"background_wait", tm.background},
@@ -457,9 +438,7 @@ int RunAnimate(int argc, char** argv) {
                             {"fit", result.perspective.fit},
                             {"ground_drift", result.perspective.ground_drift}};
     }
-    const std::string text = run.dump(1) + "\n";
-    WriteFileAtomically(out / "run.json", text.data(), text.size());
-    out.Commit();
+    out.Finish(run.dump(1) + "\n");
   }
   if (!save_mask.empty()) WritePng(save_mask, mask);
   if (result.leaves_picture_at >= 0) {

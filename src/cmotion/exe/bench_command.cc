@@ -117,24 +117,64 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
         1000 * p.oms / r.oms, r.oms_plain);
   }
   const cv::Size size(556, 818);
+  const int runs = std::max(1, repetitions / 2);
   std::printf(
-      "\nanimate end to end at %dx%d, a %d-frame reference, frames handed to a sink that keeps "
-      "nothing (no files); medians of %d runs; seconds\n",
-      size.width, size.height, frames, std::max(1, repetitions / 2));
-  std::printf("%7s %7s %7s %9s %14s %9s %6s %11s %7s\n", "threads", "total", "f/s", "contours",
-              "correspondence", "manifold", "mesh", "background", "frames");
-  double one = 0;
-  for (int t : {1, threads}) {
-    if (t == 1 && threads == 1 && one > 0) break;
-    const EndToEndRun run = MeasureAnimateEndToEnd(size, frames, t, std::max(1, repetitions / 2));
-    if (t == 1) one = run.seconds;
-    const AnimateTimings& tm = run.timings;
-    std::printf("%7d %7.2f %7.1f %9.2f %14.2f %9.2f %6.2f %11.2f %7.2f", t, run.seconds,
-                run.frames / run.seconds, tm.contours, tm.correspondence, tm.manifold, tm.mesh,
-                tm.background, tm.frames);
-    if (t != 1) std::printf("   %.2fx one thread", one / run.seconds);
-    std::printf("\n");
-    if (threads == 1) break;
+      "\nanimate end to end at %dx%d, a %d-frame reference in memory; the frames handed to a "
+      "sink that keeps nothing (none) or written to a temporary folder of PNGs or .mp4; medians "
+      "of %d runs; seconds\n",
+      size.width, size.height, frames, runs);
+  std::printf("%-7s %7s %7s %7s %9s %14s %9s %6s %11s %7s\n", "output", "threads", "total", "f/s",
+              "contours", "correspondence", "manifold", "mesh", "background", "frames");
+  std::vector<int> counts = {1};
+  if (ThreadCount(threads) > 1) counts.push_back(ThreadCount(threads));
+  EndToEndRun plain;  // none, one thread: the stages' own costs
+  EndToEndRun video;  // mp4, the most threads: the encoder's share
+  for (const char* output : {"none", "folder", "mp4"}) {
+    double one = 0;
+    for (int t : counts) {
+      const EndToEndRun run = MeasureAnimateEndToEnd(size, frames, t, runs, output);
+      if (t == 1) one = run.seconds;
+      if (t == 1 && std::string(output) == "none") plain = run;
+      if (std::string(output) == "mp4") video = run;
+      const AnimateTimings& tm = run.timings;
+      std::printf("%-7s %7d %7.2f %7.1f %9.2f %14.2f %9.2f %6.2f %11.2f %7.2f", output, t,
+                  run.seconds, run.frames / run.seconds, tm.contours, tm.correspondence,
+                  tm.manifold, tm.mesh, tm.background, tm.frames);
+      if (t != 1) std::printf("   %.2fx one thread", one / run.seconds);
+      std::printf("\n");
+    }
+  }
+  const auto per_frame = [](const EndToEndRun& r, double seconds) {
+    return 1e3 * seconds / std::max(1, r.frames);
+  };
+  const AnimateTimings& p = plain.timings;
+  std::printf(
+      "\nthe stages (none, one thread): once per run, ms: contours %.0f, shape contexts %.0f, "
+      "chaining (assignment, TPS, re-alignment) %.0f, manifold and resampling %.0f, "
+      "triangulation %.1f, ARAP factorization %.1f\n",
+      1e3 * p.contours, 1e3 * p.describe, 1e3 * p.chaining, 1e3 * p.manifold, 1e3 * p.triangulation,
+      1e3 * p.arap_factor);
+  std::printf(
+      "per frame, ms of processor time: synthesis %.3f, ARAP solve %.2f, texture %.2f, carving "
+      "%.2f, self-check %.2f, composite %.2f; encoding .mp4 (the sink, %d threads) %.2f\n",
+      per_frame(plain, p.synthesis), per_frame(plain, p.arap_solve), per_frame(plain, p.texture),
+      per_frame(plain, p.carve), per_frame(plain, p.check), per_frame(plain, p.composite),
+      video.threads, per_frame(video, video.timings.sink));
+  const int clip_frames = std::max(frames, 48);  // (a gap needs 29)
+  std::printf(
+      "\nrepair end to end at %dx%d: a %d-frame clip (a folder of frames and masks) with an "
+      "8-frame gap every 40 frames, the adult's walk as the reference; medians of %d runs\n",
+      size.width, size.height, clip_frames, runs);
+  std::printf("%-7s %7s %7s %7s\n", "output", "threads", "total", "f/s");
+  for (const char* output : {"none", "folder", "mp4"}) {
+    double one = 0;
+    for (int t : counts) {
+      const EndToEndRun run = MeasureRepairEndToEnd(size, clip_frames, t, runs, output);
+      if (t == 1) one = run.seconds;
+      std::printf("%-7s %7d %7.2f %7.1f", output, t, run.seconds, run.frames / run.seconds);
+      if (t != 1) std::printf("   %.2fx one thread", one / run.seconds);
+      std::printf("\n");
+    }
   }
   if (!scaling) return 0;
   // How the per-frame costs grow with each input, the others as in the

@@ -16,6 +16,7 @@
 #include "cmotion/exe/repair_flags.h"
 #include "cmotion/io/atomic_output.h"
 #include "cmotion/io/frame_folder.h"
+#include "cmotion/io/frame_output.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
 #include "cmotion/pipeline/repair_clip.h"
@@ -73,6 +74,11 @@ int RunRepair(int argc, char** argv) {
       ->check(CLI::Range(0.0, 240.0));
   app.add_flag("--force", force,
                "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_option("--threads", options.repair.threads,
+                 "threads describing the frames and writing a folder's PNGs (0: every core); the "
+                 "output is the same for any count")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
@@ -97,29 +103,22 @@ int RunRepair(int argc, char** argv) {
   std::optional<RepairReference> ref_motion;
   nlohmann::json reference_info = {{"from", self ? "self" : "masks"}};
   if (!self) {
-    const ReferenceMotion ref = LoadReference(reference, ref_flags, ColourFrames::kNow, quiet);
+    const ReferenceMotion ref =
+        LoadReference(reference, ref_flags, ColourFrames::kNow, quiet, options.repair.threads);
     reference_info = ref.info;
     ref_motion.emplace(ref.masks, ref.images, options.repair.points);
   }
 
-  std::optional<OutputFolder> folder;
-  std::optional<VideoWriter> writer;
-  if (video_out)
-    writer.emplace(output, fps > 0 ? fps : clip.fps(), inputs);
-  else
-    folder.emplace(output, inputs, force);
+  // A folder's PNGs encoded on every core beside the repair.
+  FrameOutput out(output, inputs, force, fps > 0 ? fps : clip.fps(), options.repair.threads);
   Progress bar("repair", clip.frames(), quiet);
   const ClipRepairReport report = RepairClip(
       clip, ref_motion ? &*ref_motion : nullptr, options,
       [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {
-        if (writer) {
-          writer->Write(frame);
-        } else {
-          WritePng(*folder / FrameName(index), frame);
-          WritePng(*folder / MaskName(index), mask);
-        }
+        out.Write(index, frame, mask);
       },
       [&bar](int done, int) { bar.Update(done); });
+  out.Flush();
   bar.Finish();
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -173,13 +172,7 @@ int RunRepair(int argc, char** argv) {
         {"max_cost", options.repair.max_cost}}},
       {"gaps", gaps},
       {"seconds", {{"total", total}}}};
-  if (writer) {
-    writer->Finish();
-  } else {
-    const std::string text = run.dump(1) + "\n";
-    WriteFileAtomically(*folder / "run.json", text.data(), text.size());
-    folder->Commit();
-  }
+  out.Finish(run.dump(1) + "\n");
   if (!quiet) {
     std::cerr << "cmotion repair: " << report.missing.size() << " frames in " << report.gaps.size()
               << " gaps repaired, " << report.frames << " frames in " << total << " s -> " << output

@@ -34,36 +34,40 @@ std::vector<Points2> Chain(const std::vector<DescribedContour>& described,
     return frames;
   }
   // Own samples and anchored: the steps' matches between consecutive frames
-  // depend on the two frames alone, so they are computed first on every
-  // core; the chaining through them (and the anchored re-alignment, which
-  // follows the chain) is sequential.
+  // depend on the two frames alone, so they are made on every core, a few
+  // ahead of the chaining through them (and the anchored re-alignment,
+  // which follows the chain), which takes each in order as it is ready.
   for (const DescribedContour& d : described) {
     CMOTION_CHECK_EQ(d.points.cols(), n) << "chaining own samples needs equal point counts";
   }
-  std::vector<std::vector<int>> steps(count - 1);
-  ParallelFor(
-      count - 1,
-      [&](int t) { steps[t] = Correspond(described[t], described[t + 1], discrete).corrected; },
+  const int window = 4 * ThreadCount(threads);
+  std::vector<std::vector<int>> steps(window);
+  OrderedParallelFor(
+      count - 1, window,
+      [&](int t) {
+        steps[t % window] = Correspond(described[t], described[t + 1], discrete).corrected;
+      },
+      [&](int t) {
+        const std::vector<int>& step = steps[t % window];
+        const DescribedContour& next = described[t + 1];
+        for (int i = 0; i < n; ++i) {
+          index[i] = step[index[i]];
+          CMOTION_CHECK_GE(index[i], 0);
+        }
+        if (mode == ChainMode::kOwnSamples) {
+          Points2 points(2, n);
+          for (int i = 0; i < n; ++i) points.col(i) = next.points.col(index[i]);
+          frames.push_back(points);
+        } else {
+          const Correspondence near = CorrespondNear(first, next, index, options);
+          const double arc_step = Perimeter(next.points) / n;
+          for (int i = 0; i < n; ++i) {
+            index[i] = static_cast<int>(std::lround(near.target_arc(i) / arc_step)) % n;
+          }
+          frames.push_back(near.target_points);
+        }
+      },
       threads);
-  for (int t = 0; t + 1 < count; ++t) {
-    const DescribedContour& next = described[t + 1];
-    for (int i = 0; i < n; ++i) {
-      index[i] = steps[t][index[i]];
-      CMOTION_CHECK_GE(index[i], 0);
-    }
-    if (mode == ChainMode::kOwnSamples) {
-      Points2 points(2, n);
-      for (int i = 0; i < n; ++i) points.col(i) = next.points.col(index[i]);
-      frames.push_back(points);
-    } else {
-      const Correspondence near = CorrespondNear(first, next, index, options);
-      const double step = Perimeter(next.points) / n;
-      for (int i = 0; i < n; ++i) {
-        index[i] = static_cast<int>(std::lround(near.target_arc(i) / step)) % n;
-      }
-      frames.push_back(near.target_points);
-    }
-  }
   return frames;
 }
 

@@ -266,6 +266,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   const DescribedContour photo_contour = Describe(s1, correspondence);
   std::vector<DescribedContour> described(m.size());
   const bool colours = options.reference_colour_weight > 0 && reference_images.count > 0;
+  const auto described_from = Clock::now();
   ParallelFor(
       static_cast<int>(m.size()),
       [&](int t) {
@@ -278,6 +279,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
         described[t].appearance = ContourAppearance(m[t], image);
       },
       threads);
+  result.timings.describe = Since(described_from);
   // The start: given, or the reference frame nearest the photo (eq. 16);
   // the distances also tell whether the photo's pose is near any of them.
   int start = options.start;
@@ -308,7 +310,9 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   // matched onto M_0 (eq. 1-4 and the final alignment).
   CorrespondenceOptions chaining = TrajectoryCorrespondenceOptions();
   chaining.appearance_weight = options.reference_colour_weight;
+  const auto chained_from = Clock::now();
   std::vector<Points2> traj = ChainTrajectories(described, chaining, options.chain, threads);
+  result.timings.chaining = Since(chained_from);
   const Correspondence photo_to_ref = Correspond(photo_contour, described[0], correspondence);
   described.clear();
   result.timings.correspondence = Since(t0);
@@ -450,10 +454,12 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
 
   t0 = Clock::now();
   const TriangleMesh mesh = TriangulateContour(s1);
+  result.timings.triangulation = Since(t0);
   std::vector<int> handles(mesh.boundary_handles);
   for (int i = 0; i < mesh.boundary_handles; ++i) handles[i] = i;
   const ArapDeformer arap(mesh, handles);
   result.timings.mesh = Since(t0);
+  result.timings.arap_factor = result.timings.mesh - result.timings.triangulation;
 
   t0 = Clock::now();
   const cv::Mat background = made_background.get();

@@ -138,6 +138,11 @@ MotionCycle FindCycle(const std::vector<Points2>& trajectories);
 /// Seconds spent in each stage.
 struct AnimateTimings {
   double contours = 0, correspondence = 0, manifold = 0, mesh = 0, frames = 0;
+  /// Parts of `correspondence` and `mesh`: every reference frame's shape
+  /// contexts (and its colours along the contour, read as it is described),
+  /// and the chaining through them; the photo's triangulation, and the ARAP
+  /// factorization.
+  double describe = 0, chaining = 0, triangulation = 0, arap_factor = 0;
   /// Waiting for the background (AnimateOptions::background): all of its
   /// time on one thread, what the rest did not hide on more.
   double background = 0;
