@@ -7,6 +7,9 @@ find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GIF 5 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
+# FFmpeg's libraries, for H.264 .mp4 output at a chosen x264 preset.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
 if(CMOTION_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -7,10 +7,12 @@ packages=(
   build-essential cmake pkg-config git ca-certificates
   libopencv-dev opencv-data libeigen3-dev libspectra-dev libcgal-dev libgmp-dev libmpfr-dev
   libcli11-dev nlohmann-json3-dev libgif-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3  # tests/cli_test.sh writes PNGs and reads JSON with it
 )
-# opencv-data: the Haar cascades that find the person in a photo given
+# libav*-dev: H.264 .mp4 output through FFmpeg with x264 at a fast preset
+# (io/h264_writer.h). opencv-data: the Haar cascades that find the person in a photo given
 # without a mask (segment/photo_person.h).
 
 missing=()

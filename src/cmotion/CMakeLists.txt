@@ -8,7 +8,9 @@ cmotion_add_library(cmotion_core
 
 cmotion_add_library(cmotion_io
   SOURCES io/atomic_output.cc io/image_io.cc io/frame_folder.cc io/video_io.cc io/frame_output.cc
-  DEPS cmotion_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio GIF::GIF)
+          io/h264_writer.cc
+  DEPS cmotion_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio GIF::GIF
+       PkgConfig::FFMPEG)
 
 cmotion_add_library(cmotion_puppet
   SOURCES puppet/body.cc puppet/motion.cc puppet/puppet.cc puppet/sequence.cc

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -17,6 +18,7 @@
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
 #include "cmotion/io/atomic_output.h"
+#include "cmotion/io/h264_writer.h"
 #include "cmotion/io/image_io.h"
 
 namespace cmotion {
@@ -50,6 +52,15 @@ cv::Mat ToBgr(const cv::Mat& frame, const cv::Scalar& matte) {
     return bgr;
   }
   CMOTION_CHECK_EQ(frame.channels(), 4);
+  // An opaque frame (a person composited over a background) needs no matte.
+  cv::Mat alpha;
+  cv::extractChannel(frame, alpha, 3);
+  double lowest = 0;
+  cv::minMaxLoc(alpha, &lowest);
+  if (lowest == 255) {
+    cv::cvtColor(frame, bgr, cv::COLOR_BGRA2BGR);
+    return bgr;
+  }
   return CompositeOver(frame, cv::Mat(frame.size(), CV_8UC3, matte));
 }
 
@@ -236,6 +247,7 @@ struct VideoWriter::Impl {
   bool gif = false;
   std::unique_ptr<GifStream> gif_stream;
   cv::VideoWriter cv_writer;
+  std::unique_ptr<H264Writer> h264;  // an .mp4 where FFmpeg has libx264
   cv::Size size;
 };
 
@@ -266,8 +278,20 @@ void VideoWriter::Write(const cv::Mat& frame) {
     ++frames_written_;
     return;
   }
-  if (!impl_->cv_writer.isOpened()) {
+  if (!impl_->cv_writer.isOpened() && !impl_->h264) {
     impl_->size = frame.size();
+    const fs::path& staging = impl_->file.staging();
+    const bool mp4 = LowerExtension(staging) == ".mp4";
+    if (mp4) {
+      try {
+        impl_->h264 = H264Writer::Open(staging, impl_->size, impl_->fps);
+      } catch (const std::runtime_error& e) {
+        throw InputError(impl_->file.target().string(),
+                         std::string("cannot be written: ") + e.what());
+      }
+    }
+  }
+  if (!impl_->cv_writer.isOpened() && !impl_->h264) {
     const fs::path& staging = impl_->file.staging();
     const bool mp4 = LowerExtension(staging) == ".mp4";
     // H.264 where the FFmpeg build has an encoder for it, MPEG-4 part 2 else.
@@ -287,7 +311,16 @@ void VideoWriter::Write(const cv::Mat& frame) {
     }
   }
   CMOTION_CHECK(frame.size() == impl_->size) << "video frames must share one size";
-  impl_->cv_writer.write(ToBgr(frame, impl_->matte));
+  if (impl_->h264) {
+    try {
+      impl_->h264->Write(ToBgr(frame, impl_->matte));
+    } catch (const std::runtime_error& e) {
+      throw InputError(impl_->file.target().string(),
+                       std::string("cannot be written: ") + e.what());
+    }
+  } else {
+    impl_->cv_writer.write(ToBgr(frame, impl_->matte));
+  }
   ++frames_written_;
 }
 
@@ -297,6 +330,13 @@ void VideoWriter::Finish() {
   }
   if (impl_->gif) {
     impl_->gif_stream->Close();
+  } else if (impl_->h264) {
+    try {
+      impl_->h264->Finish();
+    } catch (const std::runtime_error& e) {
+      throw InputError(impl_->file.target().string(),
+                       std::string("cannot be written: ") + e.what());
+    }
   } else {
     impl_->cv_writer.release();
   }

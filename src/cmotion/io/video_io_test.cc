@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
 
@@ -53,6 +54,48 @@ TEST_P(VideoRoundTrip, WritesThenReadsBackFrames) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Containers, VideoRoundTrip, ::testing::Values(".mp4", ".avi"));
+
+// .mp4 is H.264 through FFmpeg's libx264 (io/h264_writer.h): a textured
+// clip read back close to what was written (within 2.5 dB of the PSNR that
+// its colours' 4:2:0 subsampling alone leaves, a round trip through I420),
+// at the frame rate given; an odd size is padded to an even one by its last
+// column and row.
+TEST(H264Writer, AClipReadsBackCloseToWhatWasWritten) {
+  const fs::path dir = FreshDir("h264");
+  cv::RNG rng(7);
+  cv::Mat texture(77, 101, CV_8UC3);
+  rng.fill(texture, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(texture, texture, cv::Size(0, 0), 2.0);
+  std::vector<cv::Mat> written;
+  for (int t = 0; t < 12; ++t) {
+    cv::Mat frame = texture.clone();
+    cv::circle(frame, cv::Point(20 + 5 * t, 38), 9, cv::Scalar(30, 200, 60), cv::FILLED);
+    written.push_back(frame);
+  }
+  const fs::path path = dir / "clip.mp4";
+  {
+    VideoWriter writer(path, 12.5);
+    for (const cv::Mat& f : written) writer.Write(f);
+    writer.Finish();
+  }
+  double fps = 0;
+  const std::vector<cv::Mat> frames = ReadVideo(path, -1, &fps);
+  ASSERT_EQ(frames.size(), written.size());
+  EXPECT_NEAR(fps, 12.5, 0.01);
+  EXPECT_EQ(frames[0].size(), cv::Size(102, 78));
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    const cv::Mat inside = frames[t](cv::Rect(0, 0, 101, 77));
+    cv::Mat even, yuv, back;
+    cv::copyMakeBorder(written[t], even, 0, 1, 0, 1, cv::BORDER_REPLICATE);
+    cv::cvtColor(even, yuv, cv::COLOR_BGR2YUV_I420);
+    cv::cvtColor(yuv, back, cv::COLOR_YUV2BGR_I420);
+    const double floor = cv::PSNR(back(cv::Rect(0, 0, 101, 77)), written[t]);
+    EXPECT_GT(cv::PSNR(inside, written[t]), floor - 2.5) << t << ": 4:2:0 alone " << floor;
+    // The padding repeats the last column.
+    EXPECT_LT(cv::norm(frames[t].col(101), frames[t].col(100), cv::NORM_L1) / 78, 12) << t;
+  }
+  fs::remove_all(dir);
+}
 
 TEST(Gif, AnimatedGifWithTransparencyDecodes) {
   const fs::path dir = FreshDir("gif");
