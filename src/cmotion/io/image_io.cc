@@ -21,10 +21,17 @@ cv::Mat DecodeFile(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path.string(), "is a folder, expected an image file");
   }
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path.string(), "cannot be opened for reading");
-  std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.empty()) throw InputError(path.string(), "is empty");
+  // Read whole, at once (a character at a time costs as much as a mask's
+  // decoding).
+  const std::streamoff size = in.tellg();
+  if (size <= 0) throw InputError(path.string(), "is empty");
+  std::vector<uchar> bytes(static_cast<std::size_t>(size));
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) {
+    throw InputError(path.string(), "cannot be read");
+  }
   cv::Mat decoded;
   try {
     decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);

@@ -100,13 +100,36 @@ cv::Mat RenderTexture(const cv::Mat& photo, const TriangleMesh& rest, const Poin
     const double l1_0 = ((b - p0).x() * (c - p0).y() - (b - p0).y() * (c - p0).x()) / area2;
     const double l2_0 = ((c - p0).x() * (a - p0).y() - (c - p0).y() * (a - p0).x()) / area2;
     const double da = depth(ia), db = depth(ib), dc = depth(ic);
+    constexpr double kEdge = -1e-9;  // shared edges belong to both sides
+    // Where along a row a barycentric coordinate (`at` at x0, changing by
+    // `dx` a sample) is inside: [*first, *last], widened by a sample each
+    // way (the test below decides; this only skips what is surely outside).
+    const double span = x1 - x0 + 2;
+    const auto narrow = [&](double at, double dx, int* first, int* last) {
+      // (Clamped before the conversion: a tiny dx gives a huge bound.)
+      if (dx > 0) {
+        const double from = std::clamp(std::floor((kEdge - at) / dx) - 1, -1.0, span);
+        *first = std::max(*first, x0 + static_cast<int>(from));
+      } else if (dx < 0) {
+        const double to = std::clamp(std::ceil((kEdge - at) / dx) + 1, -1.0, span);
+        *last = std::min(*last, x0 + static_cast<int>(to));
+      } else if (at < kEdge - 1e-12) {
+        *last = *first - 1;
+      }
+    };
     for (int y = y0; y <= y1; ++y) {
       float* z = zbuf.ptr<float>(y);
       int* tri = front.ptr<int>(y);
-      double l1 = l1_0 + (y - y0) * l1_dy, l2 = l2_0 + (y - y0) * l2_dy;
-      for (int x = x0; x <= x1; ++x, l1 += l1_dx, l2 += l2_dx) {
+      const double l1_row = l1_0 + (y - y0) * l1_dy, l2_row = l2_0 + (y - y0) * l2_dy;
+      int first = x0, last = x1;
+      narrow(l1_row, l1_dx, &first, &last);
+      narrow(l2_row, l2_dx, &first, &last);
+      narrow(1 - l1_row - l2_row, -l1_dx - l2_dx, &first, &last);
+      first = std::max(first, x0);
+      if (first > last) continue;
+      double l1 = l1_row + (first - x0) * l1_dx, l2 = l2_row + (first - x0) * l2_dx;
+      for (int x = first; x <= last; ++x, l1 += l1_dx, l2 += l2_dx) {
         const double l3 = 1 - l1 - l2;
-        constexpr double kEdge = -1e-9;  // shared edges belong to both sides
         if (l1 < kEdge || l2 < kEdge || l3 < kEdge) continue;
         const float d = static_cast<float>(l1 * da + l2 * db + l3 * dc);
         if (d <= z[x]) continue;
