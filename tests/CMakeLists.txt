@@ -44,7 +44,8 @@ gtest_discover_tests(cmotion_tests DISCOVERY_TIMEOUT 120)
 # End-to-end tests of the binary: exit codes, one-line errors, no partial output.
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cmotion>)
-set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)
+# (Under ASan and UBSan, beside the other tests, it takes 6-10 minutes.)
+set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 1500)
 # The README's tour and tutorial, run as they are written.
 add_test(NAME readme_tour
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh $<TARGET_FILE:cmotion>

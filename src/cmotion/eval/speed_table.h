@@ -62,9 +62,9 @@ EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int r
 
 /// Repair end to end: a `frames`-frame clip of the stocky figure walking
 /// (a folder of frames and masks at `size`) with an 8-frame gap every 40
-/// frames, repaired by the paper's method with the adult's walk as the
-/// reference, the frames handed to a sink that keeps nothing or written as
-/// for MeasureAnimateEndToEnd. `frames` (of EndToEndRun): the clip's.
+/// frames, repaired by the paper's method with the adult's walk (its first 60 frames at most) as
+/// the reference, the frames handed to a sink that keeps nothing or written as for
+/// MeasureAnimateEndToEnd. `frames` (of EndToEndRun): the clip's.
 EndToEndRun MeasureRepairEndToEnd(cv::Size size, int frames, int threads, int repetitions,
                                   const std::string& output = "none");
 

@@ -160,7 +160,7 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
       per_frame(plain, p.synthesis), per_frame(plain, p.arap_solve), per_frame(plain, p.texture),
       per_frame(plain, p.carve), per_frame(plain, p.check), per_frame(plain, p.composite),
       video.threads, per_frame(video, video.timings.sink));
-  const int clip_frames = std::max(frames, 48);  // (a gap needs 29)
+  const int clip_frames = std::max(frames, 30);  // (a gap needs 29)
   std::printf(
       "\nrepair end to end at %dx%d: a %d-frame clip (a folder of frames and masks) with an "
       "8-frame gap every 40 frames, the adult's walk as the reference; medians of %d runs\n",
