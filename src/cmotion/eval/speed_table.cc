@@ -207,12 +207,12 @@ EndToEndRun MedianRun(std::vector<EndToEndRun> runs) {
 
 }  // namespace
 
-EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions,
-                                   const std::string& output) {
-  // On the spot: a long reference would walk out of the picture.
-  const Inputs in = MakeInputs(size, frames, 0);
-  AnimateOptions options;
-  options.threads = threads;
+namespace {
+
+// `repetitions` runs of `run_once` (handed a fresh FrameOutput of `output`,
+// or null for "none"), each timed with its writing; the median.
+EndToEndRun TimedRuns(int repetitions, int threads, const std::string& output,
+                      const std::function<void(FrameOutput*, EndToEndRun*)>& run_once) {
   std::vector<EndToEndRun> runs;
   for (int r = 0; r < std::max(1, repetitions); ++r) {
     const ScratchOutput scratch(output);
@@ -220,20 +220,33 @@ EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int r
     run.threads = threads;
     const auto t0 = Clock::now();
     std::optional<FrameOutput> out;
-    if (!scratch.path.empty())
+    if (!scratch.path.empty()) {
       out.emplace(scratch.path, std::vector<std::filesystem::path>{}, false, 25.0, threads);
-    const AnimateResult result =
-        AnimateTo(in.photo, in.photo_mask, in.reference, ReferenceImages{}, options,
-                  [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
-                    if (out) out->Write(t, frame, mask);
-                    ++run.frames;
-                  });
+    }
+    run_once(out ? &*out : nullptr, &run);
     if (out) out->Finish("{}\n");
     run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    run.timings = result.timings;
     runs.push_back(run);
   }
   return MedianRun(runs);
+}
+
+}  // namespace
+
+EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int repetitions,
+                                   const std::string& output) {
+  // On the spot: a long reference would walk out of the picture.
+  const Inputs in = MakeInputs(size, frames, 0);
+  AnimateOptions options;
+  options.threads = threads;
+  return TimedRuns(repetitions, threads, output, [&](FrameOutput* out, EndToEndRun* run) {
+    run->timings = AnimateTo(in.photo, in.photo_mask, in.reference, ReferenceImages{}, options,
+                             [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
+                               if (out != nullptr) out->Write(t, frame, mask);
+                               ++run->frames;
+                             })
+                       .timings;
+  });
 }
 
 EndToEndRun MeasureRepairEndToEnd(cv::Size size, int frames, int threads, int repetitions,
@@ -268,27 +281,15 @@ EndToEndRun MeasureRepairEndToEnd(cv::Size size, int frames, int threads, int re
   ClipRepairOptions options;
   options.missing = missing;
   options.repair.threads = threads;
-  std::vector<EndToEndRun> runs;
-  for (int k = 0; k < std::max(1, repetitions); ++k) {
-    const ScratchOutput scratch(output);
-    EndToEndRun run;
-    run.threads = threads;
-    const auto t0 = Clock::now();
+  return TimedRuns(repetitions, threads, output, [&](FrameOutput* out, EndToEndRun* run) {
     const ClipSource clip(clip_dir.path);
     const RepairReference reference(ref.masks, ref.images, options.repair.points, threads);
-    std::optional<FrameOutput> out;
-    if (!scratch.path.empty())
-      out.emplace(scratch.path, std::vector<std::filesystem::path>{}, false, 25.0, threads);
     RepairClip(clip, &reference, options,
                [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {
-                 if (out) out->Write(index, frame, mask);
-                 ++run.frames;
+                 if (out != nullptr) out->Write(index, frame, mask);
+                 ++run->frames;
                });
-    if (out) out->Finish("{}\n");
-    run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    runs.push_back(run);
-  }
-  return MedianRun(runs);
+  });
 }
 
 std::vector<ScalingRow> MeasureScaling(const std::string& what, int repetitions) {

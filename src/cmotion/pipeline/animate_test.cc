@@ -3,6 +3,8 @@
 #include <atomic>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -157,18 +159,24 @@ TEST(Animate, ACyclicReferenceIsPlayedRoundAgainPastItsEnd) {
   EXPECT_GT(a, b + 0.2) << a << " against " << b;
 }
 
+// The adult performing `motion` for `frames` frames (masks and colours),
+// and `body`'s first frame of it as the photo.
+std::pair<puppet::RenderedSequence, puppet::RenderedSequence> ReferenceAndPhoto(
+    const std::string& motion, int frames, const std::string& body) {
+  puppet::SequenceOptions ro;
+  ro.motion = motion;
+  ro.frames = frames;
+  puppet::SequenceOptions po = ro;
+  po.body = puppet::BodyPreset(body);
+  po.frames = 1;
+  return {puppet::RenderSequence(ro, true), puppet::RenderSequence(po, true)};
+}
+
 // The frames are made several at a time: the output is the same, byte for
 // byte, whatever the thread count; AnimateTo hands them over in order and
 // keeps none.
 TEST(Animate, TheFramesAreTheSameWhateverTheThreadCount) {
-  puppet::SequenceOptions ro;
-  ro.motion = "kick";
-  ro.frames = 11;
-  const puppet::RenderedSequence ref = puppet::RenderSequence(ro, true);
-  puppet::SequenceOptions po = ro;
-  po.body = puppet::BodyPreset("child");
-  po.frames = 1;
-  const puppet::RenderedSequence photo = puppet::RenderSequence(po, true);
+  const auto [ref, photo] = ReferenceAndPhoto("kick", 11, "child");
   AnimateOptions options;
   options.threads = 1;
   const AnimateResult one =
@@ -196,14 +204,7 @@ TEST(Animate, TheFramesAreTheSameWhateverTheThreadCount) {
 // (ReferenceImages) give the frames of the same frames held, each read
 // once; without them the colours are not used and the frames differ.
 TEST(Animate, ColourFramesReadWhenNeededGiveTheFramesOfColourFramesHeld) {
-  puppet::SequenceOptions ro;
-  ro.motion = "walk";
-  ro.frames = 9;
-  const puppet::RenderedSequence ref = puppet::RenderSequence(ro, true);
-  puppet::SequenceOptions po = ro;
-  po.body = puppet::BodyPreset("stocky");
-  po.frames = 1;
-  const puppet::RenderedSequence photo = puppet::RenderSequence(po, true);
+  const auto [ref, photo] = ReferenceAndPhoto("walk", 9, "stocky");
   AnimateOptions options;
   options.threads = 2;
   const AnimateResult held =
