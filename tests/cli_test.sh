@@ -555,6 +555,17 @@ done
 "$bin" repair --video "$work/rdamaged" --missing 10-13 --reference "$work/refv.avi" --output "$work/rout_vref" -q \
   && python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["from"] == "extracted", r' \
   "$work/rout_vref/run.json" && pass || fail "repair with a reference video"
+# A clip of people without masks: the person to repair named by track id
+# (or by a point on them), everyone tracked against the clip's median.
+"$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person-id 0 --output "$work/rout_person" -q \
+  && python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["masks_from"]=="tracked" and r["person"]["track"]==0 and r["person"]["people"]>=1, r["person"]' \
+  "$work/rout_person/run.json" && pass || fail "repair --person-id"
+expect_bad_input "repair --person on nobody" "$work/rp1" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person 2,2 --output "$work/rp1"
+expect_bad_input "repair --person garbage" "$work/rp2" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person 1,2,3 --output "$work/rp2"
+expect_bad_input "repair --person outside the frames" "$work/rp3" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person 9999,5 --output "$work/rp3"
+expect_bad_input "repair --person-frame alone" "$work/rp4" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person-frame 3 --output "$work/rp4"
+expect_bad_input "repair --person with the clip's own masks" "$work/rp5" -- "$bin" repair --video "$work/rdamaged" --missing 10-13 --reference self --person 100,100 --output "$work/rp5"
+expect_bad_input "repair --person-id no such track" "$work/rp6" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person-id 7 --output "$work/rp6"
 expect_bad_input "repair missing out of range" "$work/ro1" -- "$bin" repair --video "$work/rdamaged" --missing 28-35 --reference "$work/rref" --output "$work/ro1"
 expect_bad_input "repair missing reversed" "$work/ro2" -- "$bin" repair --video "$work/rdamaged" --missing 13-10 --reference "$work/rref" --output "$work/ro2"
 expect_bad_input "repair missing overlapping" "$work/ro3" -- "$bin" repair --video "$work/rdamaged" --missing 1-5,4-6 --reference "$work/rref" --output "$work/ro3"

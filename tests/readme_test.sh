@@ -57,7 +57,8 @@ mkdir -p "$work/tut"
 (cd "$work/tut" && bash -e ../tutorial.sh) >"$work/tut.out" 2>"$work/tut.err" || {
   fail "the tutorial stopped: $(tail -3 "$work/tut.err")"
 }
-for f in people/tracks.json out.mp4 my_mask.png on-the-spot.gif repaired.mp4 repaired/frame_0025.png; do
+for f in people/tracks.json out.mp4 my_mask.png on-the-spot.gif repaired.mp4 repaired/frame_0025.png \
+  clip-people/tracks.json repaired-person.mp4; do
   [ -s "$work/tut/$f" ] || fail "the tutorial did not write $f"
 done
 [ "$failed" -eq 0 ] && echo "README tour and tutorial: pass"

@@ -58,6 +58,13 @@ std::string Suggestion(const CLI::App& app, const std::string& name) {
 
 }  // namespace
 
+cv::Point ParsePoint(const std::string& text, const std::string& flag) {
+  static const std::regex kPoint(R"((\d{1,6}),(\d{1,6}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, kPoint)) throw InputError(flag, "expected X,Y");
+  return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
 bool ParseOrExit(CLI::App& app, int argc, char** argv, int* exit_code) {
   try {
     app.parse(argc, argv);

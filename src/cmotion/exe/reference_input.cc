@@ -6,6 +6,7 @@
 
 #include "cmotion/core/error.h"
 #include "cmotion/core/progress.h"
+#include "cmotion/exe/cli_util.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
@@ -95,12 +96,7 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
     if (vo.from > vo.to) throw InputError("--reference-range", "A-B is reversed");
   }
   cv::Point seed(-1, -1);
-  if (!flags.track.empty()) {
-    static const std::regex kPoint(R"((\d+),(\d+))");
-    std::smatch m;
-    if (!std::regex_match(flags.track, m, kPoint)) throw InputError("--track", "expected X,Y");
-    seed = cv::Point(std::stoi(m[1]), std::stoi(m[2]));
-  }
+  if (!flags.track.empty()) seed = ParsePoint(flags.track, "--track");
   if (seed.x >= 0 && flags.track_id >= 0)
     throw InputError("--track", "give --track or --track-id, not both");
   const ClipSource clip(path);

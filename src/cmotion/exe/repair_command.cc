@@ -53,6 +53,19 @@ int RunRepair(int argc, char** argv) {
       ->required();
   ReferenceFlags ref_flags;
   AddReferenceFlags(app, &ref_flags);
+  std::string person;
+  app.add_option("--person", person,
+                 "X,Y: a point on the person to repair in frame --person-frame, for a clip of "
+                 "several people without masks (everyone is tracked against the clip's median and "
+                 "that person's track is repaired); default: each frame's largest foreground "
+                 "region");
+  app.add_option("--person-id", options.person_id,
+                 "the person to repair by track id (the ids of `cmotion silhouettes --all "
+                 "--method median` on the clip)");
+  app.add_option("--person-frame", options.person_frame,
+                 "the frame --person points into (default: the one before the first gap named, "
+                 "else 0)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
   app.add_option("--method", method,
                  "paper (eq. 16 span search, synthesis from both ends), hold, linear "
@@ -83,6 +96,11 @@ int RunRepair(int argc, char** argv) {
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   ApplyRepairFlags(flags, &options.repair);
+  if (!person.empty()) options.person_seed = ParsePoint(person, "--person");
+  if (!person.empty() && options.person_id >= 0)
+    throw InputError("--person", "give --person or --person-id, not both");
+  if (options.person_frame >= 0 && person.empty())
+    throw InputError("--person-frame", "goes with --person");
   options.keep_damaged_background = !whole;
   options.missing = missing;
   options.masks = masks;
@@ -100,6 +118,11 @@ int RunRepair(int argc, char** argv) {
 
   const auto start = std::chrono::steady_clock::now();
   const ClipSource clip(video);
+  if (options.person_seed.x >= 0 &&
+      !options.person_seed.inside(cv::Rect(cv::Point(), clip.size()))) {
+    throw InputError("--person", "point is outside the " + std::to_string(clip.size().width) + "x" +
+                                     std::to_string(clip.size().height) + " frames");
+  }
   std::optional<RepairReference> ref_motion;
   nlohmann::json reference_info = {{"from", self ? "self" : "masks"}};
   if (!self) {
@@ -155,6 +178,12 @@ int RunRepair(int argc, char** argv) {
       {"video", video},
       {"masks", masks},
       {"masks_from", report.masks_from},
+      {"person", report.person_track < 0
+                     ? nlohmann::json()
+                     : nlohmann::json{{"track", report.person_track},
+                                      {"why", report.person_why},
+                                      {"frames", {report.person_first, report.person_last}},
+                                      {"people", report.people}}},
       {"reference", reference},
       {"reference_source", reference_info},
       {"frames", report.frames},
@@ -173,6 +202,11 @@ int RunRepair(int argc, char** argv) {
       {"gaps", gaps},
       {"seconds", {{"total", total}}}};
   out.Finish(run.dump(1) + "\n");
+  if (!quiet && report.person_track >= 0) {
+    std::cerr << "cmotion repair: the person is track " << report.person_track << " ("
+              << report.person_why << "), frames " << report.person_first << "-"
+              << report.person_last << ", of " << report.people << " tracked\n";
+  }
   if (!quiet) {
     std::cerr << "cmotion repair: " << report.missing.size() << " frames in " << report.gaps.size()
               << " gaps repaired, " << report.frames << " frames in " << total << " s -> " << output

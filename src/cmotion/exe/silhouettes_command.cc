@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <regex>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -129,12 +128,7 @@ int RunSilhouettes(int argc, char** argv) {
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   cv::Point seed(-1, -1);
-  if (!track.empty()) {
-    static const std::regex kPoint(R"((\d+),(\d+))");
-    std::smatch m;
-    if (!std::regex_match(track, m, kPoint)) throw InputError("--track", "expected X,Y");
-    seed = cv::Point(std::stoi(m[1]), std::stoi(m[2]));
-  }
+  if (!track.empty()) seed = ParsePoint(track, "--track");
   if (list_only && !all) throw InputError("--list", "goes with --all");
   if (all && (seed.x >= 0 || track_id >= 0))
     throw InputError("--all", "writes every track; leave out --track and --track-id");

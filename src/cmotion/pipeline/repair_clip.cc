@@ -17,17 +17,32 @@
 #include "cmotion/io/video_io.h"
 #include "cmotion/match/correspondence.h"
 #include "cmotion/match/shape_distance.h"
+#include "cmotion/pipeline/video_person.h"
 #include "cmotion/segment/silhouettes.h"
 
 namespace cmotion {
 namespace fs = std::filesystem;
 namespace {
 
+bool PersonNamed(const ClipRepairOptions& o) {
+  return o.person_id >= 0 || (o.person_seed.x >= 0 && o.person_seed.y >= 0);
+}
+
 // Where the person's masks come from, and each frame's.
 class Masks {
  public:
-  Masks(const ClipSource& clip, const fs::path& folder, const cv::Mat& background)
+  /// `person_frame`, `longest_gap`: for a person named in `o`
+  /// (PersonNamed), the frame the seed is in and the longest gap named (the
+  /// tracker bridges it); `report` gets the track chosen.
+  Masks(const ClipSource& clip, const fs::path& folder, const cv::Mat& background,
+        const ClipRepairOptions& o, int person_frame, int longest_gap, ClipRepairReport* report)
       : clip_(clip), background_(background) {
+    if (PersonNamed(o) && (!folder.empty() || clip.has_own_masks())) {
+      throw InputError(
+          o.person_id >= 0 ? "--person-id" : "--person",
+          "picks a person from masks extracted from the clip; " +
+              std::string(folder.empty() ? "the clip has its own masks" : "--masks gives them"));
+    }
     if (!folder.empty()) {
       for (const FrameEntry& e : ListFrameFolder(folder)) {
         if (e.index >= 0 && e.index < clip.frames()) {
@@ -40,16 +55,28 @@ class Masks {
         if (!clip.own_mask(i).empty()) paths_[i] = clip.own_mask(i);
       }
       from_ = "clip";
+    } else if (PersonNamed(o)) {
+      from_ = "tracked";
+      Track(o, person_frame, longest_gap, report);
     } else {
       from_ = "extracted";
     }
   }
   const std::string& from() const { return from_; }
-  bool extracted() const { return from_ == "extracted"; }
+  bool extracted() const { return from_ == "extracted" || from_ == "tracked"; }
   bool has(int index) const { return extracted() || paths_.count(index) > 0; }
+  /// Whether frame `index` may hold the person: a tracked one only within
+  /// the track's span.
+  bool covers(int index) const {
+    return from_ != "tracked" || (index >= track_.first && index <= track_.last());
+  }
   /// The mask of frame `index` (its colours `image`); throws InputError when
   /// a mask file is absent or of another size.
   cv::Mat Of(int index, const cv::Mat& image) const {
+    if (from_ == "tracked") {
+      return covers(index) ? track_.FullMask(index, clip_.size())
+                           : cv::Mat(cv::Mat::zeros(clip_.size(), CV_8UC1));
+    }
     if (extracted()) return LargestComponent(ForegroundAgainst(image, background_));
     const auto it = paths_.find(index);
     if (it == paths_.end()) {
@@ -62,10 +89,47 @@ class Masks {
   }
 
  private:
+  // Everyone tracked against the clip's median, the person named kept.
+  void Track(const ClipRepairOptions& o, int frame, int longest_gap, ClipRepairReport* report) {
+    const bool by_id = o.person_id >= 0;
+    const std::string flag = by_id ? "--person-id" : "--person";
+    if (!by_id && (frame < 0 || frame >= clip_.frames() || !clip_.present(frame))) {
+      throw InputError("--person-frame", "frame " + std::to_string(frame) + " is not in the clip");
+    }
+    VideoTrackOptions vo;
+    vo.silhouettes.method = BackgroundMethod::kMedian;
+    // A named gap is bridged, so that the person is one track either side
+    // of it; by id, the tracks are `silhouettes --all`'s, whose ids they name.
+    if (!by_id) vo.tracks.max_missed = std::max(vo.tracks.max_missed, longest_gap + 2);
+    VideoTracks tracks = TrackVideo(clip_, vo);
+    std::string why;
+    const PersonTrack* chosen = nullptr;
+    try {
+      chosen = by_id
+                   ? &ChooseTrack(tracks.tracks, 0, clip_.frames() - 1, o.person_id, {-1, -1}, &why)
+                   : &ChooseTrack(tracks.tracks, frame, frame, -1, o.person_seed, &why);
+    } catch (const InputError& e) {
+      throw InputError(flag, e.problem());
+    }
+    if (by_id) {
+      why = "--person-id " + std::to_string(o.person_id);
+    } else {
+      why = "--person " + std::to_string(o.person_seed.x) + "," + std::to_string(o.person_seed.y) +
+            " in frame " + std::to_string(frame) + why.substr(why.find(':'));
+    }
+    track_ = std::move(tracks.tracks[chosen - tracks.tracks.data()]);
+    report->person_track = track_.id;
+    report->person_why = why;
+    report->person_first = track_.first;
+    report->person_last = track_.last();
+    report->people = static_cast<int>(tracks.tracks.size());
+  }
+
   const ClipSource& clip_;
   cv::Mat background_;
   std::string from_;
   std::map<int, fs::path> paths_;
+  PersonTrack track_;
 };
 
 bool IsBlank(const cv::Mat& image, const ClipRepairOptions& o) {
@@ -87,6 +151,7 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
   std::vector<double> area(n, 0), d_prev(n, -1), height(n, 0);
   std::vector<cv::Point2d> centre(n);
   std::vector<int> prev_of(n, -1);
+  std::vector<bool> outside(n, false);  // before or after a tracked person
   ContourOptions co;
   co.points = o.repair.points;
   Eigen::MatrixXd last_histograms;
@@ -98,6 +163,10 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
     }
     if (!masks.has(i)) {
       reason[i] = "no mask";
+      return true;
+    }
+    if (!masks.covers(i)) {
+      outside[i] = true;
       return true;
     }
     const cv::Mat mask = masks.Of(i, image);
@@ -125,7 +194,7 @@ std::vector<MissingFrame> FindMissing(const ClipSource& clip, const Masks& masks
   std::vector<int> seen;
   std::vector<double> areas, distances;
   for (int i = 0; i < n; ++i) {
-    if (reason[i].empty()) {
+    if (reason[i].empty() && !outside[i]) {
       seen.push_back(i);
       areas.push_back(area[i]);
       if (d_prev[i] >= 0) distances.push_back(d_prev[i]);
@@ -398,7 +467,12 @@ ClipRepairReport RepairClip(
 
   const cv::Mat background = ClipMedian(clip, options.background_samples);
 
-  const Masks masks(clip, options.masks, background);
+  std::vector<FrameSpan> named;
+  if (options.missing != "auto") named = ParseMissing(options.missing, n);
+  int person_frame = options.person_frame, longest_gap = 0;
+  for (const FrameSpan& s : named) longest_gap = std::max(longest_gap, s.length());
+  if (person_frame < 0) person_frame = named.empty() ? 0 : std::max(0, named.front().first - 1);
+  const Masks masks(clip, options.masks, background, options, person_frame, longest_gap, &report);
   report.masks_from = masks.from();
 
   // The missing frames: given (and any absent from the clip), or found.
@@ -407,8 +481,19 @@ ClipRepairReport RepairClip(
     report.missing = FindMissing(clip, masks, options);
   } else {
     std::vector<bool> given(n, false);
-    for (const FrameSpan& s : ParseMissing(options.missing, n)) {
+    for (const FrameSpan& s : named) {
       for (int i = s.first; i <= s.last; ++i) given[i] = true;
+      // A tracked person must be in the frames beside the gap.
+      for (const int side : {s.first - 1, s.last + 1}) {
+        if (side >= 0 && side < n && !masks.covers(side)) {
+          throw InputError("--missing",
+                           "frames " + std::to_string(s.first) + "-" + std::to_string(s.last) +
+                               ": the person (track " + std::to_string(report.person_track) +
+                               ", frames " + std::to_string(report.person_first) + "-" +
+                               std::to_string(report.person_last) + ") is not in frame " +
+                               std::to_string(side) + " beside them");
+        }
+      }
     }
     for (int i = 0; i < n; ++i) {
       if (given[i])

@@ -94,12 +94,28 @@ struct ClipRepairOptions {
   bool keep_damaged_background = true;
   /// Frames sampled over the clip for its median background.
   int background_samples = 60;
+  /// The person repaired when the masks are extracted from a clip with
+  /// several people: with `person_id` >= 0 or `person_seed` set, everyone is
+  /// tracked against the clip's median (segment/tracks.h: the ids of
+  /// `cmotion silhouettes --all --method median`) and that track is taken,
+  /// by its id or by a point on them in frame `person_frame` (-1: the frame
+  /// before the first gap named, or the clip's first). Their masks are then
+  /// the track's, and only frames within its span are theirs to repair
+  /// (auto). Neither: each frame's largest foreground component.
+  int person_id = -1;
+  cv::Point person_seed{-1, -1};
+  int person_frame = -1;
   void Check() const;
 };
 
 struct ClipRepairReport {
   int frames = 0;
-  std::string masks_from;  // "folder", "clip", "extracted"
+  std::string masks_from;  // "folder", "clip", "extracted", "tracked"
+  /// "tracked": the person's track, how it was chosen, its frames and the
+  /// people tracked in the clip.
+  int person_track = -1;
+  std::string person_why;
+  int person_first = 0, person_last = -1, people = 0;
   std::vector<MissingFrame> missing;
   /// Per gap, with its frames and masks released once written.
   std::vector<GapResult> gaps;

@@ -599,5 +599,75 @@ TEST_F(RepairClipTest, ADamagedFrameKeepsItsOwnPictureAwayFromThePerson) {
   }
 }
 
+TEST_F(RepairClipTest, ThePersonNamedAmongSeveralIsTheOneRepaired) {
+  // Two people walk the same way, a larger one ahead; frames 18-23 are
+  // absent and there are no masks. Each frame's largest foreground region
+  // is the one ahead, so by default the gap is filled with them; named by
+  // a point on them in frame 17 (--person), the one behind is tracked and
+  // repaired. Measured: by default the gap's masks match the one ahead
+  // (IoU 0.938) and not the one named (0); named, 0.962.
+  puppet::SequenceOptions ao, bo;
+  ao.body = puppet::BodyPreset("stocky");
+  ao.frames = bo.frames = 40;
+  ao.render.size = bo.render.size = cv::Size(720, 300);
+  ao.start_x = 70;
+  bo.start_x = 330;
+  bo.adult_stature_px = 240;
+  const Rendered a = puppet::RenderSequence(ao, true), b = puppet::RenderSequence(bo, true);
+  for (int t = 0; t < 40; ++t) {
+    cv::Mat near_b;
+    cv::dilate(b.masks[t], near_b, cv::getStructuringElement(cv::MORPH_RECT, {21, 21}));
+    ASSERT_EQ(cv::countNonZero(a.masks[t] & near_b), 0) << "the two touch in frame " << t;
+    ASSERT_GT(cv::countNonZero(b.masks[t]), 1.2 * cv::countNonZero(a.masks[t])) << t;
+    if (t >= 18 && t <= 23) continue;
+    cv::Mat frame = a.images[t].clone();
+    b.images[t].copyTo(frame, b.masks[t]);
+    WritePng(dir_ / FrameName(t), frame);
+  }
+  ClipRepairOptions options;
+  options.missing = "18-23";
+  options.repair.points = 120;
+  auto gap_iou = [&](const cv::Mat* masks, const Rendered& truth) {
+    double iou = 0;
+    for (int t = 18; t <= 23; ++t) iou += CompareMasks(masks[t], truth.masks[t]).iou / 6;
+    return iou;
+  };
+  std::vector<cv::Mat> masks(40);
+  auto sink = [&](int i, const cv::Mat&, const cv::Mat& mask, bool) { masks[i] = mask.clone(); };
+  const ClipRepairReport largest = RepairClip(ClipSource(dir_), nullptr, options, sink);
+  EXPECT_EQ(largest.masks_from, "extracted");
+  EXPECT_EQ(largest.person_track, -1);
+  EXPECT_GT(gap_iou(masks.data(), b), 0.8);
+  EXPECT_LT(gap_iou(masks.data(), a), 0.05);
+
+  std::vector<cv::Point> on_a;
+  cv::findNonZero(a.masks[17], on_a);
+  options.person_seed = on_a[on_a.size() / 2];
+  const ClipRepairReport named = RepairClip(ClipSource(dir_), nullptr, options, sink);
+  EXPECT_EQ(named.masks_from, "tracked");
+  EXPECT_GE(named.person_track, 0);
+  EXPECT_EQ(named.people, 2);
+  EXPECT_EQ(named.person_first, 0);
+  EXPECT_EQ(named.person_last, 39) << "the gap was not bridged";
+  EXPECT_NE(named.person_why.find("in frame 17"), std::string::npos) << named.person_why;
+  const double iou = gap_iou(masks.data(), a);
+  EXPECT_GT(iou, 0.85) << iou;  // measured 0.962
+  // The good frames carry the track's masks: the person behind alone.
+  EXPECT_GT(CompareMasks(masks[30], a.masks[30]).iou, 0.9);
+
+  // By its id, the same track; a point on nobody is refused by name.
+  options.person_seed = {-1, -1};
+  options.person_id = named.person_track;
+  EXPECT_EQ(RepairClip(ClipSource(dir_), nullptr, options, sink).person_track, named.person_track);
+  options.person_id = -1;
+  options.person_seed = {5, 5};
+  try {
+    RepairClip(ClipSource(dir_), nullptr, options, sink);
+    ADD_FAILURE() << "a point on nobody was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.subject(), "--person");
+  }
+}
+
 }  // namespace
 }  // namespace cmotion
