@@ -239,8 +239,9 @@ EndToEndRun MeasureAnimateEndToEnd(cv::Size size, int frames, int threads, int r
   const Inputs in = MakeInputs(size, frames, 0);
   AnimateOptions options;
   options.threads = threads;
+  const CroppedMasks reference(in.reference);
   return TimedRuns(repetitions, threads, output, [&](FrameOutput* out, EndToEndRun* run) {
-    run->timings = AnimateTo(in.photo, in.photo_mask, in.reference, ReferenceImages{}, options,
+    run->timings = AnimateTo(in.photo, in.photo_mask, reference, ReferenceImages{}, options,
                              [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
                                if (out != nullptr) out->Write(t, frame, mask);
                                ++run->frames;

@@ -55,7 +55,7 @@ void AddReferenceFlags(CLI::App& app, ReferenceFlags* flags) {
 ReferenceImages ReferenceMotion::Images() const {
   if (!images.empty()) return HeldImages(images);
   if (image_files.empty()) return {};
-  const cv::Size size = masks.at(0).size();
+  const cv::Size size = masks.frame_size();
   return {static_cast<int>(image_files.size()),
           [this, size](int i) { return ReadImageOfSize(image_files[i], size); }};
 }
@@ -77,8 +77,7 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
                        "applies to a reference video or a folder of frames without masks; " + path +
                            " holds masks");
     }
-    MaskSequence ref = ReadMaskFolder(path, colours, threads);
-    out.masks = std::move(ref.masks);
+    MaskSequence ref = ReadMaskFolder(path, colours, threads, &out.masks);
     out.images = std::move(ref.images);
     out.image_files = std::move(ref.image_files);
     out.info = {{"from", "masks"}};
@@ -113,7 +112,8 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
   const VideoTracks tracks = TrackVideo(clip, vo, [&](int done, int) { bar.Update(done); });
   bar.Finish();
   VideoPerson p = ChoosePerson(clip, tracks, flags.track_id, seed, 2);
-  out.masks = std::move(p.masks);
+  out.masks = CroppedMasks(p.masks);
+  p.masks.clear();
   if (with_images) out.images = std::move(p.frames);
   nlohmann::json flaws = nlohmann::json::array();
   for (const auto& [frame, why] : p.flaws) flaws.push_back({frame, why});

@@ -35,7 +35,7 @@ cv::Mat ReadPlate(const std::string& path, const std::string& flag, BackgroundMe
 void AddReferenceFlags(CLI::App& app, ReferenceFlags* flags);
 
 struct ReferenceMotion {
-  std::vector<cv::Mat> masks;   // CV_8UC1 0/255, one size
+  CroppedMasks masks;           // CV_8UC1 0/255, one size
   std::vector<cv::Mat> images;  // CV_8UC3, one per mask, or none
   /// ColourFrames::kLater from a folder: the colour frames' files, read
   /// when needed (`images` then empty).

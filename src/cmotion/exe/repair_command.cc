@@ -129,7 +129,7 @@ int RunRepair(int argc, char** argv) {
     const ReferenceMotion ref =
         LoadReference(reference, ref_flags, ColourFrames::kNow, quiet, options.repair.threads);
     reference_info = ref.info;
-    ref_motion.emplace(ref.masks, ref.images, options.repair.points);
+    ref_motion.emplace(ref.masks.FullAll(), ref.images, options.repair.points);
   }
 
   // A folder's PNGs encoded on every core beside the repair.

@@ -108,7 +108,8 @@ MaskSequence ReadMaskFolder(const fs::path& folder, bool with_images) {
   return ReadMaskFolder(folder, with_images ? ColourFrames::kNow : ColourFrames::kNone);
 }
 
-MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, int threads) {
+MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, int threads,
+                            CroppedMasks* cropped) {
   // Every file decoded first, on every core (decoding is most of the time
   // of a long reference; ParallelFor names the first bad file in order),
   // then checked in order.
@@ -121,6 +122,8 @@ MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, 
                        return !e.mask.empty() && !e.image.empty();
                      });
   std::vector<cv::Mat> images(n), masks(n);
+  std::vector<cv::Size> sizes(n);
+  if (cropped != nullptr) *cropped = CroppedMasks(n);
   ParallelFor(
       n,
       [&](int i) {
@@ -132,6 +135,11 @@ MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, 
           images[i] = ReadImage(e.image);
         }
         masks[i] = from_image ? MaskFromImage(images[i]) : ReadMask(e.mask);
+        sizes[i] = masks[i].size();
+        if (cropped != nullptr) {
+          cropped->Set(i, masks[i]);
+          masks[i].release();
+        }
       },
       threads);
   MaskSequence seq;
@@ -142,8 +150,8 @@ MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, 
     const bool from_image = e.mask.empty();
     cv::Mat image = std::move(images[i]), mask = std::move(masks[i]);
     const fs::path& source = from_image ? e.image : e.mask;
-    if (seq.masks.empty()) size = mask.size();
-    CheckSameSize(mask, size, source, "the folder's first mask");
+    if (i == 0) size = sizes[i];
+    CheckSameSize(sizes[i], size, source, "the folder's first mask");
     if (colours && later) {
       seq.image_files.push_back(e.image);
     } else if (colours) {
@@ -153,12 +161,12 @@ MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, 
         colours = false;
         seq.images.clear();
       } else {
-        CheckSameSize(image, mask.size(), e.image, "its mask");
+        CheckSameSize(image, sizes[i], e.image, "its mask");
         seq.images.push_back(std::move(image));
       }
     }
     seq.indices.push_back(e.index);
-    seq.masks.push_back(std::move(mask));
+    if (cropped == nullptr) seq.masks.push_back(std::move(mask));
   }
   return seq;
 }

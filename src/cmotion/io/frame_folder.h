@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "cmotion/io/cropped_masks.h"
+
 namespace cmotion {
 
 /// One frame of a folder. `image` or `mask` may be empty (absent).
@@ -52,9 +54,11 @@ struct MaskSequence {
   std::vector<std::filesystem::path> image_files;  // ColourFrames::kLater
 };
 MaskSequence ReadMaskFolder(const std::filesystem::path& folder, bool with_images = false);
-/// The same on up to ThreadCount(threads) threads.
+/// The same on up to ThreadCount(threads) threads. With `cropped`, the
+/// masks go there, each cropped to its box as it is decoded, and the
+/// sequence's `masks` stay empty.
 MaskSequence ReadMaskFolder(const std::filesystem::path& folder, ColourFrames colours,
-                            int threads = 0);
+                            int threads = 0, CroppedMasks* cropped = nullptr);
 
 /// An image file of `size` (as its mask), CV_8UC3 or CV_8UC4; InputError
 /// naming the file when it cannot be read or is of another size.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
 
@@ -75,6 +76,40 @@ TEST(FrameFolder, MasksOfDifferentSizesAreRefused) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.subject(), (dir / MaskName(1)).string());
   }
+  fs::remove_all(dir);
+}
+
+TEST(FrameFolder, CroppedMasksAreTheMasksWholeAgainInTheirBoxes) {
+  const fs::path dir = FreshDir("cropped");
+  std::vector<cv::Mat> written;
+  for (int i = 0; i < 4; ++i) {
+    cv::Mat m = cv::Mat::zeros(120, 90, CV_8UC1);
+    if (i != 2) {  // frame 2 is empty
+      cv::ellipse(m, {20 + 15 * i, 60}, {8, 30}, 10.0 * i, 0, 360, cv::Scalar(255), cv::FILLED);
+      m.at<uchar>(5, 80 - i) = 255;  // a stray pixel far from the rest
+    }
+    cv::imwrite((dir / MaskName(i)).string(), m);
+    written.push_back(m);
+  }
+  CroppedMasks cropped;
+  const MaskSequence seq = ReadMaskFolder(dir, ColourFrames::kNone, 2, &cropped);
+  EXPECT_TRUE(seq.masks.empty());
+  EXPECT_EQ(seq.indices, (std::vector<int>{0, 1, 2, 3}));
+  ASSERT_EQ(cropped.size(), 4);
+  EXPECT_EQ(cropped.frame_size(), cv::Size(90, 120));
+  std::size_t whole = 0;
+  for (int i = 0; i < 4; ++i) {
+    const cv::Mat full = cropped.Full(i);
+    ASSERT_EQ(full.size(), written[i].size());
+    EXPECT_EQ(cv::norm(full, written[i], cv::NORM_INF), 0) << i;
+    EXPECT_EQ(cropped.box(i), cv::boundingRect(written[i])) << i;
+    whole += written[i].total();
+  }
+  EXPECT_TRUE(cropped.box(2).empty());
+  EXPECT_LT(cropped.bytes(), whole / 2);
+  // A mask of another size is refused as when the masks are held whole.
+  cv::imwrite((dir / MaskName(4)).string(), cv::Mat::zeros(10, 10, CV_8UC1));
+  EXPECT_THROW(ReadMaskFolder(dir, ColourFrames::kNone, 2, &cropped), InputError);
   fs::remove_all(dir);
 }
 

@@ -132,9 +132,14 @@ cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background) {
 
 void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path,
                    const std::string& against) {
-  if (mask.size() != size) {
-    throw InputError(path.string(), "is " + std::to_string(mask.cols) + "x" +
-                                        std::to_string(mask.rows) + " but " + against + " is " +
+  CheckSameSize(mask.size(), size, path, against);
+}
+
+void CheckSameSize(const cv::Size& got, const cv::Size& size, const std::filesystem::path& path,
+                   const std::string& against) {
+  if (got != size) {
+    throw InputError(path.string(), "is " + std::to_string(got.width) + "x" +
+                                        std::to_string(got.height) + " but " + against + " is " +
                                         std::to_string(size.width) + "x" +
                                         std::to_string(size.height));
   }

@@ -33,6 +33,9 @@ cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background);
 /// of `against` ("<path>: is WxH but <against> is WxH").
 void CheckSameSize(const cv::Mat& mask, const cv::Size& size, const std::filesystem::path& path,
                    const std::string& against = "its image");
+/// The same for an image of size `got`.
+void CheckSameSize(const cv::Size& got, const cv::Size& size, const std::filesystem::path& path,
+                   const std::string& against = "its image");
 
 /// Encodes `image` to PNG and writes it to `path` through a temporary file
 /// renamed into place, so a failure never leaves a partial file.

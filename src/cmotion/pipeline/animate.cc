@@ -194,14 +194,14 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                         const std::vector<cv::Mat>& reference,
                         const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                         const FrameSink& sink, const std::function<void(int, int)>& progress) {
-  return AnimateTo(photo, photo_mask, reference, HeldImages(reference_images), options, sink,
-                   progress);
+  return AnimateTo(photo, photo_mask, CroppedMasks(reference), HeldImages(reference_images),
+                   options, sink, progress);
 }
 
 AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
-                        const std::vector<cv::Mat>& reference,
-                        const ReferenceImages& reference_images, const AnimateOptions& options,
-                        const FrameSink& sink, const std::function<void(int, int)>& progress) {
+                        const CroppedMasks& reference, const ReferenceImages& reference_images,
+                        const AnimateOptions& options, const FrameSink& sink,
+                        const std::function<void(int, int)>& progress) {
   options.Check();
   CMOTION_CHECK(photo.type() == CV_8UC3 || photo.type() == CV_8UC4);
   CMOTION_CHECK(photo_mask.type() == CV_8UC1 && photo_mask.size() == photo.size());
@@ -255,7 +255,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   ParallelFor(
       static_cast<int>(reference.size()),
       [&](int t) {
-        m[t] = ExtractContour(reference[t], co, "reference frame " + std::to_string(t));
+        m[t] = ExtractContour(reference.Full(t), co, "reference frame " + std::to_string(t));
       },
       threads);
   result.timings.contours = Since(t0);
@@ -273,7 +273,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
         described[t] = Describe(m[t], correspondence);
         if (!colours) return;
         const cv::Mat image = reference_images.frame(t);
-        CMOTION_CHECK(image.size() == reference[0].size() &&
+        CMOTION_CHECK(image.size() == reference.frame_size() &&
                       (image.type() == CV_8UC3 || image.type() == CV_8UC4))
             << "reference images: the masks' size, 8-bit colour";
         described[t].appearance = ContourAppearance(m[t], image);
@@ -323,7 +323,8 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   }
   SmoothAlongContours(&traj, m, options.trajectory_smoothing);
   if (options.perspective) {
-    result.perspective = FitPerspective(traj, 0.5 * reference[0].cols, options.perspective_options);
+    result.perspective =
+        FitPerspective(traj, 0.5 * reference.frame_size().width, options.perspective_options);
     for (std::size_t t = 0; t < traj.size(); ++t) {
       traj[t] = RemovePerspective(result.perspective, static_cast<int>(t), traj[t]);
     }
@@ -447,9 +448,10 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
     const double height_limit = 0.05 * ContourHeight(s1);
     result.carve_inner_margin =
         options.carve_margin +
-        std::clamp(options.carve_width_gain *
-                       SideWidthDifference(s1, photo_mask, m[0], reference[start], partner, ratio),
-                   -height_limit, 0.0);
+        std::clamp(
+            options.carve_width_gain *
+                SideWidthDifference(s1, photo_mask, m[0], reference.Full(start), partner, ratio),
+            -height_limit, 0.0);
   }
 
   t0 = Clock::now();
@@ -491,7 +493,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
         cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
         cv::Rect(0, 0, alpha.cols, alpha.rows);
     const cv::Mat carried =
-        CarryReferenceMask(reference[start + nearest[t]], targets,
+        CarryReferenceMask(reference.Full(start + nearest[t]), targets,
                            RestorePerspective(result.perspective, nearest[t],
                                               synthesizer.PartnerPoints(traj[t]).colwise() +
                                                   (untravelled[t] - looped_shift[t])),
@@ -517,7 +519,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   std::vector<SilhouetteFigures> reference_figures(m.size());
   ParallelFor(
       static_cast<int>(m.size()),
-      [&](int k) { reference_figures[k] = MeasureSilhouette(reference[start + k]); }, threads);
+      [&](int k) { reference_figures[k] = MeasureSilhouette(reference.Full(start + k)); }, threads);
   struct Made {
     cv::Mat frame, mask;
     double outside = 0;  // the share of mesh vertices outside the picture

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "cmotion/core/types.h"
+#include "cmotion/io/cropped_masks.h"
 #include "cmotion/match/trajectories.h"
 #include "cmotion/pipeline/perspective.h"
 #include "cmotion/pipeline/self_check.h"
@@ -230,12 +231,13 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                         const std::vector<cv::Mat>& reference_images, const AnimateOptions& options,
                         const FrameSink& sink, const std::function<void(int, int)>& progress = {});
 
-/// AnimateTo with the reference's colour frames read as they are needed:
-/// the reference's masks are all the run holds of it.
+/// AnimateTo with the reference's colour frames read as they are needed
+/// and its masks held cropped (each made whole again while it is used):
+/// what the run holds of the reference is the person's boxes.
 AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
-                        const std::vector<cv::Mat>& reference,
-                        const ReferenceImages& reference_images, const AnimateOptions& options,
-                        const FrameSink& sink, const std::function<void(int, int)>& progress = {});
+                        const CroppedMasks& reference, const ReferenceImages& reference_images,
+                        const AnimateOptions& options, const FrameSink& sink,
+                        const std::function<void(int, int)>& progress = {});
 
 /// Trajectories (one 2 by n block per frame, m >= 2) at fractional `times`:
 /// on the contour manifold (ContourManifold::PostureAt: linear between its

@@ -215,7 +215,7 @@ TEST(Animate, ColourFramesReadWhenNeededGiveTheFramesOfColourFramesHeld) {
                                return ref.images[i].clone();
                              }};
   int same = 0, frames = 0;
-  AnimateTo(photo.images[0], photo.masks[0], ref.masks, lazy, options,
+  AnimateTo(photo.images[0], photo.masks[0], CroppedMasks(ref.masks), lazy, options,
             [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
               ++frames;
               same += cv::norm(frame, held.frames[t], cv::NORM_INF) == 0 &&
