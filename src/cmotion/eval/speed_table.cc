@@ -13,6 +13,7 @@
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/frame_output.h"
 #include "cmotion/io/image_io.h"
@@ -283,7 +284,7 @@ EndToEndRun MeasureRepairEndToEnd(cv::Size size, int frames, int threads, int re
   options.missing = missing;
   options.repair.threads = threads;
   return TimedRuns(repetitions, threads, output, [&](FrameOutput* out, EndToEndRun* run) {
-    const ClipSource clip(clip_dir.path);
+    const ClipSource clip(clip_dir.path, ThreadCount(threads) > 1);
     const RepairReference reference(ref.masks, ref.images, options.repair.points, threads);
     RepairClip(clip, &reference, options,
                [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {

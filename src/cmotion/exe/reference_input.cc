@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/io/frame_folder.h"
@@ -98,7 +99,7 @@ ReferenceMotion LoadReference(const std::string& path, const ReferenceFlags& fla
   if (!flags.track.empty()) seed = ParsePoint(flags.track, "--track");
   if (seed.x >= 0 && flags.track_id >= 0)
     throw InputError("--track", "give --track or --track-id, not both");
-  const ClipSource clip(path);
+  const ClipSource clip(path, ThreadCount(threads) > 1);
   if (!flags.plate.empty()) {
     vo.silhouettes.background =
         ReadPlate(flags.plate, "--reference-background", vo.silhouettes.method, clip.size());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
@@ -117,7 +118,7 @@ int RunRepair(int argc, char** argv) {
     CheckOutputFolder(output, inputs, force);
 
   const auto start = std::chrono::steady_clock::now();
-  const ClipSource clip(video);
+  const ClipSource clip(video, ThreadCount(options.repair.threads) > 1);
   if (options.person_seed.x >= 0 &&
       !options.person_seed.inside(cv::Rect(cv::Point(), clip.size()))) {
     throw InputError("--person", "point is outside the " + std::to_string(clip.size().width) + "x" +

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/core/progress.h"
 #include "cmotion/exe/cli_util.h"
 #include "cmotion/exe/commands.h"
@@ -143,7 +144,7 @@ int RunSilhouettes(int argc, char** argv) {
     CheckOutputFile(overlay, {input});
   }
 
-  const ClipSource clip(input);
+  const ClipSource clip(input, ThreadCount() > 1);
   if (clip.frames() < 2) throw InputError(input, "needs at least two frames");
   if (!plate.empty()) so.background = ReadPlate(plate, "--background", so.method, clip.size());
   const int to_frame = last < 0 ? clip.frames() - 1 : last;

@@ -2,9 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
+#include <thread>
 
 #include <opencv2/imgproc.hpp>
 
@@ -12,6 +17,7 @@
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
 #include "cmotion/core/median.h"
+#include "cmotion/core/parallel.h"
 #include "cmotion/io/frame_folder.h"
 #include "cmotion/io/image_io.h"
 #include "cmotion/io/video_io.h"
@@ -350,7 +356,8 @@ cv::Mat KeepAroundPerson(const cv::Mat& damaged, const cv::Mat& repaired,
 
 }  // namespace
 
-ClipSource::ClipSource(fs::path path) : path_(std::move(path)) {
+ClipSource::ClipSource(fs::path path, bool read_ahead)
+    : path_(std::move(path)), read_ahead_(read_ahead) {
   std::error_code ec;
   if (fs::is_directory(path_, ec)) {
     folder_ = true;
@@ -402,6 +409,72 @@ ClipSource::ClipSource(fs::path path) : path_(std::move(path)) {
 fs::path ClipSource::own_mask(int index) const { return folder_ ? masks_[index] : fs::path(); }
 
 void ClipSource::ForEach(const std::function<bool(int, const cv::Mat&)>& f) const {
+  if (!read_ahead_) {
+    ForEachHere(f);
+    return;
+  }
+  // A thread decodes up to kAhead frames ahead of `f`; its error, or the
+  // end, comes in turn.
+  constexpr std::size_t kAhead = 3;
+  struct Item {
+    int index = -1;
+    cv::Mat image;
+    bool end = false;
+    std::exception_ptr error;
+  };
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<Item> ready;
+  bool stop = false;
+  const auto push = [&](Item item) {
+    std::unique_lock<std::mutex> lock(mutex);
+    changed.wait(lock, [&] { return stop || ready.size() < kAhead; });
+    if (stop) return false;
+    ready.push_back(std::move(item));
+    changed.notify_all();
+    return true;
+  };
+  std::thread reader([&] {
+    try {
+      // A folder's frame is read fresh; a video's is the decoder's buffer.
+      ForEachHere([&](int i, const cv::Mat& image) {
+        return push({i, folder_ ? image : image.clone(), false, {}});
+      });
+      push({-1, {}, true, {}});
+    } catch (...) {
+      push({-1, {}, true, std::current_exception()});
+    }
+  });
+  std::exception_ptr error;
+  try {
+    for (;;) {
+      Item item;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return !ready.empty(); });
+        item = std::move(ready.front());
+        ready.pop_front();
+        changed.notify_all();
+      }
+      if (item.end) {
+        error = item.error;
+        break;
+      }
+      if (!f(item.index, item.image)) break;
+    }
+  } catch (...) {
+    error = std::current_exception();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    stop = true;
+  }
+  changed.notify_all();
+  reader.join();
+  if (error) std::rethrow_exception(error);
+}
+
+void ClipSource::ForEachHere(const std::function<bool(int, const cv::Mat&)>& f) const {
   if (folder_) {
     for (int i = 0; i < frames_; ++i) {
       if (present_[i] && !f(i, Read(i))) return;
@@ -423,7 +496,7 @@ cv::Mat ClipSource::Read(int index) const {
     return image;
   }
   cv::Mat out;
-  ForEach([&](int i, const cv::Mat& frame) {
+  ForEachHere([&](int i, const cv::Mat& frame) {
     if (i < index) return true;
     out = frame.clone();
     return false;
@@ -619,8 +692,23 @@ ClipRepairReport RepairClip(
   for (GapContext& c : contexts) std::reverse(c.before.begin(), c.before.end());
   std::vector<std::optional<GapResult>> results(gaps.size());
   std::vector<bool> wants_own(gaps.size(), false);
+  // As many gaps as threads or more: the gaps repaired side by side, each
+  // on one thread (a gap's synthesis is serial); fewer: one after another,
+  // each search on every thread. The same results either way.
+  const int workers = ThreadCount(options.repair.threads);
+  const bool side_by_side = workers > 1 && static_cast<int>(gaps.size()) >= workers;
+  RepairOptions one_thread = options.repair;
+  one_thread.threads = 1;
+  if (!self) {
+    ParallelFor(
+        static_cast<int>(gaps.size()),
+        [&](int g) {
+          results[g] =
+              RepairGap(contexts[g], *reference, side_by_side ? one_thread : options.repair);
+        },
+        side_by_side ? workers : 1);
+  }
   for (std::size_t g = 0; g < gaps.size(); ++g) {
-    if (!self) results[g] = RepairGap(contexts[g], *reference, options.repair);
     wants_own[g] = WantsOwnMotion(self ? nullptr : &*results[g], options.repair);
   }
   if (!self && std::find(wants_own.begin(), wants_own.end(), true) != wants_own.end()) {
@@ -635,10 +723,15 @@ ClipRepairReport RepairClip(
     report.gaps.push_back(std::move(*results[g]));
     results[g].reset();
   }
+  // Only a gap with a frame present (damaged, not absent) keeps its own
+  // picture around the person.
   std::vector<cv::Mat> besides(gaps.size());
   if (options.keep_damaged_background) {
-    for (std::size_t g = 0; g < gaps.size(); ++g)
-      besides[g] = BesidesThePerson(contexts[g], background);
+    for (std::size_t g = 0; g < gaps.size(); ++g) {
+      bool present = false;
+      for (int i = gaps[g].first; i <= gaps[g].last && !present; ++i) present = clip.present(i);
+      if (present) besides[g] = BesidesThePerson(contexts[g], background);
+    }
   }
   contexts.clear();
 

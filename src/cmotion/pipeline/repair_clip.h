@@ -22,7 +22,9 @@ namespace cmotion {
 class ClipSource {
  public:
   /// Throws InputError when `path` is missing, unreadable or has no frame.
-  explicit ClipSource(std::filesystem::path path);
+  /// `read_ahead`: ForEach decodes the next frames on a thread of its own
+  /// while its caller works on the current one.
+  explicit ClipSource(std::filesystem::path path, bool read_ahead = false);
   /// Frames 0..frames()-1 (a folder: one past its largest index).
   int frames() const { return frames_; }
   bool present(int index) const { return present_[index]; }
@@ -33,13 +35,17 @@ class ClipSource {
   bool has_own_masks() const { return own_masks_; }
   /// Calls `f(index, image)` (CV_8UC3) for every present frame, in order:
   /// one pass over the folder or one decoding of the video. `f` returns
-  /// false to stop early.
+  /// false to stop early. An unreadable frame throws when its turn comes.
   void ForEach(const std::function<bool(int, const cv::Mat&)>& f) const;
   /// One frame (CV_8UC3); a folder reads it, a video seeks by decoding.
   cv::Mat Read(int index) const;
 
  private:
+  // Calls `f` for every present frame from this thread.
+  void ForEachHere(const std::function<bool(int, const cv::Mat&)>& f) const;
+
   std::filesystem::path path_;
+  bool read_ahead_ = false;
   bool folder_ = false, own_masks_ = false;
   int frames_ = 0;
   double fps_ = 25;

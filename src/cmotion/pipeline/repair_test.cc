@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <set>
 #include <thread>
@@ -596,6 +597,58 @@ TEST_F(RepairClipTest, ADamagedFrameKeepsItsOwnPictureAwayFromThePerson) {
     } else {
       EXPECT_GT(away_error, 20.0);
     }
+  }
+}
+
+TEST_F(RepairClipTest, TheSameWhateverTheThreadCountAndTheReadingAhead) {
+  // Three gaps: on two threads they are repaired side by side, each on one
+  // thread, and the clip is read a few frames ahead; on one, in turn.
+  puppet::SequenceOptions co;
+  co.body = puppet::BodyPreset("stocky");
+  co.frames = 40;
+  const Rendered clip = puppet::RenderSequence(co, true);
+  for (int t = 0; t < 40; ++t) {
+    if ((t >= 6 && t <= 9) || (t >= 18 && t <= 21)) continue;
+    WritePng(dir_ / FrameName(t), clip.images[t]);
+    WritePng(dir_ / MaskName(t), clip.masks[t]);
+  }
+  puppet::SequenceOptions ro;
+  ro.frames = 30;
+  const Rendered ref = puppet::RenderSequence(ro, true);
+  ClipRepairOptions options;
+  options.missing = "6-9,18-21,30-32";  // 30-32 present: damaged
+  options.repair.points = 120;
+  const RepairReference reference(ref.masks, ref.images, options.repair.points);
+  std::vector<std::vector<cv::Mat>> runs;
+  for (const int threads : {1, 2}) {
+    options.repair.threads = threads;
+    std::vector<cv::Mat> out;
+    RepairClip(ClipSource(dir_, threads > 1), &reference, options,
+               [&](int, const cv::Mat& frame, const cv::Mat& mask, bool) {
+                 out.push_back(frame.clone());
+                 out.push_back(mask.clone());
+               });
+    runs.push_back(std::move(out));
+  }
+  ASSERT_EQ(runs[0].size(), 80u);
+  ASSERT_EQ(runs[1].size(), runs[0].size());
+  for (std::size_t k = 0; k < runs[0].size(); ++k) {
+    EXPECT_EQ(cv::norm(runs[0][k], runs[1][k], cv::NORM_INF), 0) << "frame " << k / 2;
+  }
+}
+
+TEST_F(RepairClipTest, AFrameThatCannotBeReadIsNamedWhenReadAhead) {
+  const Rendered clip = WriteWalkWithAGap();
+  std::ofstream(dir_ / FrameName(30)) << "not a png";
+  ClipRepairOptions options;
+  options.missing = "18-23";
+  options.repair.points = 120;
+  try {
+    RepairClip(ClipSource(dir_, true), nullptr, options,
+               [](int, const cv::Mat&, const cv::Mat&, bool) {});
+    ADD_FAILURE() << "a broken frame was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(FrameName(30)), std::string::npos) << e.what();
   }
 }
 
