@@ -179,6 +179,7 @@ int RunRepair(int argc, char** argv) {
       {"video", video},
       {"masks", masks},
       {"masks_from", report.masks_from},
+      {"several_people_at", report.several_people_at},
       {"person", report.person_track < 0
                      ? nlohmann::json()
                      : nlohmann::json{{"track", report.person_track},
@@ -203,6 +204,17 @@ int RunRepair(int argc, char** argv) {
       {"gaps", gaps},
       {"seconds", {{"total", total}}}};
   out.Finish(run.dump(1) + "\n");
+  if (!report.several_people_at.empty()) {
+    std::string at;
+    for (std::size_t k = 0; k < report.several_people_at.size() && k < 6; ++k)
+      at += (k ? ", " : "") + std::to_string(report.several_people_at[k]);
+    if (report.several_people_at.size() > 6) at += ", ...";
+    std::cerr << "cmotion repair: warning: the clip shows more than one person beside the gaps "
+                 "(frames "
+              << at
+              << "): each frame's largest is taken, which may not be the same person either side; "
+                 "name the person with --person X,Y or --person-id N\n";
+  }
   if (!quiet && report.person_track >= 0) {
     std::cerr << "cmotion repair: the person is track " << report.person_track << " ("
               << report.person_why << "), frames " << report.person_first << "-"

@@ -688,6 +688,27 @@ ClipRepairReport RepairClip(
     contexts[g].background = background;
   }
   gather(std::vector<bool>(gaps.size(), true), true, self);
+  // Each frame's largest region is the person: say where another is as
+  // large as a person could be beside it.
+  if (masks.from() == "extracted") {
+    std::set<int> several;
+    for (const GapContext& c : contexts) {
+      for (const auto* side : {&c.before, &c.after}) {
+        if (side->empty()) continue;
+        // The frame nearest the gap (gathered in clip order).
+        const ClipFrame& f = side == &c.before ? side->back() : side->front();
+        cv::Mat labels, stats, centroids;
+        const int count = cv::connectedComponentsWithStats(ForegroundAgainst(f.image, background),
+                                                           labels, stats, centroids, 8);
+        std::vector<int> areas;
+        for (int k = 1; k < count; ++k) areas.push_back(stats.at<int>(k, cv::CC_STAT_AREA));
+        std::sort(areas.rbegin(), areas.rend());
+        if (areas.size() >= 2 && areas[1] >= 150 && 3 * areas[1] >= areas[0])
+          several.insert(f.index);
+      }
+    }
+    report.several_people_at.assign(several.begin(), several.end());
+  }
   // Before: nearest first (gathered in clip order).
   for (GapContext& c : contexts) std::reverse(c.before.begin(), c.before.end());
   std::vector<std::optional<GapResult>> results(gaps.size());

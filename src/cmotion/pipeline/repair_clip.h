@@ -122,6 +122,10 @@ struct ClipRepairReport {
   int person_track = -1;
   std::string person_why;
   int person_first = 0, person_last = -1, people = 0;
+  /// "extracted": frames beside the gaps whose foreground holds another
+  /// region at least a third of the largest's size (several people: the
+  /// largest, taken as the person, may not be the same one either side).
+  std::vector<int> several_people_at;
   std::vector<MissingFrame> missing;
   /// Per gap, with its frames and masks released once written.
   std::vector<GapResult> gaps;

@@ -690,6 +690,7 @@ TEST_F(RepairClipTest, ThePersonNamedAmongSeveralIsTheOneRepaired) {
   const ClipRepairReport largest = RepairClip(ClipSource(dir_), nullptr, options, sink);
   EXPECT_EQ(largest.masks_from, "extracted");
   EXPECT_EQ(largest.person_track, -1);
+  EXPECT_EQ(largest.several_people_at, (std::vector<int>{17, 24})) << "no warning";
   EXPECT_GT(gap_iou(masks.data(), b), 0.8);
   EXPECT_LT(gap_iou(masks.data(), a), 0.05);
 
@@ -698,6 +699,7 @@ TEST_F(RepairClipTest, ThePersonNamedAmongSeveralIsTheOneRepaired) {
   options.person_seed = on_a[on_a.size() / 2];
   const ClipRepairReport named = RepairClip(ClipSource(dir_), nullptr, options, sink);
   EXPECT_EQ(named.masks_from, "tracked");
+  EXPECT_TRUE(named.several_people_at.empty());
   EXPECT_GE(named.person_track, 0);
   EXPECT_EQ(named.people, 2);
   EXPECT_EQ(named.person_first, 0);
