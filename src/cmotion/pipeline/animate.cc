@@ -498,7 +498,8 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                                               synthesizer.PartnerPoints(traj[t]).colwise() +
                                                   (untravelled[t] - looped_shift[t])),
                            roi, alpha.size(), 8);
-    return CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
+    cv::Mat keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
+    return options.carve_in_one_piece ? KeepInOnePiece(std::move(keep), carried, alpha, roi) : keep;
   };
   // The photo's parts that the reference's start frame already leaves out
   // (a stouter body, another pose of the arms, a mask that took some

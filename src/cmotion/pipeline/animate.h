@@ -55,6 +55,10 @@ struct AnimateOptions {
   /// body, arms held otherwise, background in the photo's mask) are carried
   /// along uncut, so that frame 1 continues the photo.
   bool carve_from_start = true;
+  /// A cut that parts the person into more pieces than the reference frame
+  /// has is undone (KeepInOnePiece): a limb posed otherwise than the
+  /// reference's is not severed where the reference shows background.
+  bool carve_in_one_piece = true;
   int carve_margin = 2;
   double carve_width_gain = 1.5;
   /// Draw the deformed mesh on the frames (white; the contour in red). The

@@ -95,4 +95,70 @@ cv::Mat CarveKeep(const cv::Mat& carried, const cv::Mat& alpha, const cv::Rect& 
   return keep;
 }
 
+namespace {
+
+// Labels (CV_32S) of `binary`'s 8-connected pieces of at least `least` px,
+// the others 0; their count in `*count`.
+cv::Mat Pieces(const cv::Mat& binary, int least, int* count) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+  std::vector<int> relabel(n, 0);
+  *count = 0;
+  for (int i = 1; i < n; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) >= least) relabel[i] = ++*count;
+  }
+  for (int y = 0; y < labels.rows; ++y) {
+    int* l = labels.ptr<int>(y);
+    for (int x = 0; x < labels.cols; ++x) l[x] = relabel[l[x]];
+  }
+  return labels;
+}
+
+}  // namespace
+
+cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alpha,
+                       const cv::Rect& roi) {
+  const cv::Mat covered = alpha(roi) > 127;
+  const int least = std::max(12, cv::countNonZero(covered) / 200);
+  int kept_pieces = 0, reference_pieces = 0;
+  const cv::Mat kept = covered & (keep(roi) > 127);
+  const cv::Mat labels = Pieces(kept, least, &kept_pieces);
+  Pieces(carried(roi) > 127, least, &reference_pieces);
+  if (kept_pieces <= std::max(1, reference_pieces)) return keep;
+  // Each cut region, and the kept pieces its edge touches.
+  cv::Mat cut_labels;
+  const cv::Mat cut = covered & ~kept;
+  const int cuts = cv::connectedComponents(cut, cut_labels, 8, CV_32S);
+  std::vector<int> first(cuts, 0);
+  std::vector<bool> joins(cuts, false);
+  for (int y = 0; y < cut_labels.rows; ++y) {
+    const int* c = cut_labels.ptr<int>(y);
+    for (int x = 0; x < cut_labels.cols; ++x) {
+      if (c[x] == 0 || joins[c[x]]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int yy = y + dy;
+        if (yy < 0 || yy >= labels.rows) continue;
+        const int* l = labels.ptr<int>(yy);
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = x + dx;
+          if (xx < 0 || xx >= labels.cols || l[xx] == 0) continue;
+          if (first[c[x]] == 0)
+            first[c[x]] = l[xx];
+          else if (first[c[x]] != l[xx])
+            joins[c[x]] = true;
+        }
+      }
+    }
+  }
+  cv::Mat inside = keep(roi);
+  for (int y = 0; y < cut_labels.rows; ++y) {
+    const int* c = cut_labels.ptr<int>(y);
+    uchar* k = inside.ptr<uchar>(y);
+    for (int x = 0; x < cut_labels.cols; ++x) {
+      if (joins[c[x]]) k[x] = 255;
+    }
+  }
+  return keep;
+}
+
 }  // namespace cmotion

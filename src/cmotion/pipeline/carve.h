@@ -47,4 +47,12 @@ double SideWidthDifference(const Contour& photo, const cv::Mat& photo_mask,
 cv::Mat CarveKeep(const cv::Mat& carried, const cv::Mat& alpha, const cv::Rect& roi, double outer,
                   double inner, int band = kCarveEdgeBand);
 
+/// `keep` (CarveKeep's) with the cuts undone that part the render into
+/// more pieces than the carried reference silhouette has (at least one):
+/// a cut region of the render that touches two pieces of what is kept is
+/// put back. Pieces smaller than a 200th of the render's area (and 12 px)
+/// are not counted. Read and written inside `roi` only.
+cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alpha,
+                       const cv::Rect& roi);
+
 }  // namespace cmotion

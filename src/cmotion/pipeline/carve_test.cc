@@ -1,6 +1,7 @@
 #include "cmotion/pipeline/carve.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 namespace cmotion {
 namespace {
@@ -35,6 +36,38 @@ TEST(Carve, SlimmerPhotosGetWiderGapsAndNoHollowEdges) {
   // A photo 1 px stouter a side: grown by 3 px, the gap 14 px.
   const cv::Mat stout = CarveKeep(carried, alpha, roi, 2, 3);
   EXPECT_EQ(GapWidth(stout, 70, 60), 14);
+}
+
+TEST(Carve, ACutThatSeversALimbIsUndoneUnlessTheReferenceIsInPiecesToo) {
+  // A body (a block) with an arm held out to the left; the carried
+  // reference has its arm raised, so the carving cuts across the arm's
+  // root (a strip at x 38-44) and into the body's side (a notch that parts
+  // nothing).
+  cv::Mat alpha = cv::Mat::zeros(120, 120, CV_8UC1);
+  cv::rectangle(alpha, cv::Rect(45, 20, 40, 90), cv::Scalar(255), cv::FILLED);  // body
+  cv::rectangle(alpha, cv::Rect(5, 30, 40, 10), cv::Scalar(255), cv::FILLED);   // arm
+  cv::Mat carried = cv::Mat::zeros(alpha.size(), CV_8UC1);
+  cv::rectangle(carried, cv::Rect(45, 20, 40, 90), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(carried, cv::Rect(35, 0, 10, 30), cv::Scalar(255), cv::FILLED);  // raised
+  cv::Mat keep = alpha.clone();
+  keep(cv::Rect(38, 25, 7, 20)).setTo(0);  // across the arm's root
+  keep(cv::Rect(80, 60, 5, 10)).setTo(0);  // a notch in the body's side
+  const cv::Rect roi(0, 0, 120, 120);
+  const cv::Mat whole = KeepInOnePiece(keep.clone(), carried, alpha, roi);
+  EXPECT_EQ(whole.at<uchar>(35, 40), 255) << "the arm is still severed";
+  EXPECT_EQ(whole.at<uchar>(65, 82), 0) << "a cut that parts nothing was undone";
+  // A reference in two pieces (its hand apart from the body) allows two.
+  cv::Mat apart = carried.clone();
+  apart(cv::Rect(35, 0, 10, 30)).setTo(0);
+  cv::rectangle(apart, cv::Rect(5, 30, 30, 10), cv::Scalar(255), cv::FILLED);
+  const cv::Mat allowed = KeepInOnePiece(keep.clone(), apart, alpha, roi);
+  EXPECT_EQ(allowed.at<uchar>(35, 40), 0);
+  // Nothing severed: `keep` as it was.
+  cv::Mat notch_only = alpha.clone();
+  notch_only(cv::Rect(80, 60, 5, 10)).setTo(0);
+  EXPECT_EQ(
+      cv::norm(KeepInOnePiece(notch_only.clone(), carried, alpha, roi), notch_only, cv::NORM_INF),
+      0);
 }
 
 }  // namespace
