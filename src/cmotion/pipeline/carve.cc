@@ -97,21 +97,23 @@ cv::Mat CarveKeep(const cv::Mat& carried, const cv::Mat& alpha, const cv::Rect& 
 
 namespace {
 
-// Labels (CV_32S) of `binary`'s 8-connected pieces of at least `least` px,
-// the others 0; their count in `*count`.
-cv::Mat Pieces(const cv::Mat& binary, int least, int* count) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+// The count of `binary`'s 8-connected pieces of at least `least` px; with
+// `labels`, their labels (CV_32S, 1..count, the smaller pieces 0).
+int Pieces(const cv::Mat& binary, int least, cv::Mat* labels = nullptr) {
+  cv::Mat own, stats, centroids;
+  cv::Mat& l = labels != nullptr ? *labels : own;
+  const int n = cv::connectedComponentsWithStats(binary, l, stats, centroids, 8, CV_32S);
   std::vector<int> relabel(n, 0);
-  *count = 0;
+  int count = 0;
   for (int i = 1; i < n; ++i) {
-    if (stats.at<int>(i, cv::CC_STAT_AREA) >= least) relabel[i] = ++*count;
+    if (stats.at<int>(i, cv::CC_STAT_AREA) >= least) relabel[i] = ++count;
   }
-  for (int y = 0; y < labels.rows; ++y) {
-    int* l = labels.ptr<int>(y);
-    for (int x = 0; x < labels.cols; ++x) l[x] = relabel[l[x]];
+  if (labels == nullptr) return count;
+  for (int y = 0; y < l.rows; ++y) {
+    int* row = l.ptr<int>(y);
+    for (int x = 0; x < l.cols; ++x) row[x] = relabel[row[x]];
   }
-  return labels;
+  return count;
 }
 
 }  // namespace
@@ -120,11 +122,11 @@ cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alph
                        const cv::Rect& roi) {
   const cv::Mat covered = alpha(roi) > 127;
   const int least = std::max(12, cv::countNonZero(covered) / 200);
-  int kept_pieces = 0, reference_pieces = 0;
   const cv::Mat kept = covered & (keep(roi) > 127);
-  const cv::Mat labels = Pieces(kept, least, &kept_pieces);
-  Pieces(carried(roi) > 127, least, &reference_pieces);
-  if (kept_pieces <= std::max(1, reference_pieces)) return keep;
+  const int kept_pieces = Pieces(kept, least);
+  if (kept_pieces <= 1 || kept_pieces <= Pieces(carried(roi) > 127, least)) return keep;
+  cv::Mat labels;
+  Pieces(kept, least, &labels);
   // Each cut region, and the kept pieces its edge touches.
   cv::Mat cut_labels;
   const cv::Mat cut = covered & ~kept;
