@@ -26,8 +26,6 @@ class CroppedMasks {
   bool empty() const { return boxes_.empty(); }
   /// The frames' size (frame 0's).
   cv::Size frame_size() const { return frame_size_; }
-  /// The size of the mask frame `i` was set from.
-  cv::Size set_size(int i) const { return sizes_[i]; }
   /// Frame `i` whole again (a new CV_8UC1 mask of frame_size(), zero
   /// outside the box), equal to the mask it was set from.
   cv::Mat Full(int i) const;
