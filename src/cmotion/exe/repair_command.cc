@@ -89,8 +89,9 @@ int RunRepair(int argc, char** argv) {
   app.add_flag("--force", force,
                "replace an existing output folder even if it holds files cmotion did not write");
   app.add_option("--threads", options.repair.threads,
-                 "threads describing the frames and writing a folder's PNGs (0: every core); the "
-                 "output is the same for any count")
+                 "threads describing the frames, reading the clip ahead, repairing gaps side by "
+                 "side and writing a folder's PNGs (0: every core); the output is the same for "
+                 "any count")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));
   app.add_flag("--quiet,-q", quiet, "no progress bar");
