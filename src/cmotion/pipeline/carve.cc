@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmotion/match/tps.h"
+#include "cmotion/pipeline/self_check.h"
 
 namespace cmotion {
 
@@ -97,23 +98,21 @@ cv::Mat CarveKeep(const cv::Mat& carried, const cv::Mat& alpha, const cv::Rect& 
 
 namespace {
 
-// The count of `binary`'s 8-connected pieces of at least `least` px; with
-// `labels`, their labels (CV_32S, 1..count, the smaller pieces 0).
-int Pieces(const cv::Mat& binary, int least, cv::Mat* labels = nullptr) {
-  cv::Mat own, stats, centroids;
-  cv::Mat& l = labels != nullptr ? *labels : own;
-  const int n = cv::connectedComponentsWithStats(binary, l, stats, centroids, 8, CV_32S);
+// The labels (CV_32S) of `binary`'s 8-connected pieces of at least `least`
+// px, 1, 2, …; the smaller pieces 0.
+cv::Mat PieceLabels(const cv::Mat& binary, int least) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
   std::vector<int> relabel(n, 0);
   int count = 0;
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) >= least) relabel[i] = ++count;
   }
-  if (labels == nullptr) return count;
-  for (int y = 0; y < l.rows; ++y) {
-    int* row = l.ptr<int>(y);
-    for (int x = 0; x < l.cols; ++x) row[x] = relabel[row[x]];
+  for (int y = 0; y < labels.rows; ++y) {
+    int* row = labels.ptr<int>(y);
+    for (int x = 0; x < labels.cols; ++x) row[x] = relabel[row[x]];
   }
-  return count;
+  return labels;
 }
 
 }  // namespace
@@ -121,12 +120,12 @@ int Pieces(const cv::Mat& binary, int least, cv::Mat* labels = nullptr) {
 cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alpha,
                        const cv::Rect& roi) {
   const cv::Mat covered = alpha(roi) > 127;
-  const int least = std::max(12, cv::countNonZero(covered) / 200);
+  const int least = LeastPiece(cv::countNonZero(covered));
   const cv::Mat kept = covered & (keep(roi) > 127);
-  const int kept_pieces = Pieces(kept, least);
-  if (kept_pieces <= 1 || kept_pieces <= Pieces(carried(roi) > 127, least)) return keep;
-  cv::Mat labels;
-  Pieces(kept, least, &labels);
+  const int kept_pieces = CountPieces(kept, 8, least, false);
+  if (kept_pieces <= 1 || kept_pieces <= CountPieces(carried(roi) > 127, 8, least, false))
+    return keep;
+  const cv::Mat labels = PieceLabels(kept, least);
   // Each cut region, and the kept pieces its edge touches.
   cv::Mat cut_labels;
   const cv::Mat cut = covered & ~kept;

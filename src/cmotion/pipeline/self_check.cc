@@ -8,9 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 namespace cmotion {
-namespace {
 
-// Components of `binary` (0/255) of at least `least` pixels.
 int CountPieces(const cv::Mat& binary, int connectivity, int least, bool skip_touching_edge) {
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, connectivity);
@@ -25,8 +23,6 @@ int CountPieces(const cv::Mat& binary, int connectivity, int least, bool skip_to
   }
   return count;
 }
-
-}  // namespace
 
 SilhouetteFigures MeasureSilhouette(const cv::Mat& mask) {
   CV_Assert(mask.type() == CV_8UC1);
@@ -43,7 +39,7 @@ SilhouetteFigures MeasureSilhouette(const cv::Mat& mask) {
                           cv::Rect(0, 0, mask.cols, mask.rows);
   const cv::Mat on = mask(padded) != 0;
   f.area = cv::countNonZero(on);
-  f.components = CountPieces(on, 8, std::max(12, f.area / 200), false);
+  f.components = CountPieces(on, 8, LeastPiece(f.area), false);
   const cv::Mat background = on == 0;
   f.holes = CountPieces(background, 4, std::max(12, f.area / 500), true);
   return f;

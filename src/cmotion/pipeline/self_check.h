@@ -26,6 +26,12 @@ struct SilhouetteFigures {
 /// `mask`: CV_8UC1, non-zero on the person.
 SilhouetteFigures MeasureSilhouette(const cv::Mat& mask);
 
+/// The pieces of `binary` (non-zero) of at least `least` pixels, those
+/// touching its edge left out when `skip_touching_edge`.
+int CountPieces(const cv::Mat& binary, int connectivity, int least, bool skip_touching_edge);
+/// The least area of a counted foreground piece of a silhouette of `area`.
+inline int LeastPiece(int area) { return area / 200 > 12 ? area / 200 : 12; }
+
 /// An output frame and the reference frame it follows.
 struct FrameCheck {
   SilhouetteFigures ours, reference;
