@@ -1,5 +1,6 @@
 #include "cmotion/pipeline/repair.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -406,20 +407,24 @@ class RepairClipTest : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  // A 40-frame stocky walk written to the clip folder with frames 18-23
-  // absent.
-  Rendered WriteWalkWithAGap() {
+  // A 40-frame stocky walk written to the clip folder with the frames of
+  // `absent` left out.
+  Rendered WriteWalkWithout(const std::vector<FrameSpan>& absent) {
     puppet::SequenceOptions co;
     co.body = puppet::BodyPreset("stocky");
     co.frames = 40;
     Rendered clip = puppet::RenderSequence(co, true);
     for (int t = 0; t < 40; ++t) {
-      if (t >= 18 && t <= 23) continue;
+      if (std::any_of(absent.begin(), absent.end(),
+                      [t](const FrameSpan& s) { return t >= s.first && t <= s.last; }))
+        continue;
       WritePng(dir_ / FrameName(t), clip.images[t]);
       WritePng(dir_ / MaskName(t), clip.masks[t]);
     }
     return clip;
   }
+  // The same with frames 18-23 absent.
+  Rendered WriteWalkWithAGap() { return WriteWalkWithout({{18, 23}}); }
   fs::path dir_;
 };
 
@@ -603,15 +608,7 @@ TEST_F(RepairClipTest, ADamagedFrameKeepsItsOwnPictureAwayFromThePerson) {
 TEST_F(RepairClipTest, TheSameWhateverTheThreadCountAndTheReadingAhead) {
   // Three gaps: on two threads they are repaired side by side, each on one
   // thread, and the clip is read a few frames ahead; on one, in turn.
-  puppet::SequenceOptions co;
-  co.body = puppet::BodyPreset("stocky");
-  co.frames = 40;
-  const Rendered clip = puppet::RenderSequence(co, true);
-  for (int t = 0; t < 40; ++t) {
-    if ((t >= 6 && t <= 9) || (t >= 18 && t <= 21)) continue;
-    WritePng(dir_ / FrameName(t), clip.images[t]);
-    WritePng(dir_ / MaskName(t), clip.masks[t]);
-  }
+  WriteWalkWithout({{6, 9}, {18, 21}});
   puppet::SequenceOptions ro;
   ro.frames = 30;
   const Rendered ref = puppet::RenderSequence(ro, true);
