@@ -202,6 +202,26 @@ PY
 [ -s "$work/sil_all.mp4" ] && pass || fail "silhouettes --overlay"
 "$bin" silhouettes --input "$work/sil_in" --output "$work/sil_list" --all --list -q && [ -f "$work/sil_list/tracks.json" ] \
   && [ ! -e "$work/sil_list/track_000" ] && pass || fail "silhouettes --list"
+# A walker who enters the picture (the walk played backwards, from past the
+# right edge): --track-id writes the track's longest clean run, not the
+# frames cut by the edge (measured: border at 14-16, clean 17-29).
+"$bin" synth --motion walk --body adult --frames 30 --travel 4 --output "$work/enter_fwd" -q
+mkdir -p "$work/enter"
+for ((i = 0; i < 30; i++)); do
+  cp "$(printf '%s/enter_fwd/frame_%04d.png' "$work" "$i")" "$(printf '%s/enter/frame_%04d.png' "$work" $((29 - i)))"
+done
+"$bin" silhouettes --input "$work/enter" --output "$work/enter_list" --all --list -q \
+  && "$bin" silhouettes --input "$work/enter" --output "$work/enter_id" --track-id 0 -q \
+  && python3 - "$work/enter_list/tracks.json" "$work/enter_id/run.json" "$work/enter_id" <<'PY' && pass || fail "silhouettes --track-id: the longest clean run"
+import json, os, sys
+track = json.load(open(sys.argv[1]))["tracks"][0]
+run = json.load(open(sys.argv[2]))
+first, last = track["longest_clean"]
+assert track["first"] < first, track  # the edge cuts the first frames
+assert (run["first"], run["last"]) == (first, last), (run["first"], run["last"], track)
+masks = [f for f in os.listdir(sys.argv[3]) if f.startswith("mask_")]
+assert len(masks) == last - first + 1, len(masks)
+PY
 # A person who stands still (waving) is part of a background learnt from
 # the video; with a clean plate of the scene the whole body is found
 # (measured: a 68 x 44 box of the arms without, 68 x 226 with; the truth

@@ -87,8 +87,9 @@ cv::Mat DrawTracks(const cv::Mat& frame, int i, const std::vector<PersonTrack>& 
 int RunSilhouettes(int argc, char** argv) {
   CLI::App app(
       "Extract people's silhouettes from a static-camera video or frame folder. Every person is "
-      "tracked; one is written (--track X,Y, --track-id N, else the longest clean track: "
-      "mask_NNNN.png and frame_NNNN.png numbered from 0 at its first frame) or all of them "
+      "tracked; one is written (--track X,Y: from frame --from to its first flaw; --track-id N, "
+      "else the longest clean track: its longest clean run; mask_NNNN.png and frame_NNNN.png "
+      "numbered from 0 at the run's first frame) or all of them "
       "(--all: track_NNN/ at the video's frame numbers, and tracks.json).",
       "cmotion silhouettes");
   std::string input, output, method = "vibe", track, overlay;

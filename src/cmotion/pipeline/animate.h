@@ -59,6 +59,9 @@ struct AnimateOptions {
   /// has is undone (KeepInOnePiece): a limb posed otherwise than the
   /// reference's is not severed where the reference shows background.
   bool carve_in_one_piece = true;
+  /// The render's holes that the carried reference covers are filled, their
+  /// colours inpainted from the person around them (HolesTheReferenceCovers).
+  bool carve_fill_holes = true;
   int carve_margin = 2;
   double carve_width_gain = 1.5;
   /// Draw the deformed mesh on the frames (white; the contour in red). The

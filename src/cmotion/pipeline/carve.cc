@@ -162,4 +162,47 @@ cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alph
   return keep;
 }
 
+cv::Mat HolesTheReferenceCovers(const cv::Mat& alpha, const cv::Mat& carried,
+                                const cv::Rect& roi) {
+  const cv::Mat uncovered = alpha(roi) <= 127;
+  const int most = cv::countNonZero(~uncovered) / 20;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(uncovered, labels, stats, centroids, 4, CV_32S);
+  std::vector<int> covered(n, 0);
+  std::vector<bool> fill(n, false);
+  bool any = false;
+  for (int i = 1; i < n; ++i) {
+    const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    fill[i] = x > 0 && y > 0 && x + w < roi.width && y + h < roi.height &&
+              stats.at<int>(i, cv::CC_STAT_AREA) <= most;
+    any = any || fill[i];
+  }
+  if (!any) return {};
+  const cv::Mat ref = carried(roi);
+  for (int y = 0; y < roi.height; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const uchar* r = ref.ptr<uchar>(y);
+    for (int x = 0; x < roi.width; ++x) {
+      if (fill[l[x]] && r[x] > 127) ++covered[l[x]];
+    }
+  }
+  any = false;
+  for (int i = 1; i < n; ++i) {
+    fill[i] = fill[i] && 2 * covered[i] >= stats.at<int>(i, cv::CC_STAT_AREA);
+    any = any || fill[i];
+  }
+  if (!any) return {};
+  cv::Mat out = cv::Mat::zeros(alpha.size(), CV_8UC1);
+  cv::Mat inside = out(roi);
+  for (int y = 0; y < roi.height; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* o = inside.ptr<uchar>(y);
+    for (int x = 0; x < roi.width; ++x) {
+      if (fill[l[x]]) o[x] = 255;
+    }
+  }
+  return out;
+}
+
 }  // namespace cmotion

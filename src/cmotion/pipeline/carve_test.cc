@@ -70,5 +70,36 @@ TEST(Carve, ACutThatSeversALimbIsUndoneUnlessTheReferenceIsInPiecesToo) {
       0);
 }
 
+TEST(Carve, OnlyTheHolesTheReferenceCoversAreFilled) {
+  // The render: a block 80 x 100 with three holes inside (A 10 x 10 at
+  // (40, 40), B 10 x 10 at (75, 80), C 30 x 30 at (25, 75), over a
+  // twentieth of the area) and a notch D open to the outside at the bottom.
+  const cv::Rect roi(0, 0, 120, 140);
+  cv::Mat alpha(140, 120, CV_8UC1, cv::Scalar(0));
+  alpha(cv::Rect(20, 20, 80, 100)).setTo(255);
+  alpha(cv::Rect(40, 40, 10, 10)).setTo(0);
+  alpha(cv::Rect(75, 80, 10, 10)).setTo(0);
+  alpha(cv::Rect(25, 75, 30, 30)).setTo(0);
+  alpha(cv::Rect(60, 110, 8, 10)).setTo(0);
+  // The carried reference covers the whole block but 6 of B's 10 rows: A,
+  // C and D are covered, B only 40%.
+  cv::Mat carried(140, 120, CV_8UC1, cv::Scalar(0));
+  carried(cv::Rect(20, 20, 80, 100)).setTo(255);
+  carried(cv::Rect(75, 84, 10, 6)).setTo(0);
+  const cv::Mat holes = HolesTheReferenceCovers(alpha, carried, roi);
+  ASSERT_FALSE(holes.empty());
+  // A alone: B shows background in the reference, C is too large, D is open.
+  EXPECT_EQ(cv::countNonZero(holes), 100);
+  EXPECT_EQ(cv::countNonZero(holes(cv::Rect(40, 40, 10, 10))), 100);
+  // Where the reference shows background in every hole, there is nothing.
+  cv::Mat none = carried.clone();
+  none(cv::Rect(40, 40, 10, 10)).setTo(0);
+  EXPECT_TRUE(HolesTheReferenceCovers(alpha, none, roi).empty());
+  // A render with no hole: nothing.
+  cv::Mat whole(140, 120, CV_8UC1, cv::Scalar(0));
+  whole(cv::Rect(20, 20, 80, 100)).setTo(255);
+  EXPECT_TRUE(HolesTheReferenceCovers(whole, carried, roi).empty());
+}
+
 }  // namespace
 }  // namespace cmotion

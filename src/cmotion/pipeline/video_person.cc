@@ -73,7 +73,10 @@ VideoPerson ChoosePerson(const ClipSource& clip, const VideoTracks& tracks, int 
   for (int i = lo; i <= hi; ++i) {
     if (!track.at(i).clean()) p.flaws.emplace_back(i, track.at(i).flaw);
   }
-  if (track_id >= 0 || (seed.x >= 0 && seed.y >= 0)) {
+  // A point names the person in the range's first frame: the run starts
+  // there. A track named by id (or the default) is its longest clean run: a
+  // walker who enters the picture is cut by its edge at the first frames.
+  if (track_id < 0 && seed.x >= 0 && seed.y >= 0) {
     p.first = lo;
     p.last = lo - 1;
     while (p.last + 1 <= hi && track.at(p.last + 1).clean()) ++p.last;

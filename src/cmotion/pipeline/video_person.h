@@ -49,8 +49,8 @@ struct VideoPerson {
   int track_id = -1;
   std::string why;  // how the track was chosen
   /// The video frames used, first..last: the chosen track's longest clean
-  /// run in the range (named by --track/--track-id: from where it is first
-  /// in the range to its first flaw).
+  /// run in the range (named by --track: from where it is first in the
+  /// range to its first flaw).
   int first = 0, last = -1;
   std::vector<cv::Mat> masks;   // full-frame CV_8UC1 0/255
   std::vector<cv::Mat> frames;  // CV_8UC3
