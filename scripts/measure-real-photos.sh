@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # animate on real photos (OpenCV's sample data, Debian's opencv-doc: the
 # person found automatically) driven by two vtest.avi walkers (one seen from
-# the side, one from behind) and by figure motions, --travel 0; per run the self-check's findings (run.json
-# self_check: frames flagged, and by kind) and the area change from frame 0
-# to frame 1.
+# the side, one from behind) and by figure motions, --travel 0; per run the
+# self-check's findings (run.json self_check: frames flagged, and by kind),
+# the area change from frame 0
+# to frame 1, and the share of the photo's outline matched beyond the
+# lever's limits (run.json outline_match).
 # Usage: bash scripts/measure-real-photos.sh [BIN] [KEEP_DIR]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -46,7 +48,7 @@ PY
 mkdir -p "$work/evp" "$work/evt"
 cp "$work/auto.png" "$work/evp/mask_0000.png" && cp "$work/hand.png" "$work/evt/mask_0000.png"
 "$bin" eval --pred "$work/evp" --truth "$work/evt" --json | python3 -c 'import json,sys; s = json.load(sys.stdin); print("basketball1, the automatic cut against the hand-drawn mask: IoU %.3f" % s["mean"]["iou"])' 
-printf '%-22s %-6s %7s %5s %5s %6s %6s %6s %6s %8s\n' photo ref frames flag area pieces holes ground edge 'd1 area'
+printf '%-22s %-6s %7s %5s %5s %6s %6s %6s %6s %8s %8s\n' photo ref frames flag area pieces holes ground edge 'd1 area' outline
 for photo in basketball1.png messi5.jpg hand; do
   mask=()
   if [ "$photo" = hand ]; then photo=basketball1.png; mask=(--mask "$work/hand.png"); fi
@@ -75,9 +77,10 @@ for f in c["findings"]:
 frames = c["frames"]
 flagged = len({f["frame"] for f in c["findings"]})
 a0, a1 = frames[0]["ours"]["area"], frames[1]["ours"]["area"]
-print("%-22s %-6s %7d %5d %5d %6d %6d %6d %6d %+7.0f%%" % (
+print("%-22s %-6s %7d %5d %5d %6d %6d %6d %6d %+7.0f%% %8.2f" % (
     sys.argv[2], sys.argv[3], len(frames), flagged, kinds["area"], kinds["components"],
-    kinds["holes"], kinds["ground"], kinds["border"], 100.0 * (a1 - a0) / a0))
+    kinds["holes"], kinds["ground"], kinds["border"], 100.0 * (a1 - a0) / a0,
+    r["outline_match"]["beyond_lever_limits"]))
 PY
   done
 done

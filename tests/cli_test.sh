@@ -412,12 +412,21 @@ expect_bad_input "animate bad background" "$work/an4" -- "$bin" animate --image 
 n=$(ls "$work/anim_auto" | grep -c '^frame_'); [ "$n" -eq 5 ] && pass || fail "animate --start auto wrote $n frames (want 5)"
 python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['parameters']['start'] == 3 and len(r['start_distances']) == 7" \
   "$work/anim_auto/run.json" && pass || fail "animate --start auto run.json"
+# The same motion, another body: every part of the outline matched to
+# reference outline of the length the heights give (measured 0).
+python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['outline_match']; assert m['beyond_lever_limits'] < 0.05 and not m['mismatch'], m" \
+  "$work/anim_auto/run.json" && pass || fail "animate --start auto outline_match"
 # A deep squat's photo driven by a wave: no reference frame is near its
 # pose, and stderr and run.json say so.
 "$bin" synth --motion squat --body child --frames 13 --output "$work/squat13" -q
 "$bin" animate --image "$work/squat13/frame_0012.png" --mask "$work/squat13/mask_0012.png" \
   --reference "$work/refw" --output "$work/anim_far" -q 2>"$work/anim_far.err" && pass || fail "animate far pose"
 grep -q "pose is far from every reference frame" "$work/anim_far.err" && pass || fail "animate far pose: no warning"
+# ... and its outline is not matched to like lengths of the wave's (0.35
+# of it measured beyond the lever's limits).
+grep -q "of the photo's outline is matched to a stretch of the reference's outline" "$work/anim_far.err" \
+  && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['outline_match']; assert m['mismatch'] and m['beyond_lever_limits'] > 0.1, m" \
+    "$work/anim_far/run.json" && pass || fail "animate far pose: outline mismatch not said"
 python3 -c 'import json,sys; p = json.load(open(sys.argv[1]))["pose_match"]; assert p["far"] and p["nearest_distance"] > 0.5, p' \
   "$work/anim_far/run.json" && pass || fail "animate far pose run.json"
 expect_bad_input "animate bad start" "$work/an5" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an5" --start 7

@@ -333,6 +333,11 @@ int RunAnimate(int argc, char** argv) {
   const bool better_start = pose_known && !pose_far &&
                             result.start_distances[result.start] >
                                 result.start_distances[result.nearest_frame] + kBetterStart;
+  // The photo's outline matched to reference outline of another length
+  // than the heights give (AnimateResult::outline_mismatch): 0 on every
+  // figure case, 0.28-1 on the real cases whose frames tear or stretch.
+  constexpr double kOutlineMismatch = 0.1;
+  const bool outline_mismatch = result.outline_mismatch > kOutlineMismatch;
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The self-check: frames whose silhouette changes where the reference's
@@ -402,6 +407,8 @@ int RunAnimate(int argc, char** argv) {
                            {"far", pose_far},
                            {"better_start", better_start}};
     }
+    run["outline_match"] = {{"beyond_lever_limits", result.outline_mismatch},
+                            {"mismatch", outline_mismatch}};
     run["leaves_picture_at"] = result.leaves_picture_at;
     run["canvas"] = {{"mode", canvas},
                      {"offset", {result.canvas_offset.x, result.canvas_offset.y}}};
@@ -465,6 +472,14 @@ int RunAnimate(int argc, char** argv) {
               << result.nearest_frame << " is nearer ("
               << result.start_distances[result.nearest_frame] << std::defaultfloat
               << "): --start auto starts there\n";
+  }
+  if (outline_mismatch) {
+    std::cerr << "cmotion animate: warning: "
+              << static_cast<int>(std::lround(100 * result.outline_mismatch))
+              << "% of the photo's outline is matched to a stretch of the reference's outline "
+                 "of another length than their heights give (under 0.7 or over 1.5 times): the "
+                 "two differ in pose or view, or the reference's limbs merge; those parts will "
+                 "stretch or tear (run.json's outline_match)\n";
   }
   if (!findings.empty()) {
     std::cerr << "cmotion animate: warning: self-check: "

@@ -382,6 +382,7 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   const Eigen::VectorXd partner = photo_to_ref.target_arc / perimeter0 * n_ref;
   const double ratio = ContourHeight(s1) / std::max(1.0, ContourHeight(m[0]));
   const ShapeSynthesizer synthesizer(s1, partner, n_ref, ratio, options.synthesis);
+  result.outline_mismatch = synthesizer.BeyondLeverLimits(traj[0]);
   std::vector<Eigen::Vector2d> root = TrackRoot(traj);
   // Less of the reference's travel: each frame moved back by the rest of
   // its root's horizontal motion (put back for the carving's reference

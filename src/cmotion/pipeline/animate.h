@@ -173,6 +173,12 @@ struct AnimateResult {
   /// AnimateOptions::pose_check), and the nearest of them.
   std::vector<double> start_distances;
   int nearest_frame = -1;
+  /// The share of the photo's outline matched to a part of the reference's
+  /// outline of another length than the bodies' heights give
+  /// (ShapeSynthesizer::BeyondLeverLimits): 0 on every figure case of
+  /// scripts/measure-animate.sh; 0.28-1 on real photos driven by another
+  /// pose or view, or by a small reference whose legs merge.
+  double outline_mismatch = 0;
   /// Where the sides of the carved gaps lie, pixels beyond the carried
   /// reference silhouette (< 0: inside it; AnimateOptions::carve_width_gain).
   double carve_inner_margin = 0;

@@ -101,6 +101,31 @@ TEST(Animate, TravelZeroWalksOnTheSpot) {
   EXPECT_LE(far.leaves_picture_at, 11);
 }
 
+// The photo's outline against the reference's: the stocky figure's walk
+// driven by the adult's has every part matched to reference outline of the
+// length the heights give (as every case of scripts/measure-animate.sh);
+// its jumping jack at full spread (frame 6 of 12: arms up, legs apart)
+// does not (measured 0.315 of its outline at 556 x 818, 0.26-0.84 for the
+// other motions' spread poses against the walk).
+TEST(Animate, AnOutlineOfAnotherPoseIsToldFromOneThatMatches) {
+  const WalkAndPhoto walk;
+  AnimateOptions options;
+  options.frames = 3;
+  options.background = BackgroundMode::kTransparent;
+  EXPECT_EQ(Animate(walk.image, walk.mask, walk.masks, {}, options).outline_mismatch, 0.0);
+  puppet::SequenceOptions jo;
+  jo.motion = "jumpingjack";
+  jo.body = puppet::BodyPreset("stocky");
+  jo.frames = 12;
+  jo.render.size = cv::Size(480, 300);
+  jo.render.background = puppet::Background::kPlain;
+  cv::Mat image, mask;
+  puppet::RenderPose(puppet::GenerateSequence(jo).poses[6], jo.render, &image, &mask);
+  cv::cvtColor(image, image, cv::COLOR_BGRA2BGR, 3);
+  const double spread = Animate(image, mask, walk.masks, {}, options).outline_mismatch;
+  EXPECT_GT(spread, 0.1);
+}
+
 // Closed form: a ring of 40 points whose radius swells as 1 + 0.3 sin(2 pi
 // t / 10) while it moves 2 px a frame to the right repeats every 10
 // frames, exactly, moved 20 px; a ring that only grows never repeats.

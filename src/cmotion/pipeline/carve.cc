@@ -162,8 +162,7 @@ cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alph
   return keep;
 }
 
-cv::Mat HolesTheReferenceCovers(const cv::Mat& alpha, const cv::Mat& carried,
-                                const cv::Rect& roi) {
+cv::Mat HolesTheReferenceCovers(const cv::Mat& alpha, const cv::Mat& carried, const cv::Rect& roi) {
   const cv::Mat uncovered = alpha(roi) <= 127;
   const int most = cv::countNonZero(~uncovered) / 20;
   cv::Mat labels, stats, centroids;

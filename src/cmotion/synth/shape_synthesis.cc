@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cmotion/contour/contour.h"
 #include "cmotion/core/check.h"
@@ -182,22 +183,35 @@ Points2 ShapeSynthesizer::PartnerPoints(const Points2& ref) const {
   return out;
 }
 
-Eigen::VectorXd ShapeSynthesizer::LeverScales(const Points2& ref0) const {
+Eigen::VectorXd ShapeSynthesizer::LocalLengthRatios(const Points2& ref0) const {
   // Photo arc length per reference arc length between the partners of the
   // points w samples before and after: (spacing of S_1) / (partner slope ×
   // spacing of M_0).
   const int n = static_cast<int>(photo_.cols());
   const int w = std::max(1, static_cast<int>(std::lround(options_.lever_window * n)));
   const double photo_spacing = Perimeter(photo_) / n, ref_spacing = Perimeter(ref0) / n_ref_;
-  const double lo = options_.lever_min * ratio_, hi = options_.lever_max * ratio_;
-  Eigen::VectorXd scale(n);
+  Eigen::VectorXd ratio(n);
   for (int i = 0; i < n; ++i) {
     double span = partner_(CyclicIndex(i + w, n)) - partner_(CyclicIndex(i - w, n));
     span -= n_ref_ * std::floor(span / n_ref_);  // partners advance along M_0
     const double slope = span / (2 * w);
-    scale(i) = slope > 0 ? std::clamp(photo_spacing / (slope * ref_spacing), lo, hi) : hi;
+    ratio(i) =
+        slope > 0 ? photo_spacing / (slope * ref_spacing) : std::numeric_limits<double>::infinity();
   }
-  return scale;
+  return ratio;
+}
+
+Eigen::VectorXd ShapeSynthesizer::LeverScales(const Points2& ref0) const {
+  const double lo = options_.lever_min * ratio_, hi = options_.lever_max * ratio_;
+  return LocalLengthRatios(ref0).cwiseMax(lo).cwiseMin(hi);
+}
+
+double ShapeSynthesizer::BeyondLeverLimits(const Points2& ref0) const {
+  const double lo = options_.lever_min * ratio_, hi = options_.lever_max * ratio_;
+  const Eigen::VectorXd r = LocalLengthRatios(ref0);
+  if (r.size() == 0) return 0;
+  return static_cast<double>(((r.array() < lo) || (r.array() > hi)).count()) /
+         static_cast<double>(r.size());
 }
 
 Points2 ShapeSynthesizer::Synthesize(const Points2& ref0, const Points2& ref_t,

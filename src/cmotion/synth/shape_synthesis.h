@@ -107,7 +107,17 @@ class ShapeSynthesizer {
   /// Every photo point's partner on the reference frame `ref` (2 by n_ref).
   Points2 PartnerPoints(const Points2& ref) const;
 
+  /// The share of the photo's points whose local length ratio to their
+  /// partners on `ref0` lies outside [lever_min, lever_max] times the height
+  /// ratio (kLever keeps it there): the photo's outline there is much longer
+  /// or shorter than the reference's it is matched to — another pose or
+  /// view, or limbs that the reference's silhouette merges.
+  double BeyondLeverLimits(const Points2& ref0) const;
+
  private:
+  // The local length ratios, unclamped (+inf where the partners do not
+  // advance).
+  Eigen::VectorXd LocalLengthRatios(const Points2& ref0) const;
   Eigen::Vector2d Partner(const Points2& ref, int i) const;
   // kLever: each photo point's local length ratio to the reference.
   Eigen::VectorXd LeverScales(const Points2& ref0) const;

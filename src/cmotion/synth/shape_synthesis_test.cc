@@ -141,6 +141,27 @@ TEST(ShapeSynthesis, LeverSwingsAPhotosLongerLimbByItsOwnLength) {
   EXPECT_GT(tip_error, 8.5);  // 2 sin(0.15) × (150 − 120) px at the tip: 8.97 px
 }
 
+// The local length ratios against the lever's limits, in closed form: the
+// photo ellipse is twice the reference's, partners at the same angles, so
+// every ratio is 2. Within [0.7, 1.5] times a height ratio of 2 all are;
+// against a height ratio of 1 (2 > 1.5) or 4 (2 < 2.8) none is. With the
+// photo's first 30 points' partners crowded into 15 samples and the other
+// 30 spread over 45, measured over one point each side: ratio 4 at points
+// 1-29, 1.33 to 2 at the rest; against a height ratio of 1.5 (limits 1.05
+// and 2.25) 29 of the 60 are beyond.
+TEST(ShapeSynthesis, BeyondLeverLimitsCountsThePointsTheLeverClamps) {
+  const Case c;
+  EXPECT_EQ(ShapeSynthesizer(c.photo, c.partner, 60, 2.0).BeyondLeverLimits(c.ref0), 0.0);
+  EXPECT_EQ(ShapeSynthesizer(c.photo, c.partner, 60, 1.0).BeyondLeverLimits(c.ref0), 1.0);
+  EXPECT_EQ(ShapeSynthesizer(c.photo, c.partner, 60, 4.0).BeyondLeverLimits(c.ref0), 1.0);
+  Eigen::VectorXd crowded(60);
+  for (int i = 0; i < 60; ++i) crowded(i) = i < 30 ? i * 0.5 : 15 + (i - 30) * 1.5;
+  ShapeSynthesisOptions o;
+  o.lever_window = 1.0 / 60;
+  EXPECT_NEAR(ShapeSynthesizer(c.photo, crowded, 60, 1.5, o).BeyondLeverLimits(c.ref0), 29.0 / 60,
+              1e-12);
+}
+
 // A rectangle limb sampled side by side (k points per side, starting at
 // its top-left corner), so that two limbs of different widths have their
 // points at the same heights: partners i ↔ i.
