@@ -270,6 +270,11 @@ expect_bad_input "silhouettes bad range" "$work/sil5" -- "$bin" silhouettes --in
 n=$(ls "$work/anim" | grep -c '^frame_'); [ "$n" -eq 8 ] && pass || fail "animate wrote $n frames"
 python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever" and j["parameters"]["reference_colours"] == 3 and j["perspective"]["applied"] is False' \
   "$work/anim/run.json" && pass || fail "animate run.json"
+# The holes' fill is on by default and recorded; --no-fill-holes turns it off.
+"$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
+  --reference "$work/refw" --output "$work/anim_nofill" --no-fill-holes --frames 2 -q \
+  && python3 -c 'import json,sys; a=json.load(open(sys.argv[1]))["parameters"]; b=json.load(open(sys.argv[2]))["parameters"]; assert a["fill_holes"] is True and b["fill_holes"] is False, (a, b)' \
+    "$work/anim/run.json" "$work/anim_nofill/run.json" && pass || fail "animate --no-fill-holes"
 # A reference video, and a folder of its frames without masks: the person
 # is extracted (ViBe) and tracked first, and run.json says which and how.
 # (A walker: a person who stands still, waving, is part of any background

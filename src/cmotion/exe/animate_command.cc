@@ -177,6 +177,10 @@ int RunAnimate(int argc, char** argv) {
   bool no_carve = false;
   app.add_flag("--no-carve", no_carve,
                "keep the whole moved photo where the reference shows background inside it");
+  bool no_fill_holes = false;
+  app.add_flag("--no-fill-holes", no_fill_holes,
+               "leave the holes the moved photo gets where the reference's silhouette is whole "
+               "(by default they are filled from the person's colours around them)");
   std::string canvas = "photo";
   app.add_option("--canvas", canvas,
                  "photo: the frames are the photo's size; fit: grown so that every frame holds "
@@ -244,6 +248,7 @@ int RunAnimate(int argc, char** argv) {
   options.synthesis.method = SynthesisByName(synthesis);
   options.synthesis.scale = !no_segment_scale;
   options.carve = !no_carve;
+  options.carve_fill_holes = !no_fill_holes;
   options.carve_from_start = !carve_absolute;
   if (canvas != "photo" && canvas != "fit")
     throw InputError("--canvas", "expected photo or fit, got '" + canvas + "'");
@@ -364,6 +369,7 @@ int RunAnimate(int argc, char** argv) {
                             {"segment_scale", options.synthesis.scale},
                             {"anchor_weight", options.synthesis.anchor_weight},
                             {"carve", options.carve},
+                            {"fill_holes", options.carve_fill_holes},
                             {"carve_from_start", options.carve_from_start},
                             {"carve_margin", options.carve_margin},
                             {"carve_width_gain", options.carve_width_gain},

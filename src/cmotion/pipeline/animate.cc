@@ -44,6 +44,22 @@ cv::Mat BlurInside(const cv::Mat& image, const cv::Rect& box, double sigma) {
   return blurred(box - grown.tl()).clone();
 }
 
+// The render `person` (BGRA, straight alpha; its alpha also in `alpha`)
+// made whole in `holes` (255, inside `box`): covered there and a pixel
+// around, the colours inpainted from the person's own around them.
+void FillHoles(const cv::Mat& holes, const cv::Rect& box, cv::Mat* person, cv::Mat* alpha) {
+  cv::Mat grown;
+  cv::dilate(holes(box), grown, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  cv::Mat colours, filled;
+  cv::cvtColor((*person)(box), colours, cv::COLOR_BGRA2BGR);
+  cv::inpaint(colours, grown, filled, 3, cv::INPAINT_TELEA);
+  cv::Mat inside = (*person)(box);
+  cv::cvtColor(filled, colours, cv::COLOR_BGR2BGRA);
+  colours.copyTo(inside, grown);
+  (*alpha)(box).setTo(255, grown);
+  cv::insertChannel(*alpha, *person, 3);
+}
+
 // The calling thread's processor time: the frames' parts are timed by it,
 // so that threads sharing a core do not count each other's work.
 double ThreadSeconds() {
@@ -480,7 +496,9 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   // What the carving keeps of frame t's render (coverage `alpha`) with the
   // synthesized contour `targets`: the reference frame it follows, carried
   // onto it (empty where the render is empty).
-  const auto CarveFrame = [&](int t, const Points2& targets, const cv::Mat& alpha) -> cv::Mat {
+  const auto CarveFrame = [&](int t, const Points2& targets, const cv::Mat& alpha,
+                              cv::Mat* carried_out = nullptr,
+                              cv::Rect* roi_out = nullptr) -> cv::Mat {
     const cv::Rect box = cv::boundingRect(alpha);
     if (box.area() == 0) return {};
     // Where the reference shows background inside the moved photo (legs
@@ -500,7 +518,10 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                                                   (untravelled[t] - looped_shift[t])),
                            roi, alpha.size(), 8);
     cv::Mat keep = CarveKeep(carried, alpha, roi, options.carve_margin, result.carve_inner_margin);
-    return options.carve_in_one_piece ? KeepInOnePiece(std::move(keep), carried, alpha, roi) : keep;
+    if (options.carve_in_one_piece) keep = KeepInOnePiece(std::move(keep), carried, alpha, roi);
+    if (carried_out != nullptr) *carried_out = carried;
+    if (roi_out != nullptr) *roi_out = roi;
+    return keep;
   };
   // The photo's parts that the reference's start frame already leaves out
   // (a stouter body, another pose of the arms, a mask that took some
@@ -560,12 +581,13 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
     // read its neighbours, so the box's pixels are as for the whole frame).
     const cv::Rect box = cv::boundingRect(alpha);
     if (options.carve && box.area() > 0) {
-      cv::Mat keep;
+      cv::Mat keep, carried;
+      cv::Rect roi;
       if (t == 0) {
         // The photo's own silhouette: holes (feet that touch enclose one)
         // are not in its outer contour, so not in the mesh.
         keep = BlurInside(photo_mask, box, 0.5);
-      } else if (cv::Mat carved = CarveFrame(t, targets, alpha); !carved.empty()) {
+      } else if (cv::Mat carved = CarveFrame(t, targets, alpha, &carried, &roi); !carved.empty()) {
         // What the carving would already cut from the photo at the start
         // stays (the photo is the first frame): carried to this frame.
         if (!carried_excess.empty()) carved = cv::max(carved, carried_excess);
@@ -575,6 +597,12 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
         cv::Mat alpha_box = alpha(box);
         cv::multiply(alpha_box, keep, alpha_box, 1.0 / 255);
         cv::insertChannel(alpha, person, 3);
+      }
+      // The holes the carried reference covers, in the coverage as it is
+      // now (the seams the blur closed included).
+      if (options.carve_fill_holes && !carried.empty()) {
+        const cv::Mat holes = HolesTheReferenceCovers(alpha, carried, roi);
+        if (!holes.empty()) FillHoles(holes, box, &person, &alpha);
       }
     }
     made->carve = ThreadSeconds() - t1;

@@ -46,6 +46,45 @@ TEST(Animate, CarvingMarginFollowsTheLimbWidthDifference) {
   EXPECT_DOUBLE_EQ(InnerMargin(6, 0), margin);
 }
 
+// A solid shape whose bottom narrows: the bar of Arch() over a trapezoid
+// 80 px wide at the top and `bottom` px at its foot.
+cv::Mat Narrowing(int bottom) {
+  cv::Mat m(170, 140, CV_8UC1, cv::Scalar(0));
+  m(cv::Rect(30, 20, 80, 25)).setTo(255);
+  const std::vector<cv::Point> legs = {
+      {30, 45}, {110, 45}, {70 + bottom / 2, 140}, {70 - bottom / 2, 140}};
+  cv::fillConvexPoly(m, legs, cv::Scalar(255));
+  return m;
+}
+
+TEST(Animate, HolesTheReferenceCoversAreFilledAndNothingElseChanges) {
+  // The photo stands on two legs 38 px wide with a gap of 4 between them
+  // (Arch); the reference is one solid shape whose foot narrows from 80 to
+  // 16 px, so the photo's legs close in over the gap. Measured: holes per
+  // frame 0 0 1 1 1 left as they are, none filled (the carried reference is
+  // whole there). Filling only adds coverage.
+  std::vector<cv::Mat> reference;
+  for (int bottom : {80, 64, 48, 32, 16}) reference.push_back(Narrowing(bottom));
+  const cv::Mat photo_mask = Arch(38);
+  const cv::Mat photo(photo_mask.size(), CV_8UC3, cv::Scalar(90, 120, 150));
+  AnimateOptions options;
+  options.background = BackgroundMode::kTransparent;
+  options.carve_fill_holes = false;
+  const AnimateResult left = Animate(photo, photo_mask, reference, {}, options, {});
+  options.carve_fill_holes = true;
+  const AnimateResult filled = Animate(photo, photo_mask, reference, {}, options, {});
+  ASSERT_EQ(left.masks.size(), filled.masks.size());
+  int holes_left = 0, holes_filled = 0;
+  for (std::size_t t = 0; t < left.masks.size(); ++t) {
+    holes_left += left.checks[t].ours.holes;
+    holes_filled += filled.checks[t].ours.holes;
+    EXPECT_LE(filled.checks[t].ours.holes, left.checks[t].ours.holes) << t;
+    EXPECT_EQ(cv::countNonZero(left.masks[t] & ~filled.masks[t]), 0) << t;
+  }
+  EXPECT_GT(holes_left, 0);
+  EXPECT_EQ(holes_filled, 0);
+}
+
 // A walking figure's photo driven by the adult's walk: with --travel 0 it
 // walks on the spot (its centroid within a tenth of its height of where it
 // starts), with 1 it travels as the reference does, scaled (measured over

@@ -164,7 +164,7 @@ cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alph
 
 cv::Mat HolesTheReferenceCovers(const cv::Mat& alpha, const cv::Mat& carried, const cv::Rect& roi) {
   const cv::Mat uncovered = alpha(roi) <= 127;
-  const int most = cv::countNonZero(~uncovered) / 20;
+  const int most = cv::countNonZero(~uncovered) / 10;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(uncovered, labels, stats, centroids, 4, CV_32S);
   std::vector<int> covered(n, 0);

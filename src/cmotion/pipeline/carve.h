@@ -58,7 +58,7 @@ cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alph
 /// The holes of the render with coverage `alpha` (CV_8UC1; covered: over
 /// 127) that the carried reference silhouette `carried` (0/255) covers:
 /// pieces of the uncovered inside `roi` (4-connected) that do not reach its
-/// edge, at most a twentieth of the covered area, at least half of whose
+/// edge, at most a tenth of the covered area, at least half of whose
 /// pixels the carried silhouette covers. Where the photo's legs stand apart
 /// and the reference's come together, the mesh leaves the photo's gap
 /// between them enclosed, which the reference does not have. Returns 255

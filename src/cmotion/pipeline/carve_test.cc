@@ -73,7 +73,7 @@ TEST(Carve, ACutThatSeversALimbIsUndoneUnlessTheReferenceIsInPiecesToo) {
 TEST(Carve, OnlyTheHolesTheReferenceCoversAreFilled) {
   // The render: a block 80 x 100 with three holes inside (A 10 x 10 at
   // (40, 40), B 10 x 10 at (75, 80), C 30 x 30 at (25, 75), over a
-  // twentieth of the area) and a notch D open to the outside at the bottom.
+  // tenth of the area) and a notch D open to the outside at the bottom.
   const cv::Rect roi(0, 0, 120, 140);
   cv::Mat alpha(140, 120, CV_8UC1, cv::Scalar(0));
   alpha(cv::Rect(20, 20, 80, 100)).setTo(255);

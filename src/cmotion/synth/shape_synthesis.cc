@@ -65,7 +65,9 @@ void ShapeSynthesisOptions::Check() const {
   CMOTION_CHECK_GE(window, 1) << "ShapeSynthesisOptions.window";
   CMOTION_CHECK(anchor_weight > 0) << "ShapeSynthesisOptions.anchor_weight";
   CMOTION_CHECK(lever_window > 0 && lever_window < 0.5) << "ShapeSynthesisOptions.lever_window";
-  CMOTION_CHECK(lever_min > 0 && lever_max >= lever_min) << "ShapeSynthesisOptions.lever_min/max";
+  CMOTION_CHECK(lever_min > 0 && lever_min <= 1 && lever_max >= 1)
+      << "ShapeSynthesisOptions.lever_min/max";
+  CMOTION_CHECK(lever_taper >= 0) << "ShapeSynthesisOptions.lever_taper";
   CMOTION_CHECK(width_turn >= 0 && width_turn <= 1) << "ShapeSynthesisOptions.width_turn";
 }
 
@@ -202,8 +204,21 @@ Eigen::VectorXd ShapeSynthesizer::LocalLengthRatios(const Points2& ref0) const {
 }
 
 Eigen::VectorXd ShapeSynthesizer::LeverScales(const Points2& ref0) const {
-  const double lo = options_.lever_min * ratio_, hi = options_.lever_max * ratio_;
-  return LocalLengthRatios(ref0).cwiseMax(lo).cwiseMin(hi);
+  // Within [lever_min, lever_max] times the height ratio the local ratio is
+  // taken as it is. Beyond, the outlines do not match there (another pose
+  // or view, limbs merged in the reference): the scale goes back to the
+  // height ratio, linearly over lever_taper times the limit's distance from
+  // 1 (0: held at the limit).
+  const double lo = options_.lever_min, hi = options_.lever_max, taper = options_.lever_taper;
+  Eigen::VectorXd scale = LocalLengthRatios(ref0) / ratio_;
+  for (Eigen::Index i = 0; i < scale.size(); ++i) {
+    const double x = scale(i);
+    double s = x;
+    if (x > hi) s = taper == 0 ? hi : std::max(1.0, hi - (x - hi) / taper);
+    if (x < lo) s = taper == 0 ? lo : std::min(1.0, lo + (lo - x) / taper);
+    scale(i) = s * ratio_;
+  }
+  return scale;
 }
 
 double ShapeSynthesizer::BeyondLeverLimits(const Points2& ref0) const {

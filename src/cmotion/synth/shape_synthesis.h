@@ -56,6 +56,14 @@ struct ShapeSynthesisOptions {
   double lever_window = 0.2;
   double lever_min = 0.7;
   double lever_max = 1.5;
+  /// kLever: beyond those limits the scale goes back to the height ratio,
+  /// linearly over this many times the limit's distance from 1 (at 1: the
+  /// height ratio itself from 2 and under 0.4 times it); 0: held at the
+  /// limit. Never beyond on the figure generator's cases, so their frames
+  /// are the same either way; on real photos matched to another pose or
+  /// view it moves their parts less than the limit would
+  /// (docs/notes/real-footage.md).
+  double lever_taper = 1.0;
   /// kLever: the part of each photo point's offset across its outline from
   /// where the lever puts its partner (a thinner or thicker limb than the
   /// reference's) is turned by this fraction of the partner window's turn

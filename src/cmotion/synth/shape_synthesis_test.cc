@@ -162,6 +162,37 @@ TEST(ShapeSynthesis, BeyondLeverLimitsCountsThePointsTheLeverClamps) {
               1e-12);
 }
 
+// The lever's scale beyond its limits, in closed form: every local length
+// ratio of the photo ellipse to the reference's is 2, i.e. 2 / r times the
+// height ratio r. A reference moved by D with its root held moves every
+// photo point by the scale times D: within the limits (r = 1.6: 1.25) the
+// scale is 2; beyond (r = 1.2: 1.67, r = 1: 2) held at 1.5 r (1.8, 1.5)
+// with lever_taper 0, and with the default taper of 1 gone back towards r
+// by the excess (1.5 - 0.167 = 1.333 times r = 1.6; at 2 times r, r
+// itself: 1).
+TEST(ShapeSynthesis, BeyondItsLimitsTheLeverGoesBackToTheHeightRatio) {
+  const Case c;
+  const Eigen::Vector2d d(3, 0);
+  const Contour moved = c.ref0.colwise() + d;
+  const auto scale = [&](double r, double taper) {
+    ShapeSynthesisOptions o;
+    o.width_turn = 0;
+    o.lever_taper = taper;
+    const Points2 p =
+        ShapeSynthesizer(c.photo, c.partner, 60, r, o).Synthesize(c.ref0, moved, kNoShift);
+    const Points2 shift = p - c.photo;
+    EXPECT_LT(shift.row(1).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT(shift.row(0).maxCoeff() - shift.row(0).minCoeff(), 1e-9);
+    return shift(0, 0) / d.x();
+  };
+  EXPECT_NEAR(scale(1.6, 1), 2.0, 1e-9);
+  EXPECT_NEAR(scale(1.6, 0), 2.0, 1e-9);
+  EXPECT_NEAR(scale(1.2, 0), 1.8, 1e-9);
+  EXPECT_NEAR(scale(1.0, 0), 1.5, 1e-9);
+  EXPECT_NEAR(scale(1.2, 1), 1.2 * (1.5 - (2 / 1.2 - 1.5)), 1e-9);
+  EXPECT_NEAR(scale(1.0, 1), 1.0, 1e-9);
+}
+
 // A rectangle limb sampled side by side (k points per side, starting at
 // its top-left corner), so that two limbs of different widths have their
 // points at the same heights: partners i ↔ i.
