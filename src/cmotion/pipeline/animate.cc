@@ -44,9 +44,10 @@ cv::Mat BlurInside(const cv::Mat& image, const cv::Rect& box, double sigma) {
   return blurred(box - grown.tl()).clone();
 }
 
-// The render `person` (BGRA, straight alpha; its alpha also in `alpha`)
-// made whole in `holes` (255, inside `box`): covered there and a pixel
-// around, the colours inpainted from the person's own around them.
+// The render `person` (BGRA, straight alpha; the same alpha also in
+// `alpha`) made whole in `holes` (255, inside `box`): covered there and a
+// pixel around, the colours inpainted from the person's own around them.
+// Both alphas stay the same.
 void FillHoles(const cv::Mat& holes, const cv::Rect& box, cv::Mat* person, cv::Mat* alpha) {
   cv::Mat grown;
   cv::dilate(holes(box), grown, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
@@ -55,9 +56,8 @@ void FillHoles(const cv::Mat& holes, const cv::Rect& box, cv::Mat* person, cv::M
   cv::inpaint(colours, grown, filled, 3, cv::INPAINT_TELEA);
   cv::Mat inside = (*person)(box);
   cv::cvtColor(filled, colours, cv::COLOR_BGR2BGRA);
-  colours.copyTo(inside, grown);
+  colours.copyTo(inside, grown);  // opaque there: BGR2BGRA's alpha is 255
   (*alpha)(box).setTo(255, grown);
-  cv::insertChannel(*alpha, *person, 3);
 }
 
 // The calling thread's processor time: the frames' parts are timed by it,

@@ -115,6 +115,18 @@ cv::Mat PieceLabels(const cv::Mat& binary, int least) {
   return labels;
 }
 
+// 255 in `out` (CV_8UC1, `labels`' size) wherever `labels` (CV_32S) holds a
+// label that `chosen` picks.
+void MarkChosen(const cv::Mat& labels, const std::vector<bool>& chosen, cv::Mat out) {
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* o = out.ptr<uchar>(y);
+    for (int x = 0; x < labels.cols; ++x) {
+      if (chosen[l[x]]) o[x] = 255;
+    }
+  }
+}
+
 }  // namespace
 
 cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alpha,
@@ -151,14 +163,7 @@ cv::Mat KeepInOnePiece(cv::Mat keep, const cv::Mat& carried, const cv::Mat& alph
       }
     }
   }
-  cv::Mat inside = keep(roi);
-  for (int y = 0; y < cut_labels.rows; ++y) {
-    const int* c = cut_labels.ptr<int>(y);
-    uchar* k = inside.ptr<uchar>(y);
-    for (int x = 0; x < cut_labels.cols; ++x) {
-      if (joins[c[x]]) k[x] = 255;
-    }
-  }
+  MarkChosen(cut_labels, joins, keep(roi));
   return keep;
 }
 
@@ -193,14 +198,7 @@ cv::Mat HolesTheReferenceCovers(const cv::Mat& alpha, const cv::Mat& carried, co
   }
   if (!any) return {};
   cv::Mat out = cv::Mat::zeros(alpha.size(), CV_8UC1);
-  cv::Mat inside = out(roi);
-  for (int y = 0; y < roi.height; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* o = inside.ptr<uchar>(y);
-    for (int x = 0; x < roi.width; ++x) {
-      if (fill[l[x]]) o[x] = 255;
-    }
-  }
+  MarkChosen(labels, fill, out(roi));
   return out;
 }
 
