@@ -620,6 +620,11 @@ RepairMethod RepairMethodByName(const std::string& name) {
   throw InputError("--method", "expected paper, hold, linear or flow, got '" + name + "'");
 }
 
+bool NeedsReference(RepairMethod method) {
+  return method == RepairMethod::kPaper || method == RepairMethod::kXu2008 ||
+         method == RepairMethod::kDing2007;
+}
+
 std::string RepairMethodName(RepairMethod method) {
   switch (method) {
     case RepairMethod::kPaper:
@@ -920,9 +925,13 @@ std::vector<cv::Mat> BlendAcrossGap(const std::vector<cv::Mat>& forward,
   return out;
 }
 
-GapResult RepairGap(const GapContext& context, const RepairReference& reference,
-                    const RepairOptions& options) {
+namespace {
+// `reference` may be null only for a method that needs none.
+GapResult RepairGapFrom(const GapContext& context, const RepairReference* reference,
+                        const RepairOptions& options) {
   options.Check();
+  CMOTION_CHECK(reference != nullptr || !NeedsReference(options.method))
+      << "method " << RepairMethodName(options.method) << " needs a reference";
   GapResult result;
   result.gap = context.gap;
   if (context.before.empty() && context.after.empty()) {
@@ -943,14 +952,14 @@ GapResult RepairGap(const GapContext& context, const RepairReference& reference,
   const auto t0 = Clock::now();
   switch (options.method) {
     case RepairMethod::kPaper:
-      FillByPaper(context, reference, options, &result);
+      FillByPaper(context, *reference, options, &result);
       return result;
     case RepairMethod::kHold:
       FillByHold(context.before.empty() ? context.after[0] : context.before[0], &result);
       break;
     case RepairMethod::kXu2008:
     case RepairMethod::kDing2007:
-      FillByTemplates(context, reference, options, &result);
+      FillByTemplates(context, *reference, options, &result);
       return result;
     case RepairMethod::kLinear:
     case RepairMethod::kFlow:
@@ -965,6 +974,16 @@ GapResult RepairGap(const GapContext& context, const RepairReference& reference,
   result.synthesis_seconds = Since(t0);
   return result;
 }
+}  // namespace
+
+GapResult RepairGap(const GapContext& context, const RepairReference& reference,
+                    const RepairOptions& options) {
+  return RepairGapFrom(context, &reference, options);
+}
+
+GapResult RepairGap(const GapContext& context, const RepairOptions& options) {
+  return RepairGapFrom(context, nullptr, options);
+}
 
 namespace {
 double BestCost(const GapResult& r) {
@@ -978,6 +997,7 @@ std::string Fixed(double v) {
 }  // namespace
 
 bool WantsOwnMotion(const GapResult* with_reference, const RepairOptions& options) {
+  if (with_reference == nullptr) return NeedsReference(options.method);
   if (options.method != RepairMethod::kPaper) return false;
   return with_reference == nullptr || BestCost(*with_reference) > options.own_motion_from;
 }

@@ -37,6 +37,9 @@ std::vector<std::string> RepairMethodNames();
 /// Throws InputError("--method") for an unknown name.
 RepairMethod RepairMethodByName(const std::string& name);
 std::string RepairMethodName(RepairMethod method);
+/// Whether the method draws on a reference motion (kPaper, kXu2008,
+/// kDing2007); kHold, kLinear and kFlow use the frames beside the gap alone.
+bool NeedsReference(RepairMethod method);
 
 /// Frames first..last of a clip, inclusive, 0-based.
 struct FrameSpan {
@@ -225,6 +228,9 @@ struct GapResult {
 /// either side, or the reference has fewer than two frames.
 GapResult RepairGap(const GapContext& context, const RepairReference& reference,
                     const RepairOptions& options);
+/// The same for a method that needs no reference (NeedsReference false);
+/// a CheckError for one that does.
+GapResult RepairGap(const GapContext& context, const RepairOptions& options);
 
 /// The person's own good frames either side of a gap, in any order (they
 /// are played in the order of their indices): the runs up to the next
@@ -234,9 +240,10 @@ struct OwnMotion {
   std::vector<ClipFrame> before, after;
 };
 
-/// Whether the paper's method should try the person's own motion for this
-/// gap: with no reference (`with_reference` null), or the reference's best
-/// span costing more than RepairOptions::own_motion_from.
+/// Whether the person's own motion should be tried as this gap's reference:
+/// with no reference (`with_reference` null) for a method that needs one,
+/// or for the paper's method when the reference's best span costs more than
+/// RepairOptions::own_motion_from.
 bool WantsOwnMotion(const GapResult* with_reference, const RepairOptions& options);
 
 /// The gap filled with each run of `own` (at least

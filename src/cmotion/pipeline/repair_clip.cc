@@ -606,6 +606,9 @@ ClipRepairReport RepairClip(
   // next missing one (the person's own motion as their reference), in a
   // second pass so that they are held only when needed.
   const bool self = reference == nullptr;
+  // With no reference, a method that needs none fills the gaps from their
+  // context alone; one that needs one takes the person's own motion.
+  const bool reference_free = self && !NeedsReference(options.repair.method);
   const int sides = options.repair.context + 1;
   struct Wanted {
     std::size_t gap;
@@ -687,7 +690,7 @@ ClipRepairReport RepairClip(
     contexts[g].gap = gaps[g];
     contexts[g].background = background;
   }
-  gather(std::vector<bool>(gaps.size(), true), true, self);
+  gather(std::vector<bool>(gaps.size(), true), true, self && !reference_free);
   // Each frame's largest region is the person: say where another is as
   // large as a person could be beside it.
   if (masks.from() == "extracted") {
@@ -720,17 +723,17 @@ ClipRepairReport RepairClip(
   const bool side_by_side = workers > 1 && static_cast<int>(gaps.size()) >= workers;
   RepairOptions one_thread = options.repair;
   one_thread.threads = 1;
-  if (!self) {
+  if (!self || reference_free) {
     ParallelFor(
         static_cast<int>(gaps.size()),
         [&](int g) {
-          results[g] =
-              RepairGap(contexts[g], *reference, side_by_side ? one_thread : options.repair);
+          const RepairOptions& o = side_by_side ? one_thread : options.repair;
+          results[g] = self ? RepairGap(contexts[g], o) : RepairGap(contexts[g], *reference, o);
         },
         side_by_side ? workers : 1);
   }
   for (std::size_t g = 0; g < gaps.size(); ++g) {
-    wants_own[g] = WantsOwnMotion(self ? nullptr : &*results[g], options.repair);
+    wants_own[g] = !reference_free && WantsOwnMotion(self ? nullptr : &*results[g], options.repair);
   }
   if (!self && std::find(wants_own.begin(), wants_own.end(), true) != wants_own.end()) {
     gather(wants_own, false, true);
