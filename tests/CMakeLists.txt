@@ -51,3 +51,6 @@ add_test(NAME readme_tour
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh $<TARGET_FILE:cmotion>
           ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(readme_tour PROPERTIES TIMEOUT 600)
+# The includes follow docs/ARCHITECTURE.md's order of the layers.
+add_test(NAME layering
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,8 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/cmotion/version.h @ONLY)
 
-# Layers, each depending only on those below it:
-#   core -> io, contour -> match -> puppet, eval -> exe
+# Layers, each depending only on those below it (docs/ARCHITECTURE.md,
+# checked by scripts/check-layering.sh):
+#   core -> io, contour -> puppet, match, manifold, render, segment, synth -> pipeline -> eval -> exe
 cmotion_add_library(cmotion_core
   SOURCES core/error.cc core/progress.cc core/parallel.cc
   DEPS Eigen3::Eigen Threads::Threads)
