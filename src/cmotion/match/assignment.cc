@@ -13,6 +13,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // LAPJV on a square row-major matrix c (dim by dim). Fills x (row -> col) and
 // y (col -> row).
+// Kept whole: a published algorithm (Jonker & Volgenant 1987) in its usual form.
+// Its phases (column reduction, reduction transfer, augmenting row reduction,
+// augmentation) stay in one body as they are printed and cited.
 void Lapjv(const std::vector<double>& c, int dim, std::vector<int>& x, std::vector<int>& y) {
   auto cost = [&c, dim](int i, int j) { return c[static_cast<std::size_t>(i) * dim + j]; };
   std::vector<double> v(dim), d(dim);
