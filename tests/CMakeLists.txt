@@ -46,6 +46,12 @@ add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:cmotion>)
 # (Under ASan and UBSan, beside the other tests, it takes 6-10 minutes.)
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 1500)
+# Every repair method x reference kind x clip kind, animate's reference kinds x
+# output kinds: each exits 0 with every frame (tiny clips; run under the
+# sanitizers too).
+add_test(NAME cli_matrix
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_matrix_test.sh $<TARGET_FILE:cmotion>)
+set_tests_properties(cli_matrix PROPERTIES TIMEOUT 900)
 # The README's tour and tutorial, run as they are written.
 add_test(NAME readme_tour
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh $<TARGET_FILE:cmotion>
