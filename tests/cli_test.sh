@@ -11,6 +11,46 @@ passes=0
 pass() { passes=$((passes + 1)); }
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
+# json_ok [-v NAME=VALUE]... FILE... -- EXPR...: whether each Python
+# expression EXPR holds, in order, of the JSON documents FILE ("-": stdin),
+# bound to j, j2, j3, ...; NAME is bound to the string VALUE, and json, os,
+# glob, re, read(path) (a file's text) and png_size(path) ((width, height))
+# are at hand; `name := value` in one expression is seen by the next. On
+# the first that does not hold, says which on stderr and returns 1.
+json_ok_py='
+import glob, json, os, re, struct, sys
+args = sys.argv[1:]
+nv = int(args[0]); names, args = args[1:1 + nv], args[1 + nv:]
+nf = int(args[0]); files, exprs = args[1:1 + nf], args[1 + nf:]
+def read(path):
+    with open(path) as f:
+        return f.read()
+def png_size(path):
+    with open(path, "rb") as f:
+        return struct.unpack(">II", f.read(24)[16:24])
+env = {"json": json, "os": os, "glob": glob, "re": re, "read": read, "png_size": png_size}
+for nv in names:
+    k, _, v = nv.partition("=")
+    env[k] = v
+for k, f in enumerate(files):
+    env["j" if k == 0 else "j%d" % (k + 1)] = json.load(sys.stdin) if f == "-" else json.loads(read(f))
+for e in exprs:
+    try:
+        ok = eval(e, env)
+    except Exception as x:
+        ok, e = False, "%s (%s: %s)" % (e, type(x).__name__, x)
+    if not ok:
+        print("json_ok: not true of %s: %s" % (" ".join(files), e), file=sys.stderr)
+        sys.exit(1)
+'
+json_ok() {
+  local names=() files=()
+  while [ "$1" = -v ]; do names+=("$2"); shift 2; done
+  while [ "$1" != -- ]; do files+=("$1"); shift; done
+  shift
+  python3 -c "$json_ok_py" "${#names[@]}" "${names[@]}" "${#files[@]}" "${files[@]}" "$@"
+}
+
 # expect_bad_input NAME OUTPUT_PATH -- command...: exit 2, exactly one line on
 # stderr naming the problem, and OUTPUT_PATH not created.
 expect_bad_input() {
@@ -38,10 +78,8 @@ n=$(ls "$work/a" | grep -c '^frame_')
 
 # --- eval --------------------------------------------------------------------
 out=$("$bin" eval --pred "$work/a" --truth "$work/b" --json) || fail "eval identical"
-iou=$(printf '%s' "$out" | python3 -c 'import json,sys; print(json.load(sys.stdin)["mean"]["iou"])')
-[ "$iou" = "1.0" ] && pass || fail "eval of identical folders: iou $iou"
-tex=$(printf '%s' "$out" | python3 -c 'import json,sys; print(json.load(sys.stdin)["mean"]["texture_error"])')
-[ "$tex" = "0.0" ] && pass || fail "eval of identical folders: texture error $tex"
+printf '%s' "$out" | json_ok - -- 'j["mean"]["iou"] == 1.0' && pass || fail "eval of identical folders: iou"
+printf '%s' "$out" | json_ok - -- 'j["mean"]["texture_error"] == 0.0' && pass || fail "eval of identical folders: texture error"
 
 # A known shift: truth = 30x40 rectangle, prediction shifted by 6 px:
 # IoU = 24/36, Dice = 24/30.
@@ -59,19 +97,16 @@ png(w + '/pt/mask_0000.png', 100, 80, lambda x, y: 10 <= x < 40 and 10 <= y < 50
 png(w + '/pp/mask_0000.png', 100, 80, lambda x, y: 16 <= x < 46 and 10 <= y < 50)
 PY
 out=$("$bin" eval --pred "$work/pp" --truth "$work/pt" --json) || fail "eval shifted"
-printf '%s' "$out" | python3 -c '
-import json, sys
-m = json.load(sys.stdin)["mean"]
-assert abs(m["iou"] - 24/36) < 1e-12, m
-assert abs(m["dice"] - 24/30) < 1e-12, m
-' && pass || fail "eval of a shifted mask: $out"
+printf '%s' "$out" | json_ok - -- 'abs(j["mean"]["iou"] - 24/36) < 1e-12' 'abs(j["mean"]["dice"] - 24/30) < 1e-12' \
+  && pass || fail "eval of a shifted mask: $out"
 
 # --frames scores the frames named only: a against a copy of b whose frame 0
 # is a's frame 20 (another pose): every frame but 0 is identical.
 mkdir -p "$work/b20" && cp "$work"/b/*.png "$work/b20/" && cp "$work/a/mask_0020.png" "$work/b20/mask_0000.png"
-all=$("$bin" eval --pred "$work/a" --truth "$work/b20" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["mean"]["iou"] < 1)')
-some=$("$bin" eval --pred "$work/a" --truth "$work/b20" --frames 1-39 --json | python3 -c 'import json,sys; e = json.load(sys.stdin); print(e["mean"]["iou"] == 1 and len(e["frames"]) == 39)')
-[ "$all $some" = "True True" ] && pass || fail "eval --frames: all $all, frames 1-39 $some"
+"$bin" eval --pred "$work/a" --truth "$work/b20" --json | json_ok - -- 'j["mean"]["iou"] < 1' \
+  && "$bin" eval --pred "$work/a" --truth "$work/b20" --frames 1-39 --json \
+     | json_ok - -- 'j["mean"]["iou"] == 1' 'len(j["frames"]) == 39' \
+  && pass || fail "eval --frames: all frames below 1, frames 1-39 at 1"
 expect_bad_input "eval --frames reversed" "" -- "$bin" eval --pred "$work/a" --truth "$work/b" --frames 9-3
 expect_bad_input "eval --frames none there" "" -- "$bin" eval --pred "$work/a" --truth "$work/b" --frames 500-600
 
@@ -119,14 +154,10 @@ expect_bad_input "overlay onto input" "" -- "$bin" eval --pred "$work/a" --truth
 # --- correspond ---------------------------------------------------------------
 "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/corr.png" --json --points 120 >"$work/corr.json" \
   && pass || fail "correspond"
-python3 - "$work/corr.json" <<'PY' && pass || fail "correspond JSON"
-import json, sys
-j = json.load(open(sys.argv[1]))
-assert len(j["pairs"]) == 120 and all(len(p) == 4 for p in j["pairs"]), "pairs"
-assert all(0 <= i < 120 for i in j["error_matches"]), "error_matches"
 # Consecutive frames: every match is near its source point.
-assert max(abs(p[0] - p[2]) + abs(p[1] - p[3]) for p in j["pairs"]) < 80, "far match"
-PY
+json_ok "$work/corr.json" -- 'len(j["pairs"]) == 120 and all(len(p) == 4 for p in j["pairs"])' \
+  'all(0 <= i < 120 for i in j["error_matches"])' \
+  'max(abs(p[0] - p[2]) + abs(p[1] - p[3]) for p in j["pairs"]) < 80' && pass || fail "correspond JSON"
 [ -s "$work/corr.png" ] && pass || fail "correspond picture"
 python3 - "$work" <<'PY'
 import sys, zlib, struct
@@ -139,31 +170,22 @@ expect_bad_input "correspond missing file" "$work/c2.png" -- "$bin" correspond "
 # With the two frames' colours (frames of one video).
 "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --colours "$work/a/frame_0003.png" "$work/a/frame_0004.png" \
   --output "$work/corr_colours.png" --json >"$work/corr_colours.json" && [ -s "$work/corr_colours.png" ] && pass || fail "correspond --colours"
-python3 -c 'import json,sys; assert len(json.load(open(sys.argv[1]))["pairs"]) == 200' "$work/corr_colours.json" && pass || fail "correspond --colours JSON"
+json_ok "$work/corr_colours.json" -- 'len(j["pairs"]) == 200' && pass || fail "correspond --colours JSON"
 # Frames 1 and 6 of the walk: the legs have passed each other, and the JSON
 # lists the points matched swapped (none between frames 3 and 4).
 "$bin" correspond "$work/a/mask_0001.png" "$work/a/mask_0006.png" --colours "$work/a/frame_0001.png" "$work/a/frame_0006.png" \
   --output "$work/corr_crossed.png" --json >"$work/corr_crossed.json" && pass || fail "correspond crossed legs"
-python3 - "$work/corr_crossed.json" "$work/corr_colours.json" <<'PY' && pass || fail "correspond crossed legs JSON"
-import json, sys
-crossed, consecutive = (json.load(open(p)) for p in sys.argv[1:3])
-assert len(crossed["swapped"]) >= 20, crossed["swapped"]
-assert all(0 <= i < 200 for i in crossed["swapped"])
-assert consecutive["swapped"] == [], consecutive["swapped"]
-PY
+json_ok "$work/corr_crossed.json" "$work/corr_colours.json" -- 'len(j["swapped"]) >= 20' \
+  'all(0 <= i < 200 for i in j["swapped"])' 'j2["swapped"] == []' && pass || fail "correspond crossed legs JSON"
 expect_bad_input "correspond colours size" "$work/c3.png" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --colours "$work/blank.png" "$work/a/frame_0004.png" --output "$work/c3.png"
 expect_bad_input "correspond onto input" "" -- "$bin" correspond "$work/a/mask_0003.png" "$work/a/mask_0004.png" --output "$work/a/mask_0003.png"
 
 # --- manifold ------------------------------------------------------------------
 "$bin" manifold --reference "$work/a" --output "$work/fig5.png" --points 80 --json -q >"$work/fig5.json" \
   && pass || fail "manifold"
-python3 - "$work/fig5.json" <<'PY' && pass || fail "manifold JSON"
-import json, sys
-j = json.load(open(sys.argv[1]))
-assert j["frames"] == 40 and j["points"] == 80, (j["frames"], j["points"])
-assert len(j["back_projected"]) == 40 and len(j["back_projected"][0]) == 80
-assert 1 <= len(j["embedding"]) <= 6 and len(j["embedding"][0]) == 40 * 80
-PY
+json_ok "$work/fig5.json" -- 'j["frames"] == 40 and j["points"] == 80' \
+  'len(j["back_projected"]) == 40 and len(j["back_projected"][0]) == 80' \
+  '1 <= len(j["embedding"]) <= 6 and len(j["embedding"][0]) == 40 * 80' && pass || fail "manifold JSON"
 [ -s "$work/fig5.png" ] && pass || fail "manifold picture"
 expect_bad_input "manifold missing reference" "$work/m1.png" -- "$bin" manifold --reference "$work/nope" --output "$work/m1.png"
 expect_bad_input "manifold bad feature" "$work/m2.png" -- "$bin" manifold --reference "$work/a" --output "$work/m2.png" --feature xyz
@@ -179,32 +201,39 @@ expect_bad_input "manifold mixed sizes" "$work/m4.png" -- "$bin" manifold --refe
 "$bin" silhouettes --input "$work/sil_in" --output "$work/sil" --track 85,184 -q && pass || fail "silhouettes"
 n=$(ls "$work/sil" | grep -c '^mask_'); [ "$n" -eq 20 ] && pass || fail "silhouettes wrote $n masks"
 "$bin" eval --pred "$work/sil" --truth "$work/sil_in" --json >"$work/sil_eval.json" && pass || fail "silhouettes eval"
-python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.93, e['mean']['iou']" \
-  "$work/sil_eval.json" && pass || fail "silhouettes IoU"
+json_ok "$work/sil_eval.json" -- 'j["mean"]["iou"] > 0.93' && pass || fail "silhouettes IoU"
 "$bin" silhouettes --input "$work/sil_in" --output "$work/sil_med" --track 85,184 --method median -q \
   && "$bin" eval --pred "$work/sil_med" --truth "$work/sil_in" --json >"$work/sil_med.json" && pass || fail "silhouettes median"
-python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.96, e['mean']['iou']" \
-  "$work/sil_med.json" && pass || fail "silhouettes median IoU"
-python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["method"] == "vibe" and j["first"] == 0 and j["last"] == 19 and j["stopped_at"] == -1 and j["track"]["clean"], j' \
-  "$work/sil/run.json" && pass || fail "silhouettes run.json"
+json_ok "$work/sil_med.json" -- 'j["mean"]["iou"] > 0.96' && pass || fail "silhouettes median IoU"
+json_ok "$work/sil/run.json" -- 'j["method"] == "vibe" and j["first"] == 0 and j["last"] == 19' \
+  'j["stopped_at"] == -1 and j["track"]["clean"]' && pass || fail "silhouettes run.json"
 # Every person: the figure's track, at the video's frame numbers.
 "$bin" silhouettes --input "$work/sil_in" --output "$work/sil_all" --all --from 2 --overlay "$work/sil_all.mp4" -q \
   && pass || fail "silhouettes --all"
-python3 - "$work/sil_all/tracks.json" <<'PY' && pass || fail "silhouettes --all tracks.json"
-import json, sys
-t = json.load(open(sys.argv[1]))["tracks"]
-best = max(t, key=lambda r: r["clean_frames"])
-assert best["first"] == 2 and best["last"] == 19 and best["clean"], best
-assert set(best) >= {"id", "first", "last", "frames", "clean", "box"}, best
-PY
-[ -f "$work/sil_all/track_000/mask_0002.png" ] && [ -f "$work/sil_all/track_000/frame_0019.png" ] \
+json_ok "$work/sil_all/tracks.json" -- '(best := max(j["tracks"], key=lambda r: r["clean_frames"]))' \
+  'best["first"] == 2 and best["last"] == 19 and best["clean"]' \
+  'set(best) >= {"id", "first", "last", "frames", "clean", "box"}' && pass || fail "silhouettes --all tracks.json"
+[ -f "$work/sil_all/track_000/mask_0002.png" ] && [ -f "$work/sil_all/track_000/crop_0019.png" ] \
   && [ ! -e "$work/sil_all/track_000/mask_0001.png" ] && pass || fail "silhouettes --all numbering"
+# --all writes each track's masks and its frames cropped to its boxes (the
+# boxes in tracks.json), not whole frames in every track's folder unless
+# --full-frames asks for them.
+json_ok -v d="$work/sil_all/track_000" "$work/sil_all/tracks.json" -- '(t := j["tracks"][0])["id"] == 0' \
+  'not glob.glob(d + "/frame_*")' '(crops := sorted(glob.glob(d + "/crop_*.png")))' \
+  'len(crops) == t["frames"] == len(t["boxes"])' \
+  'all(png_size(c) == tuple(t["boxes"][int(c[-8:-4]) - t["first"]][2:]) for c in crops)' \
+  'all(png_size(c.replace("crop_", "mask_")) == (360, 300) for c in crops)' \
+  && pass || fail "silhouettes --all: crops, not whole frames"
+"$bin" silhouettes --input "$work/sil_in" --output "$work/sil_full" --all --full-frames --from 2 -q \
+  && [ -f "$work/sil_full/track_000/frame_0019.png" ] && [ -f "$work/sil_full/track_000/crop_0019.png" ] \
+  && pass || fail "silhouettes --all --full-frames"
 [ -s "$work/sil_all.mp4" ] && pass || fail "silhouettes --overlay"
 "$bin" silhouettes --input "$work/sil_in" --output "$work/sil_list" --all --list -q && [ -f "$work/sil_list/tracks.json" ] \
   && [ ! -e "$work/sil_list/track_000" ] && pass || fail "silhouettes --list"
 # A walker who enters the picture (the walk played backwards, from past the
 # right edge): --track-id writes the track's longest clean run, not the
-# frames cut by the edge (measured: border at 14-16, clean 17-29).
+# frames cut by the edge (measured: border at 14-16, clean 17-29): the
+# edge cuts the track's first frames.
 "$bin" synth --motion walk --body adult --frames 30 --travel 4 --output "$work/enter_fwd" -q
 mkdir -p "$work/enter"
 for ((i = 0; i < 30; i++)); do
@@ -212,16 +241,11 @@ for ((i = 0; i < 30; i++)); do
 done
 "$bin" silhouettes --input "$work/enter" --output "$work/enter_list" --all --list -q \
   && "$bin" silhouettes --input "$work/enter" --output "$work/enter_id" --track-id 0 -q \
-  && python3 - "$work/enter_list/tracks.json" "$work/enter_id/run.json" "$work/enter_id" <<'PY' && pass || fail "silhouettes --track-id: the longest clean run"
-import json, os, sys
-track = json.load(open(sys.argv[1]))["tracks"][0]
-run = json.load(open(sys.argv[2]))
-first, last = track["longest_clean"]
-assert track["first"] < first, track  # the edge cuts the first frames
-assert (run["first"], run["last"]) == (first, last), (run["first"], run["last"], track)
-masks = [f for f in os.listdir(sys.argv[3]) if f.startswith("mask_")]
-assert len(masks) == last - first + 1, len(masks)
-PY
+  && json_ok -v d="$work/enter_id" "$work/enter_list/tracks.json" "$work/enter_id/run.json" -- \
+       '(lc := (t := j["tracks"][0])["longest_clean"])' \
+       't["first"] < lc[0]' '(j2["first"], j2["last"]) == tuple(lc)' \
+       'len(glob.glob(d + "/mask_*")) == lc[1] - lc[0] + 1' \
+  && pass || fail "silhouettes --track-id: the longest clean run"
 # A person who stands still (waving) is part of a background learnt from
 # the video; with a clean plate of the scene the whole body is found
 # (measured: a 68 x 44 box of the arms without, 68 x 226 with; the truth
@@ -240,18 +264,17 @@ png(sys.argv[4], 100, 100)
 PY
 "$bin" silhouettes --input "$work/wonly" --output "$work/w_np" --all --list -q \
   && "$bin" silhouettes --input "$work/wonly" --output "$work/w_p" --all --list -q --background "$work/plate.png" \
-  && python3 - "$work/w_np/tracks.json" "$work/w_p/tracks.json" <<'PY' && pass || fail "silhouettes --background (a clean plate)"
-import json, sys
-tallest = lambda f: max([t["box"][3] for t in json.load(open(f))["tracks"]] or [0])
-assert tallest(sys.argv[1]) < 100 and tallest(sys.argv[2]) > 200, (tallest(sys.argv[1]), tallest(sys.argv[2]))
-PY
+  && json_ok "$work/w_np/tracks.json" "$work/w_p/tracks.json" -- \
+       '(tallest := lambda d: max([t["box"][3] for t in d["tracks"]] or [0]))' \
+       'tallest(j) < 100 and tallest(j2) > 200' && pass || fail "silhouettes --background (a clean plate)"
 "$bin" animate --image "$work/wplain/frame_0000.png" --mask "$work/wplain/mask_0000.png" --reference "$work/wonly" \
   --reference-background "$work/plate.png" --output "$work/anim_plate" -q \
-  && python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["background"].endswith("plate.png") and r["frames"] == [0, 19], r' \
-  "$work/anim_plate/run.json" && pass || fail "animate --reference-background"
+  && json_ok "$work/anim_plate/run.json" -- 'j["reference_source"]["background"].endswith("plate.png")' \
+       'j["reference_source"]["frames"] == [0, 19]' && pass || fail "animate --reference-background"
 expect_bad_input "silhouettes plate of another size" "$work/sil11" -- "$bin" silhouettes --input "$work/wonly" --output "$work/sil11" --background "$work/plate_small.png"
 expect_bad_input "silhouettes plate with mog2" "$work/sil12" -- "$bin" silhouettes --input "$work/wonly" --output "$work/sil12" --background "$work/plate.png" --method mog2
 expect_bad_input "silhouettes --list alone" "$work/sil6" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil6" --list
+expect_bad_input "silhouettes --full-frames alone" "$work/sil13" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil13" --full-frames
 expect_bad_input "silhouettes --all with --track" "$work/sil7" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil7" --all --track 85,184
 expect_bad_input "silhouettes unknown method" "$work/sil8" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil8" --method vibes
 expect_bad_input "silhouettes no such track" "$work/sil9" -- "$bin" silhouettes --input "$work/sil_in" --output "$work/sil9" --track-id 40
@@ -268,13 +291,15 @@ expect_bad_input "silhouettes bad range" "$work/sil5" -- "$bin" silhouettes --in
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim" -q && pass || fail "animate"
 n=$(ls "$work/anim" | grep -c '^frame_'); [ "$n" -eq 8 ] && pass || fail "animate wrote $n frames"
-python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] == 8 and j["seconds"]["total"] > 0 and j["parameters"]["synthesis"] == "lever" and j["parameters"]["reference_colours"] == 3 and j["perspective"]["applied"] is False' \
-  "$work/anim/run.json" && pass || fail "animate run.json"
+json_ok "$work/anim/run.json" -- 'j["frames"] == 8 and j["seconds"]["total"] > 0' \
+  'j["parameters"]["synthesis"] == "lever" and j["parameters"]["reference_colours"] == 3' \
+  'j["perspective"]["applied"] is False' && pass || fail "animate run.json"
 # The holes' fill is on by default and recorded; --no-fill-holes turns it off.
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim_nofill" --no-fill-holes --frames 2 -q \
-  && python3 -c 'import json,sys; a=json.load(open(sys.argv[1]))["parameters"]; b=json.load(open(sys.argv[2]))["parameters"]; assert a["fill_holes"] is True and b["fill_holes"] is False, (a, b)' \
-    "$work/anim/run.json" "$work/anim_nofill/run.json" && pass || fail "animate --no-fill-holes"
+  && json_ok "$work/anim/run.json" "$work/anim_nofill/run.json" -- \
+       'j["parameters"]["fill_holes"] is True and j2["parameters"]["fill_holes"] is False' \
+  && pass || fail "animate --no-fill-holes"
 # A reference video, and a folder of its frames without masks: the person
 # is extracted (ViBe) and tracked first, and run.json says which and how.
 # (A walker: a person who stands still, waving, is part of any background
@@ -282,15 +307,16 @@ python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["frames"] 
 "$bin" synth --motion walk --body adult --frames 24 --output "$work/refv.avi" -q
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refv.avi" --reference-range 2-21 --output "$work/anim_v" -q && pass || fail "animate video reference"
-python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["from"] == "extracted" and r["segmentation"] == "vibe" and r["range"] == [2, 21] and r["frames"] == [2, 21] and r["tracks"] >= 1, r' \
-  "$work/anim_v/run.json" && pass || fail "animate video reference run.json"
+json_ok "$work/anim_v/run.json" -- '(r := j["reference_source"])["from"] == "extracted"' \
+  'r["segmentation"] == "vibe" and r["range"] == [2, 21] and r["frames"] == [2, 21] and r["tracks"] >= 1' \
+  && pass || fail "animate video reference run.json"
 n=$(ls "$work/anim_v" | grep -c '^frame_'); [ "$n" -eq 20 ] && pass || fail "animate video reference wrote $n frames (want 20)"
 "$bin" synth --motion walk --body adult --frames 20 --output "$work/refwalk" -q --background plain
 mkdir -p "$work/refonly" && cp "$work"/refwalk/frame_*.png "$work/refonly/"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refonly" --output "$work/anim_f" -q --segmentation median && pass || fail "animate frames-only reference"
-python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["from"] == "extracted" and r["segmentation"] == "median", r' \
-  "$work/anim_f/run.json" && pass || fail "animate frames-only run.json"
+json_ok "$work/anim_f/run.json" -- 'j["reference_source"]["from"] == "extracted"' \
+  'j["reference_source"]["segmentation"] == "median"' && pass || fail "animate frames-only run.json"
 expect_bad_input "animate unreadable reference video" "$work/anim_b1" -- "$bin" animate --image "$work/photo/frame_0000.png" \
   --mask "$work/photo/mask_0000.png" --reference "$work/broken.mp4" --output "$work/anim_b1"
 expect_bad_input "animate range outside the video" "$work/anim_b2" -- "$bin" animate --image "$work/photo/frame_0000.png" \
@@ -309,18 +335,14 @@ expect_bad_input "animate range on a mask folder" "$work/anim_b6" -- "$bin" anim
 "$bin" synth --motion wave --body adult --frames 11 --size 540x450 --output "$work/wave540" -q
 "$bin" animate --image "$work/wave540/frame_0010.png" --reference "$work/refv.avi" --output "$work/anim_auto" \
   --save-mask "$work/auto_mask.png" -q && pass || fail "animate a photo without a mask"
-python3 - "$work/anim_auto/run.json" "$work/auto_mask.png" "$work/wave540/mask_0010.png" <<'PY' && pass || fail "animate found person"
-import json, sys, zlib, struct
-j = json.load(open(sys.argv[1]))["person"]
-assert j["from"] == "detected" and j["people_found"] >= 1 and len(j["box"]) == 4, j
-PY
+json_ok "$work/anim_auto/run.json" -- '(p := j["person"])["from"] == "detected"' \
+  'p["people_found"] >= 1 and len(p["box"]) == 4' && pass || fail "animate found person"
 "$bin" eval --pred "$work/auto_mask.png" --truth "$work/wave540/mask_0010.png" --json >"$work/auto_eval.json" 2>/dev/null \
   || cp "$work/auto_mask.png" "$work/auto_pred.png"
 mkdir -p "$work/auto_pred" "$work/auto_truth" && cp "$work/auto_mask.png" "$work/auto_pred/mask_0000.png" \
   && cp "$work/wave540/mask_0010.png" "$work/auto_truth/mask_0000.png"
 "$bin" eval --pred "$work/auto_pred" --truth "$work/auto_truth" --json >"$work/auto_eval.json" && pass || fail "eval the found mask"
-python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.88, e['mean']['iou']" \
-  "$work/auto_eval.json" && pass || fail "the found mask's IoU"
+json_ok "$work/auto_eval.json" -- 'j["mean"]["iou"] > 0.88' && pass || fail "the found mask's IoU"
 python3 -c "
 import zlib, struct, sys
 w, h = 200, 200
@@ -339,8 +361,8 @@ expect_bad_input "animate --save-mask not a png" "$work/anim_e3" -- "$bin" anima
 mkdir -p "$work/refmasks" && cp "$work"/refw/mask_*.png "$work/refmasks/"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refmasks" --output "$work/anim_masks" -q && pass || fail "animate masks alone"
-python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["reference_colours"] == 0' \
-  "$work/anim_masks/run.json" && pass || fail "animate masks alone run.json"
+json_ok "$work/anim_masks/run.json" -- 'j["parameters"]["reference_colours"] == 0' \
+  && pass || fail "animate masks alone run.json"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim.gif" -q && [ -s "$work/anim.gif" ] && pass || fail "animate gif"
 # --speed resamples the reference in time (measured on the stocky figure's
@@ -354,47 +376,35 @@ n=$(ls "$work/anim_long" | grep -c '^frame_'); [ "$n" -eq 11 ] && pass || fail "
 # Less than a cycle of walk: not cyclic, so past its end the last posture
 # is held, and stderr and run.json say from which frame.
 grep -q "not cyclic.*from frame 8 on" "$work/anim_long.err" && pass || fail "animate --frames: no hold warning"
-python3 -c 'import json,sys; c = json.load(open(sys.argv[1]))["cycle"]; assert c["held_from"] == 8 and not c["looped"]' \
-  "$work/anim_long/run.json" && pass || fail "animate --frames run.json cycle"
+json_ok "$work/anim_long/run.json" -- 'j["cycle"]["held_from"] == 8 and not j["cycle"]["looped"]' \
+  && pass || fail "animate --frames run.json cycle"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/refw" --output "$work/anim_still" --travel 0 -q && pass || fail "animate --travel 0"
-python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["parameters"]["travel"] == 0' \
-  "$work/anim_still/run.json" && pass || fail "animate --travel run.json"
+json_ok "$work/anim_still/run.json" -- 'j["parameters"]["travel"] == 0' && pass || fail "animate --travel run.json"
 # Leaving the picture is warned of, quiet or not, and run.json says where.
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/a" --output "$work/anim_far" --travel 5 -q 2>"$work/warn" && pass || fail "animate --travel 5"
-python3 - "$work/anim_far/run.json" "$work/warn" <<'PY2' && pass || fail "animate leaving the picture: $(cat "$work/warn")"
-import json, sys
-at = json.load(open(sys.argv[1]))["leaves_picture_at"]
-warn = open(sys.argv[2]).read()
-assert at >= 1, at
-assert "warning: the person leaves the picture at frame %d" % at in warn, warn
 # The self-check flags the frames at the picture's edge (frame 0 is not).
-check = json.load(open(sys.argv[1]))["self_check"]
-edge = [f["frame"] for f in check["findings"] if f["what"] == "border"]
-assert edge and min(edge) >= 1, check["findings"]
-assert all(c["ours"]["at_border"] for c in (check["frames"][k] for k in edge))
-assert "warning: self-check: " in warn and "at the edge at %d" % min(edge) in warn, warn
-PY2
+json_ok -v warn_file="$work/warn" "$work/anim_far/run.json" -- \
+  '(at := j["leaves_picture_at"]) >= 1' '(warn := read(warn_file))' \
+  '"warning: the person leaves the picture at frame %d" % at in warn' \
+  '(check := j["self_check"])' '(edge := [f["frame"] for f in check["findings"] if f["what"] == "border"])' \
+  'min(edge) >= 1' 'all(c["ours"]["at_border"] for c in (check["frames"][k] for k in edge))' \
+  '"warning: self-check: " in warn and "at the edge at %d" % min(edge) in warn' \
+  && pass || fail "animate leaving the picture: $(cat "$work/warn")"
 # --canvas fit grows the frames so that the same run stays whole in them.
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
   --reference "$work/a" --output "$work/anim_fit" --travel 5 --canvas fit -q 2>"$work/warn_fit" && pass || fail "animate --canvas fit"
-python3 - "$work/anim_fit" "$work/anim_far" "$work/warn_fit" <<'PY2' && pass || fail "animate --canvas fit: $(cat "$work/warn_fit")"
-import glob, json, struct, sys
-def size(png):
-    with open(png, "rb") as f:
-        return struct.unpack(">II", f.read(24)[16:24])
-fit, far = json.load(open(sys.argv[1] + "/run.json")), json.load(open(sys.argv[2] + "/run.json"))
-assert fit["leaves_picture_at"] == -1 and fit["canvas"]["mode"] == "fit", fit["canvas"]
-assert not [f for f in fit["self_check"]["findings"] if f["what"] == "border"]
-frames = sorted(glob.glob(sys.argv[1] + "/frame_*.png"))
-w, h = size(frames[-1]); w0, h0 = size(sorted(glob.glob(sys.argv[2] + "/frame_*.png"))[-1])
-assert w > w0 and h >= h0 and all(size(f) == (w, h) for f in frames), (w, h, w0, h0)
-assert "leaves the picture" not in open(sys.argv[3]).read()
-PY2
+json_ok -v fit="$work/anim_fit" -v far="$work/anim_far" -v warn_file="$work/warn_fit" \
+  "$work/anim_fit/run.json" -- 'j["leaves_picture_at"] == -1 and j["canvas"]["mode"] == "fit"' \
+  'not [f for f in j["self_check"]["findings"] if f["what"] == "border"]' \
+  '(frames := sorted(glob.glob(fit + "/frame_*.png")))' \
+  '((size := png_size(frames[-1])), (size0 := png_size(sorted(glob.glob(far + "/frame_*.png"))[-1])))' \
+  'size[0] > size0[0] and size[1] >= size0[1] and all(png_size(f) == size for f in frames)' \
+  '"leaves the picture" not in read(warn_file)' && pass || fail "animate --canvas fit: $(cat "$work/warn_fit")"
 expect_bad_input "animate bad canvas" "$work/an12" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an12" --canvas huge
-python3 -c 'import json,sys; r = json.load(open(sys.argv[1])); assert r["leaves_picture_at"] == -1; assert not [f for f in r["self_check"]["findings"] if f["what"] == "border"]' "$work/anim_still/run.json" \
-  && pass || fail "animate --travel 0 stays in the picture"
+json_ok "$work/anim_still/run.json" -- 'j["leaves_picture_at"] == -1' \
+  'not [f for f in j["self_check"]["findings"] if f["what"] == "border"]' && pass || fail "animate --travel 0 stays in the picture"
 expect_bad_input "animate bad travel" "$work/an11" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an11" --travel -1
 expect_bad_input "animate bad speed" "$work/an10" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an10" --speed 0
 expect_bad_input "animate mask size" "$work/an2" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/pt/mask_0000.png" --reference "$work/refw" --output "$work/an2"
@@ -415,12 +425,12 @@ expect_bad_input "animate bad background" "$work/an4" -- "$bin" animate --image 
 "$bin" animate --image "$work/kickphoto/frame_0003.png" --mask "$work/kickphoto/mask_0003.png" \
   --reference "$work/kickref" --output "$work/anim_auto" --start auto --mesh-overlay -q && pass || fail "animate --start auto"
 n=$(ls "$work/anim_auto" | grep -c '^frame_'); [ "$n" -eq 5 ] && pass || fail "animate --start auto wrote $n frames (want 5)"
-python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['parameters']['start'] == 3 and len(r['start_distances']) == 7" \
-  "$work/anim_auto/run.json" && pass || fail "animate --start auto run.json"
+json_ok "$work/anim_auto/run.json" -- 'j["parameters"]["start"] == 3 and len(j["start_distances"]) == 7' \
+  && pass || fail "animate --start auto run.json"
 # The same motion, another body: every part of the outline matched to
 # reference outline of the length the heights give (measured 0).
-python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['outline_match']; assert m['beyond_lever_limits'] < 0.05 and not m['mismatch'], m" \
-  "$work/anim_auto/run.json" && pass || fail "animate --start auto outline_match"
+json_ok "$work/anim_auto/run.json" -- 'j["outline_match"]["beyond_lever_limits"] < 0.05' \
+  'not j["outline_match"]["mismatch"]' && pass || fail "animate --start auto outline_match"
 # A deep squat's photo driven by a wave: no reference frame is near its
 # pose, and stderr and run.json say so.
 "$bin" synth --motion squat --body child --frames 13 --output "$work/squat13" -q
@@ -430,17 +440,17 @@ grep -q "pose is far from every reference frame" "$work/anim_far.err" && pass ||
 # ... and its outline is not matched to like lengths of the wave's (0.35
 # of it measured beyond the lever's limits).
 grep -q "of the photo's outline is matched to a stretch of the reference's outline" "$work/anim_far.err" \
-  && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['outline_match']; assert m['mismatch'] and m['beyond_lever_limits'] > 0.1, m" \
-    "$work/anim_far/run.json" && pass || fail "animate far pose: outline mismatch not said"
-python3 -c 'import json,sys; p = json.load(open(sys.argv[1]))["pose_match"]; assert p["far"] and p["nearest_distance"] > 0.5, p' \
-  "$work/anim_far/run.json" && pass || fail "animate far pose run.json"
+  && json_ok "$work/anim_far/run.json" -- 'j["outline_match"]["mismatch"]' \
+       'j["outline_match"]["beyond_lever_limits"] > 0.1' && pass || fail "animate far pose: outline mismatch not said"
+json_ok "$work/anim_far/run.json" -- 'j["pose_match"]["far"] and j["pose_match"]["nearest_distance"] > 0.5' \
+  && pass || fail "animate far pose run.json"
 expect_bad_input "animate bad start" "$work/an5" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an5" --start 7
 expect_bad_input "animate start not a number" "$work/an6" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/an6" --start soon
 expect_bad_input "animate onto reference" "" -- "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" --reference "$work/refw" --output "$work/refw"
 
 # --- bench and measure ------------------------------------------------------------
 "$bin" bench --filter 'BM_LapjvRandom/200' --repetitions 1 --json >"$work/bench.json" && pass || fail "bench"
-python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["benchmarks"]; assert b and b[0]["name"].startswith("BM_LapjvRandom/200")' "$work/bench.json" \
+json_ok "$work/bench.json" -- 'j["benchmarks"] and j["benchmarks"][0]["name"].startswith("BM_LapjvRandom/200")' \
   && pass || fail "bench JSON"
 expect_bad_input "bench unknown filter" "" -- "$bin" bench --filter 'NoSuchBenchmark' --repetitions 1
 "$bin" bench --table --repetitions 1 --frames 8 --threads 2 >"$work/table.txt" && python3 - "$work/table.txt" <<'PY' && pass || fail "bench --table: $(cat "$work/table.txt")"
@@ -465,34 +475,20 @@ expect_bad_input "measure unknown" "" -- "$bin" measure everything
 # must come back close to its own masks (measured 0.94 at 6 frames, 100
 # points; the other bodies 0.89).
 "$bin" measure synthesis --frames 6 --points 100 --json >"$work/synthesis.json" && pass || fail "measure synthesis"
-python3 - "$work/synthesis.json" <<'PY' && pass || fail "measure synthesis JSON"
-import json, sys
-rows = json.load(open(sys.argv[1]))
-assert len(rows) == 35, len(rows)
-for r in rows:
-    for k in ("estimated", "worst", "true_partners", "true_paths"):
-        assert 0 <= r[k] <= 1, r
-same = [r["estimated"] for r in rows if r["body"] == "adult"]
-other = [r["estimated"] for r in rows if r["body"] != "adult"]
-assert sum(same) / len(same) > 0.9, same
-assert sum(other) / len(other) > 0.8, other
-PY
+json_ok "$work/synthesis.json" -- 'len(j) == 35' \
+  'all(0 <= r[k] <= 1 for r in j for k in ("estimated", "worst", "true_partners", "true_paths"))' \
+  '(same := [r["estimated"] for r in j if r["body"] == "adult"])' \
+  '(other := [r["estimated"] for r in j if r["body"] != "adult"])' \
+  'sum(same) / len(same) > 0.9' 'sum(other) / len(other) > 0.8' && pass || fail "measure synthesis JSON"
 # The default lever formulation against plain displacement transfer on the
 # same short study: better on the other bodies (measured 0.893 vs 0.886),
 # the same on the adult driving itself (0.939 both).
 "$bin" measure synthesis --frames 6 --points 100 --synthesis displacement --json \
   >"$work/synthesis_disp.json" && pass || fail "measure synthesis --synthesis displacement"
-python3 - "$work/synthesis.json" "$work/synthesis_disp.json" <<'PY' && pass || fail "lever above displacement"
-import json, sys
-def means(path):
-    rows = json.load(open(path))
-    other = [r["estimated"] for r in rows if r["body"] != "adult"]
-    same = [r["estimated"] for r in rows if r["body"] == "adult"]
-    return sum(other) / len(other), sum(same) / len(same)
-lever, disp = means(sys.argv[1]), means(sys.argv[2])
-assert lever[0] > disp[0] + 0.003, (lever, disp)
-assert abs(lever[1] - disp[1]) < 0.005, (lever, disp)
-PY
+json_ok "$work/synthesis.json" "$work/synthesis_disp.json" -- \
+  '(mean := lambda rows, same: (e := [r["estimated"] for r in rows if (r["body"] == "adult") == same]) and sum(e) / len(e))' \
+  'mean(j, False) > mean(j2, False) + 0.003' 'abs(mean(j, True) - mean(j2, True)) < 0.005' \
+  && pass || fail "lever above displacement"
 
 # --- repair --------------------------------------------------------------------
 # A walk with frames 10-13 absent and 20-21 blacked out (their masks kept).
@@ -518,22 +514,16 @@ rm -f "$work"/rdamaged/*.tmpl
   && pass || fail "repair --missing auto"
 n=$(ls "$work/rout" | grep -c '^frame_'); m=$(ls "$work/rout" | grep -c '^mask_')
 [ "$n" -eq 30 ] && [ "$m" -eq 30 ] && pass || fail "repair wrote $n frames, $m masks (want 30 each)"
-python3 - "$work/rout/run.json" <<'PY2' && pass || fail "repair run.json"
-import json, sys
-r = json.load(open(sys.argv[1]))
-assert [f["index"] for f in r["missing"]] == [10, 11, 12, 13, 20, 21], r["missing"]
-assert [f["reason"] for f in r["missing"]] == ["absent"] * 4 + ["blank"] * 2, r["missing"]
-g = r["gaps"]
-assert [(x["first"], x["last"], x["before"], x["after"]) for x in g] == [(10, 13, 9, 14), (20, 21, 19, 22)], g
-assert all(x["method"] == "paper" and len(x["spans"]) >= 1 for x in g), g
-assert r["masks_from"] == "clip"
-PY2
+json_ok "$work/rout/run.json" -- '[f["index"] for f in j["missing"]] == [10, 11, 12, 13, 20, 21]' \
+  '[f["reason"] for f in j["missing"]] == ["absent"] * 4 + ["blank"] * 2' \
+  '[(x["first"], x["last"], x["before"], x["after"]) for x in j["gaps"]] == [(10, 13, 9, 14), (20, 21, 19, 22)]' \
+  'all(x["method"] == "paper" and len(x["spans"]) >= 1 for x in j["gaps"])' 'j["masks_from"] == "clip"' \
+  && pass || fail "repair run.json"
 # The repaired frames against the clip's own (walk, gaps of 4 and 2).
 mkdir -p "$work/rtruth" "$work/rpred"
 for i in 10 11 12 13 20 21; do f=$(printf %04d "$i"); cp "$work/rclip/mask_$f.png" "$work/rtruth/"; cp "$work/rout/mask_$f.png" "$work/rpred/"; done
 "$bin" eval --pred "$work/rpred" --truth "$work/rtruth" --json >"$work/reval.json" && pass || fail "repair eval"
-python3 -c "import json,sys; e=json.load(open(sys.argv[1])); assert e['mean']['iou'] > 0.85, e['mean']['iou']" \
-  "$work/reval.json" && pass || fail "repaired frames' IoU: $(head -c 300 "$work/reval.json")"
+json_ok "$work/reval.json" -- 'j["mean"]["iou"] > 0.85' && pass || fail "repaired frames' IoU: $(head -c 300 "$work/reval.json")"
 # The good frames are as they were.
 python3 - "$work/rdamaged" "$work/rout" <<'PY2' && pass || fail "repair keeps the good frames"
 import sys, zlib, struct
@@ -576,24 +566,24 @@ PY2
 # Without a reference: the person's own motion either side of each gap.
 "$bin" repair --video "$work/rdamaged" --missing 10-13,20-21 --reference self --output "$work/rout_self" -q \
   && pass || fail "repair --reference self"
-python3 -c 'import json,sys; g=json.load(open(sys.argv[1]))["gaps"]; assert all(x["reference_frames"] for x in g), g' \
-  "$work/rout_self/run.json" && pass || fail "repair --reference self run.json"
+json_ok "$work/rout_self/run.json" -- 'all(x["reference_frames"] for x in j["gaps"])' \
+  && pass || fail "repair --reference self run.json"
 for method in hold linear flow xu2008 ding2007; do
   "$bin" repair --video "$work/rdamaged" --missing 10-13,20-21 --reference "$work/rref" --method "$method" \
     --output "$work/rout_$method.gif" -q && [ -s "$work/rout_$method.gif" ] && pass || fail "repair --method $method"
 done
 "$bin" repair --video "$work/rdamaged" --missing 10-13 --reference "$work/rref" --method xu2008 --output "$work/rout_xu" -q \
-  && python3 -c 'import json,sys; g=json.load(open(sys.argv[1]))["gaps"][0]; assert g["method"] == "xu2008" and len(g["templates"]) == 5, g' \
-  "$work/rout_xu/run.json" && pass || fail "repair xu2008 run.json"
+  && json_ok "$work/rout_xu/run.json" -- 'j["gaps"][0]["method"] == "xu2008" and len(j["gaps"][0]["templates"]) == 5' \
+  && pass || fail "repair xu2008 run.json"
 # A reference video: its person extracted and tracked first.
 "$bin" repair --video "$work/rdamaged" --missing 10-13 --reference "$work/refv.avi" --output "$work/rout_vref" -q \
-  && python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["reference_source"]; assert r["from"] == "extracted", r' \
-  "$work/rout_vref/run.json" && pass || fail "repair with a reference video"
+  && json_ok "$work/rout_vref/run.json" -- 'j["reference_source"]["from"] == "extracted"' \
+  && pass || fail "repair with a reference video"
 # A clip of people without masks: the person to repair named by track id
 # (or by a point on them), everyone tracked against the clip's median.
 "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person-id 0 --output "$work/rout_person" -q \
-  && python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["masks_from"]=="tracked" and r["person"]["track"]==0 and r["person"]["people"]>=1, r["person"]' \
-  "$work/rout_person/run.json" && pass || fail "repair --person-id"
+  && json_ok "$work/rout_person/run.json" -- 'j["masks_from"] == "tracked"' \
+       'j["person"]["track"] == 0 and j["person"]["people"] >= 1' && pass || fail "repair --person-id"
 expect_bad_input "repair --person on nobody" "$work/rp1" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person 2,2 --output "$work/rp1"
 expect_bad_input "repair --person garbage" "$work/rp2" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person 1,2,3 --output "$work/rp2"
 expect_bad_input "repair --person outside the frames" "$work/rp3" -- "$bin" repair --video "$work/refv.avi" --missing 10-13 --reference self --person 9999,5 --output "$work/rp3"
