@@ -24,6 +24,7 @@ cmotion_add_library(cmotion_contour
 
 cmotion_add_library(cmotion_match
   SOURCES match/shape_context.cc match/assignment.cc match/tps.cc match/correspondence.cc
+          match/order_correction.cc match/cycle_alignment.cc match/alignment_costs.cc
           match/crossed_limbs.cc
           match/shape_distance.cc match/trajectories.cc
   DEPS cmotion_contour)

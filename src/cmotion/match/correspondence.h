@@ -1,6 +1,8 @@
 // Posture correspondence (paper §II.A.1): shape-context assignment (eq. 1–2),
 // error-match detection by cyclic order (eq. 3), TPS re-estimation of the
-// error-matches (eq. 4), and a sub-sample refinement on the target contour.
+// error-matches (eq. 4; match/order_correction.h), and a sub-sample
+// refinement on the target contour (an order-preserving alignment,
+// match/cycle_alignment.h, on the costs of match/alignment_costs.h).
 #pragma once
 
 #include <vector>
@@ -10,6 +12,7 @@
 
 #include "cmotion/core/types.h"
 #include "cmotion/match/crossed_limbs.h"
+#include "cmotion/match/order_correction.h"  // LongestCyclicOrderedSubset (eq. 3)
 #include "cmotion/match/shape_context.h"
 
 namespace cmotion {
@@ -157,11 +160,5 @@ Correspondence CorrespondNear(const DescribedContour& a, const DescribedContour&
 /// 2 points so that boundary noise at the chords' ends does not turn them. n by scales.
 using TurningMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 TurningMatrix TurningAngles(const Contour& points, int unit, int scales);
-
-/// Eq. 3 on a closed contour: the largest set of indices i (in a's cyclic
-/// order) whose matches `match[i]` (indices into a cycle of `target_size`,
-/// -1 = none) are in the same cyclic order. Returns true for the members.
-/// Exact: every rotation of a is tried, O(n² log n).
-std::vector<bool> LongestCyclicOrderedSubset(const std::vector<int>& match, int target_size);
 
 }  // namespace cmotion

@@ -1,5 +1,5 @@
 // The step and gap costs of the final stage's order-preserving alignment
-// (match/correspondence.cc's AlignCycles, match/crossed_limbs.cc).
+// (AlignCycles in match/cycle_alignment.h, match/crossed_limbs.cc).
 #pragma once
 
 #include <vector>
