@@ -129,29 +129,56 @@ std::vector<Points2> ContourManifold::BackProject(const std::vector<Points2>& tr
   return out;
 }
 
-ContourManifold::ContourManifold(const std::vector<Points2>& trajectories,
-                                 const ContourManifoldOptions& options)
-    : options_(options) {
-  options_.Check();
-  m_ = static_cast<int>(trajectories.size());
-  CMOTION_CHECK_GE(m_, 2) << "a contour manifold needs at least two frames";
-  n_ = static_cast<int>(trajectories[0].cols());
-  CMOTION_CHECK_GE(n_, 3);
+namespace {
+
+// The frames' trajectories checked (at least two frames, one number of
+// points, at least 3, finite); their counts in *m and *n.
+void CheckTrajectories(const std::vector<Points2>& trajectories, int* m, int* n) {
+  *m = static_cast<int>(trajectories.size());
+  CMOTION_CHECK_GE(*m, 2) << "a contour manifold needs at least two frames";
+  *n = static_cast<int>(trajectories[0].cols());
+  CMOTION_CHECK_GE(*n, 3);
   for (const Points2& p : trajectories) {
-    CMOTION_CHECK_EQ(p.cols(), n_) << "every frame needs the same number of points";
+    CMOTION_CHECK_EQ(p.cols(), *n) << "every frame needs the same number of points";
     CMOTION_CHECK(p.allFinite());
   }
-  const Eigen::MatrixXd features = NodeFeatures(trajectories, options_);
-  // Steps 2-3: the graph and its heat-kernel weights (eq. 5).
-  const Eigen::SparseMatrix<double> graph = ContourGraph(m_, n_);
-  kappa_ = options_.kappa > 0 ? options_.kappa : HeatKernelScale(features, graph);
+}
+
+// Eq. 5: the graph's edges weighted by the heat kernel of their nodes'
+// features at scale kappa.
+Eigen::SparseMatrix<double> HeatKernelWeights(const Eigen::SparseMatrix<double>& graph,
+                                              const Eigen::MatrixXd& features, double kappa) {
   Eigen::SparseMatrix<double> weights = graph;
   for (int col = 0; col < weights.outerSize(); ++col) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(weights, col); it; ++it) {
       it.valueRef() =
-          std::exp(-(features.col(it.row()) - features.col(it.col())).squaredNorm() / kappa_);
+          std::exp(-(features.col(it.row()) - features.col(it.col())).squaredNorm() / kappa);
     }
   }
+  return weights;
+}
+
+// The noise floor: the median of the smaller half of the PCA variances (a
+// white-noise component adds the same variance to every direction).
+double NoiseFloor(const Eigen::VectorXd& pca_variances) {
+  std::vector<double> variances(pca_variances.data(), pca_variances.data() + pca_variances.size());
+  std::sort(variances.begin(), variances.end());
+  const std::size_t half = std::max<std::size_t>(1, variances.size() / 2);
+  return variances.size() >= 2 ? variances[half / 2] : 0.0;
+}
+
+}  // namespace
+
+ContourManifold::ContourManifold(const std::vector<Points2>& trajectories,
+                                 const ContourManifoldOptions& options)
+    : options_(options) {
+  options_.Check();
+  CheckTrajectories(trajectories, &m_, &n_);
+  const Eigen::MatrixXd features = NodeFeatures(trajectories, options_);
+  // Steps 2-3: the graph and its heat-kernel weights (eq. 5).
+  const Eigen::SparseMatrix<double> graph = ContourGraph(m_, n_);
+  kappa_ = options_.kappa > 0 ? options_.kappa : HeatKernelScale(features, graph);
+  const Eigen::SparseMatrix<double> weights = HeatKernelWeights(graph, features, kappa_);
   // Steps 1, 4, 5: PCA, the OLPP basis, the embedding.
   const bool shrunk = options_.feature == FeatureMap::kWindow &&
                       options_.back_projection == BackProjection::kShrunk;
@@ -172,19 +199,22 @@ ContourManifold::ContourManifold(const std::vector<Points2>& trajectories,
     back_projected_ = BackProject(trajectories);
     return;
   }
-  // The noise floor: the median of the smaller half of the PCA variances
-  // (a white-noise component adds the same variance to every direction).
-  std::vector<double> variances(olpp_.pca_variances.data(),
-                                olpp_.pca_variances.data() + olpp_.pca_variances.size());
-  std::sort(variances.begin(), variances.end());
-  const std::size_t half = std::max<std::size_t>(1, variances.size() / 2);
-  noise_floor_ = variances.size() >= 2 ? variances[half / 2] : 0.0;
+  SetGains(coords);
+  ReprojectRobustly(trajectories);
+}
+
+void ContourManifold::SetGains(const Eigen::MatrixXd& coords) {
+  noise_floor_ = NoiseFloor(olpp_.pca_variances);
   for (Eigen::Index c = 0; c < coords.rows(); ++c) {
     const double var = coords.row(c).squaredNorm() / static_cast<double>(coords.cols());
     gains_(c) = var > 0 ? std::max(0.0, 1.0 - noise_floor_ / var) : 0.0;
   }
-  // Robust re-projection: the basis stays; gross outliers (a limb bridged
-  // to the body for a frame, a blob) are replaced by their back-projection.
+}
+
+void ContourManifold::ReprojectRobustly(const std::vector<Points2>& trajectories) {
+  // Gross outliers (a limb bridged to the body for a frame, a blob): beyond
+  // outlier_threshold robust deviations (1.4826 × the median distance) of
+  // the back-projection, and outlier_floor.
   std::vector<Points2> observed = trajectories;
   back_projected_ = BackProject(observed);
   std::vector<double> distance(static_cast<std::size_t>(m_) * n_), sorted;

@@ -97,6 +97,12 @@ class ContourManifold {
 
  private:
   std::vector<Points2> BackProject(const std::vector<Points2>& traj) const;
+  /// The noise-floor gains of the embedding's coordinates `coords`.
+  void SetGains(const Eigen::MatrixXd& coords);
+  /// Robust re-projection of `trajectories`: the basis stays; gross outliers
+  /// are replaced by their back-projection, for options_.robust_iterations
+  /// rounds or until they no longer change.
+  void ReprojectRobustly(const std::vector<Points2>& trajectories);
 
   ContourManifoldOptions options_;
   int m_ = 0, n_ = 0;

@@ -133,6 +133,105 @@ cv::Vec3b Shade(const Pose& pose, const Material& m, bool pattern) {
           cv::saturate_cast<uchar>(colour[2] * k)};
 }
 
+// What the limbs of one pose share: the body at stature S pixels, the
+// angles, the view, and the trunk's frame (up along the torso, torso_perp
+// to image -x when upright, the neck's base).
+struct PoseFrame {
+  const Body& body;
+  const JointAngles& q;
+  double S;
+  bool front;
+  Vec2 root, up, neck_base, torso_perp, side_x{1, 0};
+  Pose* pose;
+  void Set(Part part, Vec2 a, Vec2 b, double ra, double rb) const {
+    pose->parts[static_cast<int>(part)] = Capsule{a, b, ra, rb};
+  }
+};
+
+// Torso from the hip centre up to the neck base, pelvis, neck and head;
+// their joints.
+void BuildTrunk(PoseFrame* f) {
+  const Body& body = f->body;
+  const double S = f->S;
+  f->up = Dir(kPi - f->q.lean);
+  f->neck_base = f->root + body.torso * S * f->up;
+  f->torso_perp = Vec2(-f->up.y(), f->up.x());
+  // Seen from the side, the trunk shows its depth, thinner than its width.
+  const double depth = f->front ? 1.0 : 0.72;
+  f->Set(Part::kTorso, f->root, f->neck_base, depth * body.waist_radius * S,
+         depth * body.chest_radius * S);
+  const double pelvis_half = f->front ? body.hip_half_width * S : 0.015 * S;
+  f->Set(Part::kPelvis, f->root - pelvis_half * f->side_x, f->root + pelvis_half * f->side_x,
+         depth * body.pelvis_radius * S, depth * body.pelvis_radius * S);
+  const Vec2 neck_dir = Dir(kPi - f->q.lean - f->q.neck);
+  const Vec2 neck_top = f->neck_base + body.neck * S * neck_dir;
+  f->Set(Part::kNeck, f->neck_base - 0.02 * S * f->up, neck_top, body.neck_radius * S,
+         body.neck_radius * S * 0.95);
+  const double head_r = 0.5 * body.head * S;
+  const Vec2 head_centre = neck_top + head_r * neck_dir;
+  f->Set(Part::kHead, head_centre - 0.12 * head_r * neck_dir,
+         head_centre + 0.12 * head_r * neck_dir, 0.88 * head_r, 0.88 * head_r);
+  f->pose->joints = {{"pelvis", f->root}, {"neck_base", f->neck_base}, {"head", head_centre}};
+}
+
+// Side s's arm (sigma: its mirror sign): shoulder, elbow, wrist.
+std::array<Vec2, 3> BuildArm(const PoseFrame& f, int s, double sigma) {
+  const Body& body = f.body;
+  const double S = f.S, down_phi = -f.q.lean;
+  const Vec2 shoulder = f.neck_base - 0.035 * S * f.up +
+                        (f.front ? -sigma * body.shoulder_half_width * S : 0.0) * f.torso_perp;
+  const double phi_ua = down_phi + sigma * f.q.shoulder[s];
+  const Vec2 elbow = shoulder + body.upper_arm * S * Dir(phi_ua);
+  const double phi_la = phi_ua + sigma * f.q.elbow[s];
+  const Vec2 wrist = elbow + body.lower_arm * S * Dir(phi_la);
+  const Vec2 hand_end = wrist + 0.9 * body.hand_radius * S * Dir(phi_la);
+  f.Set(s == 0 ? Part::kUpperArm0 : Part::kUpperArm1, shoulder, elbow, body.upper_arm_radius * S,
+        body.upper_arm_radius * S * 0.88);
+  f.Set(s == 0 ? Part::kLowerArm0 : Part::kLowerArm1, elbow, wrist, body.lower_arm_radius * S,
+        body.lower_arm_radius * S * 0.8);
+  f.Set(s == 0 ? Part::kHand0 : Part::kHand1, wrist, hand_end, body.hand_radius * S * 0.85,
+        body.hand_radius * S);
+  return {shoulder, elbow, wrist};
+}
+
+// Side s's leg: hip, knee, ankle, toe.
+std::array<Vec2, 4> BuildLeg(const PoseFrame& f, int s, double sigma) {
+  const Body& body = f.body;
+  const double S = f.S;
+  const Vec2 hip = f.root + (f.front ? sigma * body.hip_half_width * S : 0.0) * f.side_x;
+  const double phi_ul = sigma * f.q.hip[s];
+  const Vec2 knee = hip + body.upper_leg * S * Dir(phi_ul);
+  const double phi_ll = phi_ul - sigma * f.q.knee[s];
+  const Vec2 ankle = knee + body.lower_leg * S * Dir(phi_ll);
+  const double phi_foot = phi_ll + sigma * (kPi / 2 + f.q.ankle[s]);
+  const double foot_len = (f.front ? 0.55 : 1.0) * body.foot_length * S;
+  const Vec2 sole_drop = (body.ankle_height - body.foot_radius) * S * Dir(phi_ll);
+  const Vec2 heel = ankle + sole_drop - 0.2 * foot_len * Dir(phi_foot);
+  const Vec2 toe = ankle + sole_drop + 0.8 * foot_len * Dir(phi_foot);
+  f.Set(s == 0 ? Part::kUpperLeg0 : Part::kUpperLeg1, hip, knee, body.upper_leg_radius * S,
+        body.upper_leg_radius * S * 0.8);
+  f.Set(s == 0 ? Part::kLowerLeg0 : Part::kLowerLeg1, knee, ankle + 0.5 * sole_drop,
+        body.lower_leg_radius * S, body.lower_leg_radius * S * 0.72);
+  f.Set(s == 0 ? Part::kFoot0 : Part::kFoot1, heel, toe, body.foot_radius * S,
+        body.foot_radius * S * 0.85);
+  return {hip, knee, ankle, toe};
+}
+
+// The parts from back to front: seen from the side, limb 1 (far) behind
+// the trunk and limb 0 (near) in front; from the front, the legs, the arms,
+// then the trunk.
+void SetDrawingOrder(bool front, Pose* pose) {
+  using enum Part;
+  const std::array<Part, kPartCount> side_order = {
+      kUpperArm1, kLowerArm1, kHand1,     kUpperLeg1, kLowerLeg1, kFoot1,     kPelvis,    kTorso,
+      kNeck,      kHead,      kUpperLeg0, kLowerLeg0, kFoot0,     kUpperArm0, kLowerArm0, kHand0};
+  const std::array<Part, kPartCount> front_order = {
+      kUpperLeg1, kLowerLeg1, kFoot1,     kUpperLeg0, kLowerLeg0, kFoot0, kUpperArm1, kLowerArm1,
+      kHand1,     kUpperArm0, kLowerArm0, kHand0,     kPelvis,    kTorso, kNeck,      kHead};
+  const auto& order = front ? front_order : side_order;
+  for (int k = 0; k < kPartCount; ++k) pose->back_to_front[k] = static_cast<int>(order[k]);
+}
+
 }  // namespace
 
 const char* PartName(int part) {
@@ -210,93 +309,26 @@ Pose BuildPose(const Body& body, View view, const JointAngles& q, const Vec2& ro
                double stature_px) {
   body.Check();
   CMOTION_CHECK(stature_px > 0);
-  const double S = stature_px;
   Pose pose;
   pose.view = view;
-  pose.stature_px = S;
+  pose.stature_px = stature_px;
   pose.root = root;
-  auto& P = pose.parts;
-  auto set = [&P](Part part, Vec2 a, Vec2 b, double ra, double rb) {
-    P[static_cast<int>(part)] = Capsule{a, b, ra, rb};
-  };
-  const bool front = view == View::kFront;
-
-  // Torso from the hip centre up to the neck base.
-  const Vec2 up = Dir(kPi - q.lean);
-  const Vec2 neck_base = root + body.torso * S * up;
-  // Seen from the side, the trunk shows its depth, thinner than its width.
-  const double depth = front ? 1.0 : 0.72;
-  set(Part::kTorso, root, neck_base, depth * body.waist_radius * S, depth * body.chest_radius * S);
-  const Vec2 side_x(1, 0);
-  const double pelvis_half = front ? body.hip_half_width * S : 0.015 * S;
-  set(Part::kPelvis, root - pelvis_half * side_x, root + pelvis_half * side_x,
-      depth * body.pelvis_radius * S, depth * body.pelvis_radius * S);
-
-  const Vec2 neck_dir = Dir(kPi - q.lean - q.neck);
-  const Vec2 neck_top = neck_base + body.neck * S * neck_dir;
-  set(Part::kNeck, neck_base - 0.02 * S * up, neck_top, body.neck_radius * S,
-      body.neck_radius * S * 0.95);
-  const double head_r = 0.5 * body.head * S;
-  const Vec2 head_centre = neck_top + head_r * neck_dir;
-  set(Part::kHead, head_centre - 0.12 * head_r * neck_dir, head_centre + 0.12 * head_r * neck_dir,
-      0.88 * head_r, 0.88 * head_r);
-
-  pose.joints = {{"pelvis", root}, {"neck_base", neck_base}, {"head", head_centre}};
-  const Vec2 torso_perp(-up.y(), up.x());  // points to image -x when upright
-  const double down_phi = -q.lean;
+  PoseFrame f{body, q, stature_px, view == View::kFront, root, {}, {}, {}, {1, 0}, &pose};
+  BuildTrunk(&f);
   for (int s = 0; s < 2; ++s) {
-    const double sigma = (front && s == 1) ? -1.0 : 1.0;
+    const double sigma = (f.front && s == 1) ? -1.0 : 1.0;
     const std::string tag = "_" + std::to_string(s);
-    // Arm.
-    const Vec2 shoulder = neck_base - 0.035 * S * up +
-                          (front ? -sigma * body.shoulder_half_width * S : 0.0) * torso_perp;
-    const double phi_ua = down_phi + sigma * q.shoulder[s];
-    const Vec2 elbow = shoulder + body.upper_arm * S * Dir(phi_ua);
-    const double phi_la = phi_ua + sigma * q.elbow[s];
-    const Vec2 wrist = elbow + body.lower_arm * S * Dir(phi_la);
-    const Vec2 hand_end = wrist + 0.9 * body.hand_radius * S * Dir(phi_la);
-    const Part ua = s == 0 ? Part::kUpperArm0 : Part::kUpperArm1;
-    const Part la = s == 0 ? Part::kLowerArm0 : Part::kLowerArm1;
-    const Part hand = s == 0 ? Part::kHand0 : Part::kHand1;
-    set(ua, shoulder, elbow, body.upper_arm_radius * S, body.upper_arm_radius * S * 0.88);
-    set(la, elbow, wrist, body.lower_arm_radius * S, body.lower_arm_radius * S * 0.8);
-    set(hand, wrist, hand_end, body.hand_radius * S * 0.85, body.hand_radius * S);
-    // Leg.
-    const Vec2 hip = root + (front ? sigma * body.hip_half_width * S : 0.0) * side_x;
-    const double phi_ul = sigma * q.hip[s];
-    const Vec2 knee = hip + body.upper_leg * S * Dir(phi_ul);
-    const double phi_ll = phi_ul - sigma * q.knee[s];
-    const Vec2 ankle = knee + body.lower_leg * S * Dir(phi_ll);
-    const double phi_foot = phi_ll + sigma * (kPi / 2 + q.ankle[s]);
-    const double foot_len = (front ? 0.55 : 1.0) * body.foot_length * S;
-    const Vec2 sole_drop = (body.ankle_height - body.foot_radius) * S * Dir(phi_ll);
-    const Vec2 heel = ankle + sole_drop - 0.2 * foot_len * Dir(phi_foot);
-    const Vec2 toe = ankle + sole_drop + 0.8 * foot_len * Dir(phi_foot);
-    const Part ul = s == 0 ? Part::kUpperLeg0 : Part::kUpperLeg1;
-    const Part ll = s == 0 ? Part::kLowerLeg0 : Part::kLowerLeg1;
-    const Part foot = s == 0 ? Part::kFoot0 : Part::kFoot1;
-    set(ul, hip, knee, body.upper_leg_radius * S, body.upper_leg_radius * S * 0.8);
-    set(ll, knee, ankle + 0.5 * sole_drop, body.lower_leg_radius * S,
-        body.lower_leg_radius * S * 0.72);
-    set(foot, heel, toe, body.foot_radius * S, body.foot_radius * S * 0.85);
-    pose.joints.insert(pose.joints.end(), {{"shoulder" + tag, shoulder},
-                                           {"elbow" + tag, elbow},
-                                           {"wrist" + tag, wrist},
-                                           {"hip" + tag, hip},
-                                           {"knee" + tag, knee},
-                                           {"ankle" + tag, ankle},
-                                           {"toe" + tag, toe}});
+    const std::array<Vec2, 3> arm = BuildArm(f, s, sigma);
+    const std::array<Vec2, 4> leg = BuildLeg(f, s, sigma);
+    pose.joints.insert(pose.joints.end(), {{"shoulder" + tag, arm[0]},
+                                           {"elbow" + tag, arm[1]},
+                                           {"wrist" + tag, arm[2]},
+                                           {"hip" + tag, leg[0]},
+                                           {"knee" + tag, leg[1]},
+                                           {"ankle" + tag, leg[2]},
+                                           {"toe" + tag, leg[3]}});
   }
-
-  using enum Part;
-  const std::array<Part, kPartCount> side_order = {
-      kUpperArm1, kLowerArm1, kHand1,     kUpperLeg1, kLowerLeg1, kFoot1,     kPelvis,    kTorso,
-      kNeck,      kHead,      kUpperLeg0, kLowerLeg0, kFoot0,     kUpperArm0, kLowerArm0, kHand0};
-  const std::array<Part, kPartCount> front_order = {
-      kUpperLeg1, kLowerLeg1, kFoot1,     kUpperLeg0, kLowerLeg0, kFoot0, kUpperArm1, kLowerArm1,
-      kHand1,     kUpperArm0, kLowerArm0, kHand0,     kPelvis,    kTorso, kNeck,      kHead};
-  const auto& order = front ? front_order : side_order;
-  for (int k = 0; k < kPartCount; ++k) pose.back_to_front[k] = static_cast<int>(order[k]);
+  SetDrawingOrder(f.front, &pose);
   return pose;
 }
 

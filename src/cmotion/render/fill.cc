@@ -236,6 +236,75 @@ class Completion {
   cv::Mat index_;
 };
 
+// The pyramid: image (CV_32FC3) and hole (0/1) halved until the hole is
+// shallow (its deepest point within coarsest_depth) or the image small.
+void BuildPyramid(const cv::Mat& image, const cv::Mat& binary, const FillOptions& options,
+                  std::vector<cv::Mat>* images, std::vector<cv::Mat>* holes) {
+  const int r = options.radius;
+  cv::Mat depth;
+  cv::distanceTransform(binary, depth, cv::DIST_L2, 3);
+  double deepest = 0;
+  cv::minMaxLoc(depth, nullptr, &deepest);
+  images->assign(1, cv::Mat());
+  holes->assign(1, binary / 255);
+  image.convertTo((*images)[0], CV_32FC3);
+  while (deepest > options.coarsest_depth &&
+         std::min(images->back().cols, images->back().rows) / 2 >= 4 * (2 * r + 1)) {
+    cv::Mat half_image, half_hole;
+    Halve(images->back(), holes->back(), &half_image, &half_hole);
+    images->push_back(half_image);
+    holes->push_back(half_hole);
+    deepest /= 2;
+  }
+}
+
+// A level's start: its image with the hole smoothly inpainted (the
+// coarsest) or taken from the coarser level's completion, enlarged.
+cv::Mat StartLevel(const cv::Mat& image, const cv::Mat& h, const cv::Mat& filled) {
+  cv::Mat start = image.clone();
+  if (filled.empty()) {
+    cv::Mat bytes, smooth;
+    start.convertTo(bytes, CV_8UC3);
+    cv::inpaint(bytes, h * 255, smooth, 3, cv::INPAINT_TELEA);
+    smooth.convertTo(start, CV_32FC3);
+  } else {
+    cv::Mat up;
+    cv::resize(filled, up, start.size(), 0, 0, cv::INTER_LINEAR);
+    up.copyTo(start, h);
+  }
+  return start;
+}
+
+// One level completed from `start`, in `starts` attempts (from several
+// random starts at the coarsest level: the completion whose patches match
+// best is kept, for where a pattern's phase is taken matters there, and it
+// is cheap), `rounds` rounds of matching and voting each. The matches and
+// the filled image go on to the next level. False when the level has no
+// source patches.
+bool CompleteLevel(const cv::Mat& start, const cv::Mat& h, int rounds, int starts,
+                   const FillOptions& options, std::mt19937_64* random, cv::Mat* matches,
+                   cv::Mat* filled) {
+  const int r = options.radius;
+  double best = std::numeric_limits<double>::max();
+  for (int attempt = 0; attempt < starts; ++attempt) {
+    Level level = MakeLevel(start, h, r);
+    if (level.sources.empty()) return false;
+    Completion completion(&level, r, random);
+    completion.Start(*matches);
+    for (int round = 0; round < rounds; ++round) {
+      completion.Match(options.passes);
+      completion.Vote();
+    }
+    const double total = completion.TotalDistance();
+    if (total < best) {
+      best = total;
+      *matches = completion.Matches();
+      *filled = level.image(cv::Rect(r, r, level.size.width, level.size.height)).clone();
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 cv::Mat FillHole(const cv::Mat& image, const cv::Mat& hole, const FillOptions& options) {
@@ -243,25 +312,10 @@ cv::Mat FillHole(const cv::Mat& image, const cv::Mat& hole, const FillOptions& o
   CMOTION_CHECK_EQ(image.type(), CV_8UC3);
   CMOTION_CHECK_EQ(hole.type(), CV_8UC1);
   CMOTION_CHECK(image.size() == hole.size());
-  const int r = options.radius;
   cv::Mat binary = hole != 0;
   if (cv::countNonZero(binary) == 0) return image.clone();
-
-  // The pyramid: halved until the hole is shallow or the image small.
-  cv::Mat depth;
-  cv::distanceTransform(binary, depth, cv::DIST_L2, 3);
-  double deepest = 0;
-  cv::minMaxLoc(depth, nullptr, &deepest);
-  std::vector<cv::Mat> images(1), holes(1, binary / 255);
-  image.convertTo(images[0], CV_32FC3);
-  while (deepest > options.coarsest_depth &&
-         std::min(images.back().cols, images.back().rows) / 2 >= 4 * (2 * r + 1)) {
-    cv::Mat half_image, half_hole;
-    Halve(images.back(), holes.back(), &half_image, &half_hole);
-    images.push_back(half_image);
-    holes.push_back(half_hole);
-    deepest /= 2;
-  }
+  std::vector<cv::Mat> images, holes;
+  BuildPyramid(image, binary, options, &images, &holes);
 
   std::mt19937_64 random(options.seed);
   cv::Mat filled, matches;
@@ -273,46 +327,17 @@ cv::Mat FillHole(const cv::Mat& image, const cv::Mat& hole, const FillOptions& o
          cv::countNonZero(holes[static_cast<size_t>(finest)]) > options.most_refined)
     ++finest;
   for (int l = levels - 1; l >= finest; --l) {
-    cv::Mat start = images[static_cast<size_t>(l)].clone();
     const cv::Mat& h = holes[static_cast<size_t>(l)];
-    if (filled.empty()) {
-      cv::Mat bytes, smooth;
-      start.convertTo(bytes, CV_8UC3);
-      cv::inpaint(bytes, h * 255, smooth, 3, cv::INPAINT_TELEA);
-      smooth.convertTo(start, CV_32FC3);
-    } else {
-      cv::Mat up;
-      cv::resize(filled, up, start.size(), 0, 0, cv::INTER_LINEAR);
-      up.copyTo(start, h);
-    }
+    const cv::Mat start = StartLevel(images[static_cast<size_t>(l)], h, filled);
     const int rounds = levels == 1
                            ? options.fine_rounds
                            : options.fine_rounds +
                                  (options.coarse_rounds - options.fine_rounds) * l / (levels - 1);
-    // At the coarsest level, from several random starts: the completion
-    // whose patches match best is kept (where a pattern's phase is taken
-    // matters there, and it is cheap).
     const int starts = filled.empty() ? options.starts : 1;
-    double best = std::numeric_limits<double>::max();
-    for (int attempt = 0; attempt < starts; ++attempt) {
-      Level level = MakeLevel(start, h, r);
-      if (level.sources.empty()) {
-        cv::Mat out;
-        cv::inpaint(image, binary, out, 5, cv::INPAINT_TELEA);
-        return out;
-      }
-      Completion completion(&level, r, &random);
-      completion.Start(matches);
-      for (int round = 0; round < rounds; ++round) {
-        completion.Match(options.passes);
-        completion.Vote();
-      }
-      const double total = completion.TotalDistance();
-      if (total < best) {
-        best = total;
-        matches = completion.Matches();
-        filled = level.image(cv::Rect(r, r, level.size.width, level.size.height)).clone();
-      }
+    if (!CompleteLevel(start, h, rounds, starts, options, &random, &matches, &filled)) {
+      cv::Mat out;
+      cv::inpaint(image, binary, out, 5, cv::INPAINT_TELEA);
+      return out;
     }
   }
   if (finest > 0) cv::resize(filled, filled, image.size(), 0, 0, cv::INTER_LINEAR);

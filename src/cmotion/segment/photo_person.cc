@@ -115,71 +115,59 @@ std::vector<PersonDetection> DetectPeople(const cv::Mat& bgr, const DetectOption
   return out;
 }
 
-PersonCut CutPerson(const cv::Mat& bgr, cv::Rect box, const CutOptions& options) {
-  CMOTION_CHECK(bgr.type() == CV_8UC3 && !bgr.empty());
-  PersonCut cut;
-  box &= cv::Rect(0, 0, bgr.cols, bgr.rows);
-  if (box.width < 8 || box.height < 8) {
-    cut.problem = "the box is smaller than 8x8 inside the photo";
-    return cut;
-  }
-  const double s =
-      std::min(1.0, static_cast<double>(options.max_side) / std::max(bgr.cols, bgr.rows));
+namespace {
+
+// GrabCut at the working scale, iterated: its labels and models, and the
+// foreground bit of the labels after the last iteration.
+struct GrabCutState {
   cv::Mat work;
-  if (s < 1)
-    cv::resize(bgr, work, cv::Size(), s, s, cv::INTER_AREA);
-  else
-    work = bgr;
-  cv::Rect r = Scaled(box, s) & cv::Rect(0, 0, work.cols, work.rows);
-  // A box that touches the photo's edge leaves GrabCut no background on
-  // that side; it still has the rest.
+  cv::Rect r;
   cv::Mat labels, bg_model, fg_model;
-  cv::grabCut(work, labels, r, bg_model, fg_model, 1, cv::GC_INIT_WITH_RECT);
-  cut.iterations = 1;
-  cv::Mat previous = (labels & 1);
-  // One GrabCut iteration after another until few pixels change.
-  const auto iterate = [&](int most) {
-    for (int k = 0; k < most; ++k) {
-      cv::grabCut(work, labels, r, bg_model, fg_model, 1, cv::GC_EVAL);
-      ++cut.iterations;
-      const cv::Mat now = (labels & 1);
-      const double changed = cv::countNonZero(now != previous);
-      previous = now;
-      if (changed < options.stable * r.area()) break;
-    }
-  };
-  iterate(options.max_iterations - 1);
-  // Where the box runs along the photo's edge GrabCut has seen no
-  // background beyond it, and the scene there (a wall, the grass) leaks
-  // into the person. A strip along that edge is background, and the cut is
-  // iterated again: a person is rarely cut by the frame exactly there.
-  {
-    const int sx = std::max(2, r.width / 25), sy = std::max(2, r.height / 40);
-    std::vector<cv::Rect> strips;
-    if (r.x <= 1) strips.emplace_back(r.x, r.y, sx, r.height);
-    if (r.br().x >= work.cols - 1) strips.emplace_back(r.br().x - sx, r.y, sx, r.height);
-    if (r.y <= 1) strips.emplace_back(r.x, r.y, r.width, sy);
-    if (r.br().y >= work.rows - 1) strips.emplace_back(r.x, r.br().y - sy, r.width, sy);
-    if (!strips.empty()) {
-      const cv::Mat before = previous.clone();
-      for (const cv::Rect& strip : strips) labels(strip).setTo(cv::GC_BGD);
-      iterate(options.max_iterations);
-      cut.edge_strips = static_cast<int>(strips.size());
-      // The person gone with the strip (clothes of the leak's colours, a
-      // grey photo): the cut before it is kept.
-      if (cv::countNonZero(previous) < 0.25 * cv::countNonZero(before)) {
-        previous = before;
-        cut.edge_strips = 0;
-      }
-    }
+  cv::Mat previous;
+};
+
+// One GrabCut iteration after another, at most `most`, until few pixels
+// change.
+void Iterate(GrabCutState* g, int most, const CutOptions& options, PersonCut* cut) {
+  for (int k = 0; k < most; ++k) {
+    cv::grabCut(g->work, g->labels, g->r, g->bg_model, g->fg_model, 1, cv::GC_EVAL);
+    ++cut->iterations;
+    const cv::Mat now = (g->labels & 1);
+    const double changed = cv::countNonZero(now != g->previous);
+    g->previous = now;
+    if (changed < options.stable * g->r.area()) break;
   }
-  cv::Mat fg = previous * 255;  // GC_FGD (1) and GC_PR_FGD (3) have bit 0 set
-  if (s < 1) {
-    cv::resize(fg, fg, bgr.size(), 0, 0, cv::INTER_LINEAR);
-    fg = fg > 127;
+}
+
+// Where the box runs along the photo's edge GrabCut has seen no
+// background beyond it, and the scene there (a wall, the grass) leaks
+// into the person. A strip along that edge is background, and the cut is
+// iterated again: a person is rarely cut by the frame exactly there.
+void CutEdgeStrips(GrabCutState* g, const CutOptions& options, PersonCut* cut) {
+  const cv::Rect& r = g->r;
+  const int sx = std::max(2, r.width / 25), sy = std::max(2, r.height / 40);
+  std::vector<cv::Rect> strips;
+  if (r.x <= 1) strips.emplace_back(r.x, r.y, sx, r.height);
+  if (r.br().x >= g->work.cols - 1) strips.emplace_back(r.br().x - sx, r.y, sx, r.height);
+  if (r.y <= 1) strips.emplace_back(r.x, r.y, r.width, sy);
+  if (r.br().y >= g->work.rows - 1) strips.emplace_back(r.x, r.br().y - sy, r.width, sy);
+  if (strips.empty()) return;
+  const cv::Mat before = g->previous.clone();
+  for (const cv::Rect& strip : strips) g->labels(strip).setTo(cv::GC_BGD);
+  Iterate(g, options.max_iterations, options, cut);
+  cut->edge_strips = static_cast<int>(strips.size());
+  // The person gone with the strip (clothes of the leak's colours, a grey
+  // photo): the cut before it is kept.
+  if (cv::countNonZero(g->previous) < 0.25 * cv::countNonZero(before)) {
+    g->previous = before;
+    cut->edge_strips = 0;
   }
-  // The component touching the box's middle: its centre column, the middle
-  // half of its height.
+}
+
+// The component of `fg` touching the box's middle (its centre column, the
+// middle half of its height), the largest if several, holes filled; empty
+// with *problem set when there is none.
+cv::Mat MiddleComponent(const cv::Mat& fg, const cv::Rect& box, std::string* problem) {
   cv::Mat comp_labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(fg, comp_labels, stats, centroids, 8);
   std::vector<int> touching(n, 0);
@@ -197,14 +185,49 @@ PersonCut CutPerson(const cv::Mat& bgr, cv::Rect box, const CutOptions& options)
       best = c;
   }
   if (best == 0) {
-    cut.problem = n > 1 ? "GrabCut's person does not touch the box's middle"
-                        : "GrabCut found nothing in the box";
-    return cut;
+    *problem = n > 1 ? "GrabCut's person does not touch the box's middle"
+                     : "GrabCut found nothing in the box";
+    return cv::Mat();
   }
   cv::Mat mask = comp_labels == best;
   std::vector<std::vector<cv::Point>> outer;
   cv::findContours(mask.clone(), outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   cv::drawContours(mask, outer, -1, cv::Scalar(255), cv::FILLED);
+  return mask;
+}
+
+}  // namespace
+
+PersonCut CutPerson(const cv::Mat& bgr, cv::Rect box, const CutOptions& options) {
+  CMOTION_CHECK(bgr.type() == CV_8UC3 && !bgr.empty());
+  PersonCut cut;
+  box &= cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (box.width < 8 || box.height < 8) {
+    cut.problem = "the box is smaller than 8x8 inside the photo";
+    return cut;
+  }
+  const double s =
+      std::min(1.0, static_cast<double>(options.max_side) / std::max(bgr.cols, bgr.rows));
+  GrabCutState g;
+  if (s < 1)
+    cv::resize(bgr, g.work, cv::Size(), s, s, cv::INTER_AREA);
+  else
+    g.work = bgr;
+  g.r = Scaled(box, s) & cv::Rect(0, 0, g.work.cols, g.work.rows);
+  // A box that touches the photo's edge leaves GrabCut no background on
+  // that side; it still has the rest.
+  cv::grabCut(g.work, g.labels, g.r, g.bg_model, g.fg_model, 1, cv::GC_INIT_WITH_RECT);
+  cut.iterations = 1;
+  g.previous = (g.labels & 1);
+  Iterate(&g, options.max_iterations - 1, options, &cut);
+  CutEdgeStrips(&g, options, &cut);
+  cv::Mat fg = g.previous * 255;  // GC_FGD (1) and GC_PR_FGD (3) have bit 0 set
+  if (s < 1) {
+    cv::resize(fg, fg, bgr.size(), 0, 0, cv::INTER_LINEAR);
+    fg = fg > 127;
+  }
+  const cv::Mat mask = MiddleComponent(fg, box, &cut.problem);
+  if (mask.empty()) return cut;
   cut.box_share = static_cast<double>(cv::countNonZero(mask(box))) / box.area();
   if (cut.box_share < options.least) {
     cut.problem = "GrabCut's person covers only " +

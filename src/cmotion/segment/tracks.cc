@@ -89,6 +89,240 @@ double RecentArea(const Live& l) {
   return Median(std::vector<double>(l.areas.begin(), l.areas.end()));
 }
 
+// The foreground's components of at least `min_area` pixels; their labels
+// in *labels.
+std::vector<Component> FindComponents(const cv::Mat& fg, int min_area, cv::Mat* labels) {
+  cv::Mat stats, centroids;
+  const int count = cv::connectedComponentsWithStats(fg > 127, *labels, stats, centroids, 8);
+  std::vector<Component> comps;
+  for (int c = 1; c < count; ++c) {
+    const int area = stats.at<int>(c, cv::CC_STAT_AREA);
+    if (area < min_area) continue;
+    comps.push_back(
+        {cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
+                  stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT)),
+         cv::Point2d(centroids.at<double>(c, 0), centroids.at<double>(c, 1)), area, c});
+  }
+  return comps;
+}
+
+// Candidate links of active track a and component c: score > 0 where the
+// predicted box overlaps the component's, or the predicted centroid lies
+// near it; cover, the share of the predicted box the component covers.
+struct LinkScores {
+  std::vector<std::vector<double>> score, cover;
+};
+LinkScores ScoreLinks(const std::vector<Live>& live, const std::vector<int>& active,
+                      const std::vector<Component>& comps, int t, const TrackAllOptions& options) {
+  const int nc = static_cast<int>(comps.size()), na = static_cast<int>(active.size());
+  LinkScores s{std::vector<std::vector<double>>(na, std::vector<double>(nc, 0)),
+               std::vector<std::vector<double>>(na, std::vector<double>(nc, 0))};
+  for (int a = 0; a < na; ++a) {
+    const Live& l = live[active[a]];
+    const cv::Rect pb = PredictedBox(l, t);
+    const cv::Point2d pc = Predicted(l, t);
+    const double reach = options.max_jump * std::min(3, std::max(1, t - l.moved_at));
+    for (int c = 0; c < nc; ++c) {
+      const double inter = Intersection(pb, comps[c].box);
+      const double overlap = inter / std::max(1, std::min(pb.area(), comps[c].box.area()));
+      const double dist = cv::norm(pc - comps[c].centre);
+      s.cover[a][c] = inter / std::max(1, pb.area());
+      if (overlap > 0.3 || dist < reach) s.score[a][c] = overlap + 1.0 / (1.0 + dist / 10.0);
+    }
+  }
+  return s;
+}
+
+// Which component each active track took and how.
+struct Links {
+  std::vector<int> comp_owner;              // the track a component went to alone
+  std::vector<std::vector<int>> merged_on;  // the tracks sharing a merged component
+  std::vector<int> track_comp;              // each track's component (-1: unseen)
+  std::vector<std::vector<int>> extra;      // each track's split-off pieces
+  bool Free(int c) const { return comp_owner[c] < 0 && merged_on[c].empty(); }
+  bool Merged(int c) const { return !merged_on[c].empty(); }
+};
+
+// Merges: a component over most of the predicted boxes of two or more
+// tracks (side by side, or one in front of the other).
+void FindMerges(const LinkScores& s, const std::vector<Live>& live, const std::vector<int>& active,
+                const std::vector<Component>& comps, Links* links) {
+  for (int c = 0; c < static_cast<int>(comps.size()); ++c) {
+    std::vector<int> on;
+    for (int a = 0; a < static_cast<int>(active.size()); ++a) {
+      // A fragment's track (a hand, a foot) is not a person merging.
+      const bool whole = RecentArea(live[active[a]]) >= 0.2 * comps[c].area;
+      if (s.score[a][c] > 0 && s.cover[a][c] > 0.5 && whole) on.push_back(a);
+    }
+    if (on.size() < 2) continue;
+    links->merged_on[c] = on;
+    for (int a : on) links->track_comp[a] = c;
+  }
+}
+
+// One to one, best links first.
+void LinkOneToOne(const LinkScores& s, Links* links) {
+  struct Link {
+    double s;
+    int a, c;
+  };
+  std::vector<Link> order;
+  const int na = static_cast<int>(s.score.size());
+  for (int a = 0; a < na; ++a) {
+    for (int c = 0; c < static_cast<int>(s.score[a].size()); ++c) {
+      if (s.score[a][c] > 0) order.push_back({s.score[a][c], a, c});
+    }
+  }
+  std::sort(order.begin(), order.end(), [](const Link& x, const Link& y) {
+    return x.s != y.s ? x.s > y.s : (x.a != y.a ? x.a < y.a : x.c < y.c);
+  });
+  for (const Link& link : order) {
+    if (links->track_comp[link.a] >= 0 || links->comp_owner[link.c] >= 0 || links->Merged(link.c))
+      continue;
+    links->track_comp[link.a] = link.c;
+    links->comp_owner[link.c] = link.a;
+  }
+}
+
+// Splits: a left-over component inside a linked track's predicted box
+// (grown by a fifth across and a tenth up and down: an occluder cuts the
+// person in two).
+void FindSplits(const LinkScores& s, const std::vector<Live>& live, const std::vector<int>& active,
+                const std::vector<Component>& comps, int t, Links* links) {
+  for (int c = 0; c < static_cast<int>(comps.size()); ++c) {
+    if (!links->Free(c)) continue;
+    int best = -1;
+    double best_score = 0;
+    for (int a = 0; a < static_cast<int>(active.size()); ++a) {
+      const int own = links->track_comp[a];
+      if (own < 0 || links->Merged(own) || s.score[a][c] <= 0) continue;
+      const cv::Rect pb = PredictedBox(live[active[a]], t);
+      const cv::Rect grown(pb.x - pb.width / 5, pb.y - pb.height / 10, pb.width * 7 / 5,
+                           pb.height * 6 / 5);
+      const double inside = Intersection(grown, comps[c].box) / comps[c].box.area();
+      if (inside >= 0.7 && s.score[a][c] > best_score) best_score = s.score[a][c], best = a;
+    }
+    if (best >= 0) {
+      links->extra[best].push_back(c);
+      links->comp_owner[c] = best;
+    }
+  }
+}
+
+// A single (non-merged) sighting of a track: why it is not clean (empty:
+// clean), from the first rule that holds.
+std::string SightingFlaw(const Live& l, const Union& person, bool split, int t, cv::Size frame,
+                         const TrackAllOptions& options, bool* odd_area) {
+  const cv::Rect& box = person.box;
+  const double recent = RecentArea(l);
+  const double jump = cv::norm(person.centre - Predicted(l, t));
+  *odd_area = l.areas.size() >= 3 && (person.area > options.area_jump * recent ||
+                                      person.area * options.area_jump < recent);
+  if (split) return "split";
+  if (box.width > options.group_aspect * box.height) return "group";
+  if (AtBorder(box, frame, options.border)) return "border";
+  if (jump > options.max_jump) return "position jump";
+  if (*odd_area) return "area jump";
+  return "";
+}
+
+// The motion follows every single sighting; the recent areas only the
+// clean ones (or a new size that has lasted).
+void FollowSighting(const Union& person, bool clean, bool odd_area, int t,
+                    const TrackAllOptions& options, Live* l) {
+  const int dt = std::max(1, t - l->moved_at);
+  const cv::Point2d v = (person.centre - l->centre) * (1.0 / dt);
+  l->velocity = l->track.frames.empty() ? cv::Point2d(0, 0) : 0.5 * l->velocity + 0.5 * v;
+  l->centre = person.centre;
+  l->box = person.box;
+  l->moved_at = t;
+  l->odd_areas = odd_area ? l->odd_areas + 1 : 0;
+  if (clean || l->odd_areas > 2 * options.max_missed) {
+    l->areas.push_back(person.area);
+    if (l->areas.size() > 5) l->areas.pop_front();
+    if (!clean) l->odd_areas = 0;
+  }
+}
+
+// Active track a's frame t: unseen, merged, or its component with the
+// pieces split off it.
+void RecordFrame(int a, const Links& links, const std::vector<Component>& comps,
+                 const cv::Mat& labels, int t, cv::Size frame, const TrackAllOptions& options,
+                 Live* l) {
+  const int c = links.track_comp[a];
+  TrackFrame f;
+  if (c < 0) {
+    f.flaw = "unseen";
+    l->track.frames.push_back(f);
+    if (t - l->seen_at > options.max_missed) l->ended = true;
+    return;
+  }
+  l->seen_at = t;
+  if (links.Merged(c)) {
+    f.box = comps[c].box;
+    f.mask = ComponentMask(labels, {comps[c].label}, f.box);
+    f.flaw = "merged";
+    l->track.frames.push_back(f);
+    return;
+  }
+  Union person;
+  person.Add(comps[c]);
+  for (int e : links.extra[a]) person.Add(comps[e]);
+  f.box = person.box;
+  f.mask = ComponentMask(labels, person.labels, person.box);
+  bool odd_area = false;
+  f.flaw = SightingFlaw(*l, person, !links.extra[a].empty(), t, frame, options, &odd_area);
+  FollowSighting(person, f.clean(), odd_area, t, options, l);
+  l->track.frames.push_back(f);
+}
+
+// The left-over components in groups: pieces one above the other (their
+// columns overlapping, the gap between them small) are one person cut by
+// the foreground's holes. Each component's group root.
+std::vector<int> GroupLeftOvers(const std::vector<Component>& comps, const Links& links) {
+  const int nc = static_cast<int>(comps.size());
+  std::vector<int> group(nc);
+  for (int c = 0; c < nc; ++c) group[c] = c;
+  const auto root = [&group](int c) {
+    while (group[c] != c) c = group[c] = group[group[c]];
+    return c;
+  };
+  for (int c = 0; c < nc; ++c) {
+    for (int d = c + 1; d < nc; ++d) {
+      if (!links.Free(c) || !links.Free(d)) continue;
+      const cv::Rect& p = comps[c].box;
+      const cv::Rect& q = comps[d].box;
+      const int cols = std::min(p.br().x, q.br().x) - std::max(p.x, q.x);
+      const int gap = std::max(p.y, q.y) - std::min(p.br().y, q.br().y);
+      if (cols > 0.5 * std::min(p.width, q.width) && gap < 0.25 * std::max(p.height, q.height))
+        group[root(d)] = root(c);
+    }
+  }
+  for (int c = 0; c < nc; ++c) group[c] = root(c);
+  return group;
+}
+
+// A new track from one group of left-over components, first seen at t.
+Live StartTrack(const Union& person, const cv::Mat& labels, int id, int t, cv::Size frame,
+                const TrackAllOptions& options) {
+  Live l;
+  l.track.id = id;
+  l.track.first = t;
+  l.box = person.box;
+  l.centre = person.centre;
+  l.moved_at = l.seen_at = t;
+  TrackFrame f;
+  f.box = person.box;
+  f.mask = ComponentMask(labels, person.labels, f.box);
+  if (AtBorder(f.box, frame, options.border))
+    f.flaw = "border";
+  else if (f.box.width > options.group_aspect * f.box.height)
+    f.flaw = "group";
+  l.areas.push_back(person.area);
+  l.track.frames.push_back(f);
+  return l;
+}
+
 }  // namespace
 
 void TrackAllOptions::Check() const {
@@ -153,203 +387,35 @@ PersonTracker::~PersonTracker() = default;
 void PersonTracker::Add(const cv::Mat& fg) {
   const TrackAllOptions& options = impl_->options;
   std::vector<Live>& live = impl_->live;
-  int& next_id = impl_->next_id;
   if (impl_->size.area() == 0) impl_->size = fg.size();
   CMOTION_CHECK(fg.type() == CV_8UC1 && fg.size() == impl_->size);
   const int t = impl_->t++;
-  {
-    cv::Mat labels, stats, centroids;
-    const int count = cv::connectedComponentsWithStats(fg > 127, labels, stats, centroids, 8);
-    std::vector<Component> comps;
-    for (int c = 1; c < count; ++c) {
-      const int area = stats.at<int>(c, cv::CC_STAT_AREA);
-      if (area < options.min_area) continue;
-      comps.push_back(
-          {cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
-                    stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT)),
-           cv::Point2d(centroids.at<double>(c, 0), centroids.at<double>(c, 1)), area, c});
+  cv::Mat labels;
+  const std::vector<Component> comps = FindComponents(fg, options.min_area, &labels);
+  std::vector<int> active;
+  for (std::size_t i = 0; i < live.size(); ++i) {
+    if (!live[i].ended) active.push_back(static_cast<int>(i));
+  }
+  const int nc = static_cast<int>(comps.size()), na = static_cast<int>(active.size());
+  // Link the live tracks to the components: merges, one to one, splits.
+  const LinkScores scores = ScoreLinks(live, active, comps, t, options);
+  Links links{std::vector<int>(nc, -1), std::vector<std::vector<int>>(nc), std::vector<int>(na, -1),
+              std::vector<std::vector<int>>(na)};
+  FindMerges(scores, live, active, comps, &links);
+  LinkOneToOne(scores, &links);
+  FindSplits(scores, live, active, comps, t, &links);
+  for (int a = 0; a < na; ++a) {
+    RecordFrame(a, links, comps, labels, t, fg.size(), options, &live[active[a]]);
+  }
+  // Left-over components start tracks, a group of pieces one track.
+  const std::vector<int> group = GroupLeftOvers(comps, links);
+  for (int c = 0; c < nc; ++c) {
+    if (!links.Free(c) || group[c] != c) continue;
+    Union person;
+    for (int d = 0; d < nc; ++d) {
+      if (links.Free(d) && group[d] == c) person.Add(comps[d]);
     }
-    // Candidate links: the predicted box overlaps the component's, or the
-    // predicted centroid lies near it.
-    std::vector<int> active;
-    for (std::size_t i = 0; i < live.size(); ++i) {
-      if (!live[i].ended) active.push_back(static_cast<int>(i));
-    }
-    const int nc = static_cast<int>(comps.size()), na = static_cast<int>(active.size());
-    std::vector<std::vector<double>> score(na, std::vector<double>(nc, 0));
-    std::vector<std::vector<double>> cover(na, std::vector<double>(nc, 0));  // of the track's box
-    for (int a = 0; a < na; ++a) {
-      const Live& l = live[active[a]];
-      const cv::Rect pb = PredictedBox(l, t);
-      const cv::Point2d pc = Predicted(l, t);
-      const double reach = options.max_jump * std::min(3, std::max(1, t - l.moved_at));
-      for (int c = 0; c < nc; ++c) {
-        const double inter = Intersection(pb, comps[c].box);
-        const double overlap = inter / std::max(1, std::min(pb.area(), comps[c].box.area()));
-        const double dist = cv::norm(pc - comps[c].centre);
-        cover[a][c] = inter / std::max(1, pb.area());
-        if (overlap > 0.3 || dist < reach) score[a][c] = overlap + 1.0 / (1.0 + dist / 10.0);
-      }
-    }
-    std::vector<int> comp_owner(nc, -1);          // the track a component went to alone
-    std::vector<std::vector<int>> merged_on(nc);  // the tracks sharing a merged component
-    std::vector<int> track_comp(na, -1);
-    // Merges: a component over most of the predicted boxes of two or more
-    // tracks (side by side, or one in front of the other).
-    for (int c = 0; c < nc; ++c) {
-      std::vector<int> on;
-      for (int a = 0; a < na; ++a) {
-        // A fragment's track (a hand, a foot) is not a person merging.
-        const bool whole = RecentArea(live[active[a]]) >= 0.2 * comps[c].area;
-        if (score[a][c] > 0 && cover[a][c] > 0.5 && whole) on.push_back(a);
-      }
-      if (on.size() < 2) continue;
-      merged_on[c] = on;
-      for (int a : on) track_comp[a] = c;
-    }
-    // One to one, best links first.
-    struct Link {
-      double s;
-      int a, c;
-    };
-    std::vector<Link> links;
-    for (int a = 0; a < na; ++a) {
-      for (int c = 0; c < nc; ++c) {
-        if (score[a][c] > 0) links.push_back({score[a][c], a, c});
-      }
-    }
-    std::sort(links.begin(), links.end(), [](const Link& x, const Link& y) {
-      return x.s != y.s ? x.s > y.s : (x.a != y.a ? x.a < y.a : x.c < y.c);
-    });
-    for (const Link& link : links) {
-      if (track_comp[link.a] >= 0 || comp_owner[link.c] >= 0 || !merged_on[link.c].empty())
-        continue;
-      track_comp[link.a] = link.c;
-      comp_owner[link.c] = link.a;
-    }
-    // Splits: a left-over component inside a linked track's predicted box
-    // (an occluder cuts the person in two).
-    std::vector<std::vector<int>> extra(na);
-    for (int c = 0; c < nc; ++c) {
-      if (comp_owner[c] >= 0 || !merged_on[c].empty()) continue;
-      int best = -1;
-      double best_score = 0;
-      for (int a = 0; a < na; ++a) {
-        if (track_comp[a] < 0 || !merged_on[track_comp[a]].empty() || score[a][c] <= 0) continue;
-        const cv::Rect pb = PredictedBox(live[active[a]], t);
-        const cv::Rect grown(pb.x - pb.width / 5, pb.y - pb.height / 10, pb.width * 7 / 5,
-                             pb.height * 6 / 5);
-        const double inside = Intersection(grown, comps[c].box) / comps[c].box.area();
-        if (inside >= 0.7 && score[a][c] > best_score) best_score = score[a][c], best = a;
-      }
-      if (best >= 0) {
-        extra[best].push_back(c);
-        comp_owner[c] = best;
-      }
-    }
-    // Record each active track's frame.
-    for (int a = 0; a < na; ++a) {
-      Live& l = live[active[a]];
-      const int c = track_comp[a];
-      TrackFrame f;
-      if (c < 0) {
-        f.flaw = "unseen";
-        l.track.frames.push_back(f);
-        if (t - l.seen_at > options.max_missed) l.ended = true;
-        continue;
-      }
-      l.seen_at = t;
-      if (!merged_on[c].empty()) {
-        f.box = comps[c].box;
-        f.mask = ComponentMask(labels, {comps[c].label}, f.box);
-        f.flaw = "merged";
-        l.track.frames.push_back(f);
-        continue;
-      }
-      Union person;
-      person.Add(comps[c]);
-      for (int e : extra[a]) person.Add(comps[e]);
-      const cv::Rect box = person.box;
-      const double area = person.area;
-      const cv::Point2d centre = person.centre;
-      f.box = box;
-      f.mask = ComponentMask(labels, person.labels, box);
-      const double recent = RecentArea(l);
-      const double jump = cv::norm(centre - Predicted(l, t));
-      const bool at_border = AtBorder(box, fg.size(), options.border);
-      const bool odd_area = l.areas.size() >= 3 && (area > options.area_jump * recent ||
-                                                    area * options.area_jump < recent);
-      if (!extra[a].empty())
-        f.flaw = "split";
-      else if (box.width > options.group_aspect * box.height)
-        f.flaw = "group";
-      else if (at_border)
-        f.flaw = "border";
-      else if (jump > options.max_jump)
-        f.flaw = "position jump";
-      else if (odd_area)
-        f.flaw = "area jump";
-      // The motion follows every single (non-merged) sighting.
-      const int dt = std::max(1, t - l.moved_at);
-      const cv::Point2d v = (centre - l.centre) * (1.0 / dt);
-      l.velocity = l.track.frames.empty() ? cv::Point2d(0, 0) : 0.5 * l.velocity + 0.5 * v;
-      l.centre = centre;
-      l.box = box;
-      l.moved_at = t;
-      l.odd_areas = odd_area ? l.odd_areas + 1 : 0;
-      if (f.clean() || l.odd_areas > 2 * options.max_missed) {
-        l.areas.push_back(area);
-        if (l.areas.size() > 5) l.areas.pop_front();
-        if (!f.clean()) l.odd_areas = 0;
-      }
-      l.track.frames.push_back(f);
-    }
-    // Left-over components start tracks; pieces one above the other (their
-    // columns overlapping, the gap between them small) are one person cut
-    // by the foreground's holes.
-    std::vector<int> group(nc);
-    for (int c = 0; c < nc; ++c) group[c] = c;
-    const auto root = [&group](int c) {
-      while (group[c] != c) c = group[c] = group[group[c]];
-      return c;
-    };
-    for (int c = 0; c < nc; ++c) {
-      for (int d = c + 1; d < nc; ++d) {
-        if (comp_owner[c] >= 0 || comp_owner[d] >= 0 || !merged_on[c].empty() ||
-            !merged_on[d].empty())
-          continue;
-        const cv::Rect& p = comps[c].box;
-        const cv::Rect& q = comps[d].box;
-        const int cols = std::min(p.br().x, q.br().x) - std::max(p.x, q.x);
-        const int gap = std::max(p.y, q.y) - std::min(p.br().y, q.br().y);
-        if (cols > 0.5 * std::min(p.width, q.width) && gap < 0.25 * std::max(p.height, q.height))
-          group[root(d)] = root(c);
-      }
-    }
-    for (int c = 0; c < nc; ++c) {
-      if (comp_owner[c] >= 0 || !merged_on[c].empty() || root(c) != c) continue;
-      Union person;
-      for (int d = 0; d < nc; ++d) {
-        if (comp_owner[d] < 0 && merged_on[d].empty() && root(d) == c) person.Add(comps[d]);
-      }
-      Live l;
-      l.track.id = next_id++;
-      l.track.first = t;
-      l.box = person.box;
-      l.centre = person.centre;
-      l.moved_at = l.seen_at = t;
-      TrackFrame f;
-      f.box = person.box;
-      f.mask = ComponentMask(labels, person.labels, f.box);
-      const double area = person.area;
-      if (AtBorder(f.box, fg.size(), options.border))
-        f.flaw = "border";
-      else if (f.box.width > options.group_aspect * f.box.height)
-        f.flaw = "group";
-      l.areas.push_back(area);
-      l.track.frames.push_back(f);
-      live.push_back(std::move(l));
-    }
+    live.push_back(StartTrack(person, labels, impl_->next_id++, t, fg.size(), options));
   }
 }
 
