@@ -87,9 +87,8 @@ void WritePlot(const std::filesystem::path& file, const std::string& title,
   WritePng(file, canvas);
 }
 
-// The paper's Table I beside ours, then animate end to end.
-int RunTable(int repetitions, int threads, int frames, bool scaling, const std::string& plots) {
-  cv::setNumThreads(1);
+// The paper's Table I beside ours (medians of `repetitions` runs).
+void PrintTableOne(int repetitions) {
   SpeedTableOptions options;
   options.repetitions = repetitions;
   std::printf(
@@ -116,8 +115,17 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
         r.cmc_shared[2], 1000 * p.lle, 1000 * p.lle / r.cmc_shared[2], r.oms, 1000 * p.oms,
         1000 * p.oms / r.oms, r.oms_plain);
   }
-  const cv::Size size(556, 818);
-  const int runs = std::max(1, repetitions / 2);
+}
+
+// The animate runs' timings: none (one thread), the stages' own costs;
+// mp4 (the most threads), the encoder's share.
+struct EndToEndRuns {
+  EndToEndRun plain, video;
+};
+
+// animate end to end at `size` with each output and thread count.
+EndToEndRuns PrintAnimateEndToEnd(cv::Size size, int frames, int runs,
+                                  const std::vector<int>& counts) {
   std::printf(
       "\nanimate end to end at %dx%d, a %d-frame reference in memory; the frames handed to a "
       "sink that keeps nothing (none) or written to a temporary folder of PNGs or .mp4; medians "
@@ -125,10 +133,7 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
       size.width, size.height, frames, runs);
   std::printf("%-7s %7s %7s %7s %9s %14s %9s %6s %11s %7s\n", "output", "threads", "total", "f/s",
               "contours", "correspondence", "manifold", "mesh", "background", "frames");
-  std::vector<int> counts = {1};
-  if (ThreadCount(threads) > 1) counts.push_back(ThreadCount(threads));
-  EndToEndRun plain;  // none, one thread: the stages' own costs
-  EndToEndRun video;  // mp4, the most threads: the encoder's share
+  EndToEndRun plain, video;
   for (const char* output : {"none", "folder", "mp4"}) {
     double one = 0;
     for (int t : counts) {
@@ -144,6 +149,11 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
       std::printf("\n");
     }
   }
+  return {plain, video};
+}
+
+// The stages' costs: once per run, and per frame.
+void PrintStages(const EndToEndRun& plain, const EndToEndRun& video) {
   const auto per_frame = [](const EndToEndRun& r, double seconds) {
     return 1e3 * seconds / std::max(1, r.frames);
   };
@@ -160,6 +170,10 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
       per_frame(plain, p.synthesis), per_frame(plain, p.arap_solve), per_frame(plain, p.texture),
       per_frame(plain, p.carve), per_frame(plain, p.check), per_frame(plain, p.composite),
       video.threads, per_frame(video, video.timings.sink));
+}
+
+// repair end to end at `size` with each output and thread count.
+void PrintRepairEndToEnd(cv::Size size, int frames, int runs, const std::vector<int>& counts) {
   const int clip_frames = std::max(frames, 30);  // (a gap needs 29)
   std::printf(
       "\nrepair end to end at %dx%d: a %d-frame clip (a folder of frames and masks) with an "
@@ -176,9 +190,11 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
       std::printf("\n");
     }
   }
-  if (!scaling) return 0;
-  // How the per-frame costs grow with each input, the others as in the
-  // 556 x 818 row.
+}
+
+// How the per-frame costs grow with each input, the others as in the
+// 556 x 818 row; plotted into `plots` unless empty.
+void PrintScaling(int repetitions, const std::string& plots) {
   struct Axis {
     const char* what;
     const char* label;
@@ -211,6 +227,21 @@ int RunTable(int repetitions, int threads, int frames, bool scaling, const std::
     }
   }
   if (!plots.empty()) std::printf("\nplots written to %s\n", plots.c_str());
+}
+
+// The paper's Table I beside ours, then animate and repair end to end, and
+// with `scaling` how the costs grow.
+int RunTable(int repetitions, int threads, int frames, bool scaling, const std::string& plots) {
+  cv::setNumThreads(1);
+  PrintTableOne(repetitions);
+  const cv::Size size(556, 818);
+  const int runs = std::max(1, repetitions / 2);
+  std::vector<int> counts = {1};
+  if (ThreadCount(threads) > 1) counts.push_back(ThreadCount(threads));
+  const EndToEndRuns animate = PrintAnimateEndToEnd(size, frames, runs, counts);
+  PrintStages(animate.plain, animate.video);
+  PrintRepairEndToEnd(size, frames, runs, counts);
+  if (scaling) PrintScaling(repetitions, plots);
   return 0;
 }
 

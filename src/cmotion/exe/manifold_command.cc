@@ -108,6 +108,68 @@ void DrawEmbedding(cv::Mat& panel, const ContourManifold& m) {
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
 }
 
+// The reference's masks, their contours of `points` points chained into
+// trajectories of their own samples.
+std::vector<Points2> ReferenceTrajectories(const std::string& reference, int points, bool quiet) {
+  const MaskSequence masks = ReadMaskFolder(reference);
+  if (masks.masks.size() < 2) throw InputError(reference, "needs at least two masks");
+  ContourOptions co;
+  co.points = points;
+  std::vector<Contour> contours;
+  for (std::size_t k = 0; k < masks.masks.size(); ++k) {
+    contours.push_back(
+        ExtractContour(masks.masks[k], co, reference + "/" + MaskName(masks.indices[k])));
+  }
+  Progress progress("correspondence", static_cast<int>(contours.size()), quiet);
+  std::vector<Points2> traj = ChainTrajectories(contours, {}, ChainMode::kOwnSamples);
+  progress.Finish();
+  return traj;
+}
+
+// Fig. 5: the three panels side by side, a legend below them.
+cv::Mat DrawFigure(const std::vector<Points2>& traj, const ContourManifold& manifold) {
+  cv::Mat canvas(kPanel, 3 * kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat a = canvas(cv::Rect(0, 0, kPanel, kPanel)),
+          b = canvas(cv::Rect(kPanel, 0, kPanel, kPanel)),
+          c = canvas(cv::Rect(2 * kPanel, 0, kPanel, kPanel));
+  DrawTrajectories(a, traj, "(a) trajectories in (x, y, t)");
+  DrawEmbedding(b, manifold);
+  DrawTrajectories(c, manifold.back_projected(), "(c) back-projected trajectories");
+  const int n = manifold.points();
+  DrawLegend(&canvas, canvas.cols, {10, kPanel - kLegend + 4},
+             {{PointColour(0, n), "a contour point's path: point 0 (the top)"},
+              {PointColour(n / 2, n), "point n/2"},
+              {PointColour(n - 1, n), "point n-1, round the contour"},
+              {cv::Scalar(40, 40, 40),
+               "(a), (c): the first and last frames' contours; time "
+               "recedes up and to the right"}});
+  return canvas;
+}
+
+// --json: the embedding, the back-projection and the fit's numbers.
+nlohmann::json ManifoldJson(const ContourManifold& manifold) {
+  nlohmann::json back = nlohmann::json::array();
+  for (const Points2& p : manifold.back_projected()) {
+    nlohmann::json frame = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < p.cols(); ++i) frame.push_back({p(0, i), p(1, i)});
+    back.push_back(frame);
+  }
+  nlohmann::json embedding = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < manifold.embedding().rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index q = 0; q < manifold.embedding().cols(); ++q)
+      row.push_back(manifold.embedding()(r, q));
+    embedding.push_back(row);
+  }
+  const Eigen::VectorXd& objective = manifold.olpp().objective;
+  return {{"frames", manifold.frames()},
+          {"points", manifold.points()},
+          {"kappa", manifold.kappa()},
+          {"objective", std::vector<double>(objective.data(), objective.data() + objective.size())},
+          {"embedding", embedding},
+          {"back_projected", back}};
+}
+
 }  // namespace
 
 int RunManifold(int argc, char** argv) {
@@ -142,65 +204,14 @@ int RunManifold(int argc, char** argv) {
                      "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
   }
   CheckOutputFile(output, {reference});
-  const MaskSequence masks = ReadMaskFolder(reference);
-  if (masks.masks.size() < 2) throw InputError(reference, "needs at least two masks");
-  ContourOptions co;
-  co.points = points;
-  std::vector<Contour> contours;
-  for (std::size_t k = 0; k < masks.masks.size(); ++k) {
-    contours.push_back(
-        ExtractContour(masks.masks[k], co, reference + "/" + MaskName(masks.indices[k])));
-  }
-  Progress progress("correspondence", static_cast<int>(contours.size()), quiet);
-  const std::vector<Points2> traj = ChainTrajectories(contours, {}, ChainMode::kOwnSamples);
-  progress.Finish();
+  const std::vector<Points2> traj = ReferenceTrajectories(reference, points, quiet);
   ContourManifoldOptions mo;
   mo.dims = dims;
   mo.feature = feature == "literal" ? FeatureMap::kLiteral : FeatureMap::kWindow;
   const ContourManifold manifold(traj, mo);
-
-  cv::Mat canvas(kPanel, 3 * kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::Mat a = canvas(cv::Rect(0, 0, kPanel, kPanel)),
-          b = canvas(cv::Rect(kPanel, 0, kPanel, kPanel)),
-          c = canvas(cv::Rect(2 * kPanel, 0, kPanel, kPanel));
-  DrawTrajectories(a, traj, "(a) trajectories in (x, y, t)");
-  DrawEmbedding(b, manifold);
-  DrawTrajectories(c, manifold.back_projected(), "(c) back-projected trajectories");
-  const int n = manifold.points();
-  DrawLegend(&canvas, canvas.cols, {10, kPanel - kLegend + 4},
-             {{PointColour(0, n), "a contour point's path: point 0 (the top)"},
-              {PointColour(n / 2, n), "point n/2"},
-              {PointColour(n - 1, n), "point n-1, round the contour"},
-              {cv::Scalar(40, 40, 40),
-               "(a), (c): the first and last frames' contours; time "
-               "recedes up and to the right"}});
+  const cv::Mat canvas = DrawFigure(traj, manifold);
   WritePng(output, canvas);
-  if (json) {
-    nlohmann::json back = nlohmann::json::array();
-    for (const Points2& p : manifold.back_projected()) {
-      nlohmann::json frame = nlohmann::json::array();
-      for (Eigen::Index i = 0; i < p.cols(); ++i) frame.push_back({p(0, i), p(1, i)});
-      back.push_back(frame);
-    }
-    nlohmann::json embedding = nlohmann::json::array();
-    for (Eigen::Index r = 0; r < manifold.embedding().rows(); ++r) {
-      nlohmann::json row = nlohmann::json::array();
-      for (Eigen::Index q = 0; q < manifold.embedding().cols(); ++q)
-        row.push_back(manifold.embedding()(r, q));
-      embedding.push_back(row);
-    }
-    std::cout << nlohmann::json{{"frames", manifold.frames()},
-                                {"points", manifold.points()},
-                                {"kappa", manifold.kappa()},
-                                {"objective",
-                                 std::vector<double>(manifold.olpp().objective.data(),
-                                                     manifold.olpp().objective.data() +
-                                                         manifold.olpp().objective.size())},
-                                {"embedding", embedding},
-                                {"back_projected", back}}
-                     .dump()
-              << "\n";
-  }
+  if (json) std::cout << ManifoldJson(manifold).dump() << "\n";
   return 0;
 }
 
