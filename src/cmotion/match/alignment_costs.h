@@ -20,6 +20,9 @@
 
 namespace cmotion {
 
+/// The cost of each cell (a's point, b's dense position) of the final
+/// stage's alignment, and of the crossed-limbs step's, for one pair of
+/// described contours.
 class AlignmentCosts {
  public:
   /// The costs of da's points against db densified `options.density` times;
