@@ -11,6 +11,7 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/video_io_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/puppet/puppet_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/eval/metrics_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/eval/part_scores_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/eval/correspondence_study_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/contour/contour_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/match/shape_context_test.cc

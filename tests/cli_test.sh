@@ -37,6 +37,8 @@ expect_bad_input() {
 if diff -r "$work/a" "$work/b" >/dev/null; then pass; else fail "synth twice differs"; fi
 n=$(ls "$work/a" | grep -c '^frame_')
 [ "$n" -eq 40 ] && pass || fail "synth wrote $n frames, expected 40"
+n=$(ls "$work/a" | grep -c '^parts_')
+[ "$n" -eq 40 ] && pass || fail "synth wrote $n part labels, expected 40"
 [ -f "$work/a/meta.json" ] && pass || fail "no meta.json"
 
 # --- eval --------------------------------------------------------------------
@@ -443,10 +445,16 @@ json_ok "$work/synthesis.json" -- 'len(j) == 35' \
   '(same := [r["estimated"] for r in j if r["body"] == "adult"])' \
   '(other := [r["estimated"] for r in j if r["body"] != "adult"])' \
   'sum(same) / len(same) > 0.9' 'sum(other) / len(other) > 0.8' && pass || fail "measure synthesis JSON"
+# Per part: animate draws every part better than the photo held still.
+json_ok "$work/synthesis.json" -- \
+  '(others := [r["parts"] for r in j if r["body"] != "adult"])' \
+  '(wrong := lambda key, part: sum(p[key][part]["uncovered"] + p[key][part]["miscoloured"] for p in others) / sum(p[key][part]["truth"] for p in others))' \
+  'all(0 < wrong("animate", part) < wrong("held", part) <= 1 for part in ("legs", "arms", "body"))' \
+  && pass || fail "measure synthesis per part"
 # The default lever formulation against plain displacement transfer on the
 # same short study: better on the other bodies (measured 0.893 vs 0.886),
 # the same on the adult driving itself (0.939 both).
-"$bin" measure synthesis --frames 6 --points 100 --synthesis displacement --json \
+"$bin" measure synthesis --frames 6 --points 100 --synthesis displacement --no-parts --json \
   >"$work/synthesis_disp.json" && pass || fail "measure synthesis --synthesis displacement"
 json_ok "$work/synthesis.json" "$work/synthesis_disp.json" -- \
   '(mean := lambda rows, same: (e := [r["estimated"] for r in rows if (r["body"] == "adult") == same]) and sum(e) / len(e))' \

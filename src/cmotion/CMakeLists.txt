@@ -61,7 +61,7 @@ cmotion_add_library(cmotion_pipeline
        opencv_photo opencv_video)
 
 cmotion_add_library(cmotion_eval
-  SOURCES eval/metrics.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
+  SOURCES eval/metrics.cc eval/part_scores.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc
           eval/manifold_study.cc eval/synthesis_study.cc eval/repair_study.cc
           eval/segmentation_study.cc eval/photo_person_study.cc eval/speed_table.cc
   DEPS cmotion_io cmotion_contour cmotion_match cmotion_manifold cmotion_puppet cmotion_synth
@@ -73,7 +73,7 @@ add_executable(cmotion
   exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc
   exe/measure_repair_command.cc exe/repair_command.cc exe/repair_flags.cc
   exe/reference_input.cc exe/measure_segmentation_command.cc
-  exe/measure_photo_command.cc exe/measure_fill_command.cc)
+  exe/measure_photo_command.cc exe/measure_fill_command.cc exe/part_table.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
 # opencv_xphoto: `measure fill` compares OpenCV contrib's FSR inpainting.
 target_link_libraries(cmotion PRIVATE opencv_xphoto cmotion_puppet cmotion_eval cmotion_match cmotion_manifold

@@ -2,12 +2,13 @@
 // and object body, a clip of that body with a gap of each length taken out
 // of its middle, repaired by each method with the adult performing the
 // motion at another speed and phase as the reference, and scored against
-// the clip's own frames.
+// the clip's own frames, also per part of the truth (eval/part_scores.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "cmotion/eval/part_scores.h"
 #include "cmotion/pipeline/repair.h"
 
 namespace cmotion {
@@ -26,6 +27,7 @@ struct RepairStudyOptions {
   double reference_speed = 0.8;
   double reference_phase = 0.3;
   RepairOptions repair;
+  PartScoreOptions part_scores;
 };
 
 struct RepairStudyRow {
@@ -40,8 +42,12 @@ struct RepairStudyRow {
   double texture = 0;   // mean texture error (0–255) where defined
   double cost = 0;      // kPaper: the chosen span's eq. 16 cost
   double seconds = 0;
+  /// Per part group of the truth (puppet::PartGroup order), summed over the
+  /// gap's frames.
+  std::vector<PartCounts> parts;
 };
 
+/// One row per motion, body, gap length and method, in that nesting.
 std::vector<RepairStudyRow> RunRepairStudy(const RepairStudyOptions& options);
 
 }  // namespace cmotion

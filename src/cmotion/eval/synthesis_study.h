@@ -8,12 +8,15 @@
 // or not), and with the adult itself as the photo (same body: the ceiling
 // of the reference trajectories), and the reference's points at t carried
 // onto the object body by their material (the ceiling of any transfer of
-// those points).
+// those points). Per part of the truth (eval/part_scores.h): the whole of
+// animate (mesh, texture, carving) and the photo held still, and the shapes'
+// cover.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "cmotion/eval/part_scores.h"
 #include "cmotion/match/correspondence.h"
 #include "cmotion/synth/shape_synthesis.h"
 
@@ -33,6 +36,20 @@ struct SynthesisStudyOptions {
   /// and their sliding smoothed over this many frames (SmoothAlongContours).
   double reference_colour_weight = CorrespondenceOptions{}.appearance_weight;
   double trajectory_smoothing = 1.0;
+  /// Also animate each case whole (Animate from reference frame 0, the
+  /// settings above, the rest as AnimateOptions' defaults) and score it and
+  /// the photo held still per part (SynthesisStudyRow::parts).
+  bool score_parts = true;
+  PartScoreOptions part_scores;
+};
+
+/// Per part group of the truth (puppet::PartGroup order), summed over
+/// frames 1…frames−1 (eval/part_scores.h). The shapes (the filled S_t, no
+/// texture) are scored for their cover alone: `miscoloured` stays 0.
+struct SynthesisPartCounts {
+  std::vector<PartCounts> animate;  // Animate's frames and masks
+  std::vector<PartCounts> held;     // the photo (frame 0) held still
+  std::vector<PartCounts> estimated, true_partners, true_paths, true_map;
 };
 
 struct SynthesisStudyRow {
@@ -51,8 +68,12 @@ struct SynthesisStudyRow {
   /// performing the motion with its own grounded root motion (the rest
   /// against the adult's root motion scaled by the height ratio).
   double own_motion = 0;
+  /// With SynthesisStudyOptions::score_parts (else empty).
+  SynthesisPartCounts parts;
 };
 
+/// The table's rows: every motion (the adult performing it as the
+/// reference) with every body preset as the photo.
 std::vector<SynthesisStudyRow> RunSynthesisStudy(const SynthesisStudyOptions& options);
 
 }  // namespace cmotion

@@ -243,6 +243,43 @@ const char* PartName(int part) {
   return kNames[part];
 }
 
+PartGroup GroupOfPart(int part) {
+  CMOTION_CHECK(part >= 0 && part < kPartCount) << "part " << part;
+  switch (static_cast<Part>(part)) {
+    case Part::kPelvis:
+    case Part::kTorso:
+    case Part::kNeck:
+    case Part::kHead:
+      return PartGroup::kBody;
+    case Part::kUpperArm0:
+    case Part::kLowerArm0:
+    case Part::kHand0:
+    case Part::kUpperArm1:
+    case Part::kLowerArm1:
+    case Part::kHand1:
+      return PartGroup::kArms;
+    default:
+      return PartGroup::kLegs;
+  }
+}
+
+const char* PartGroupName(int group) {
+  static const char* kNames[kPartGroupCount] = {"legs", "arms", "body"};
+  CMOTION_CHECK(group >= 0 && group < kPartGroupCount) << "part group " << group;
+  return kNames[group];
+}
+
+cv::Mat PartGroupLabels(const cv::Mat& parts) {
+  CMOTION_CHECK(parts.type() == CV_8UC1) << "PartGroupLabels: CV_8UC1 part labels";
+  cv::Mat table(1, 256, CV_8UC1, cv::Scalar(0));
+  for (int part = 0; part < kPartCount; ++part) {
+    table.at<uchar>(part + 1) = static_cast<uchar>(1 + static_cast<int>(GroupOfPart(part)));
+  }
+  cv::Mat groups;
+  cv::LUT(parts, table, groups);
+  return groups;
+}
+
 double Capsule::Distance(const Vec2& p) const {
   const AxisFrame f = Frame(*this, p);
   return (p - f.axis_pt).norm() - f.radius;
@@ -370,7 +407,8 @@ cv::Mat RenderBackground(const RenderOptions& options) {
   return bg;
 }
 
-void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image, cv::Mat* mask) {
+void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image, cv::Mat* mask,
+                cv::Mat* parts) {
   options.Check();
   const cv::Size size = options.size;
   cv::Mat owner(size, CV_8SC1, cv::Scalar(-1));
@@ -395,6 +433,7 @@ void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image, 
   cv::Mat background = RenderBackground(options);
   const bool alpha = options.background == Background::kTransparent;
   if (mask != nullptr) mask->create(size, CV_8UC1);
+  if (parts != nullptr) owner.convertTo(*parts, CV_8UC1, 1, 1);  // -1 (none) -> 0
   if (image != nullptr) *image = background;
   for (int y = 0; y < size.height; ++y) {
     const signed char* own = owner.ptr<signed char>(y);

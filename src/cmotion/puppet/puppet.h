@@ -40,6 +40,16 @@ enum class Part : int {
 inline constexpr int kPartCount = 16;
 const char* PartName(int part);
 
+/// The parts grouped as the per-part scores count them (eval/part_scores.h):
+/// legs = upper and lower legs and feet; arms = upper and lower arms and
+/// hands; body = pelvis, torso, neck and head.
+enum class PartGroup : int { kLegs, kArms, kBody };
+inline constexpr int kPartGroupCount = 3;
+/// The group of part `part` (0 … kPartCount − 1).
+PartGroup GroupOfPart(int part);
+/// "legs", "arms" or "body".
+const char* PartGroupName(int group);
+
 /// A tapered capsule: the points within radius r(t) = (1-t) ra + t rb of the
 /// axis point a + t (b - a), t clamped to [0, 1]. Pixels, image frame.
 struct Capsule {
@@ -106,8 +116,15 @@ struct RenderOptions {
 };
 
 /// Draws `pose`: `image` is CV_8UC3 (or CV_8UC4 with alpha = mask for a
-/// transparent background), `mask` CV_8UC1 0/255 (pixel centres inside).
-void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image, cv::Mat* mask);
+/// transparent background), `mask` CV_8UC1 0/255 (pixel centres inside),
+/// `parts` CV_8UC1 the part labels: 0 background, 1 + the Part drawn
+/// front-most at the pixel (the mask's pixels exactly). Any may be null.
+void RenderPose(const Pose& pose, const RenderOptions& options, cv::Mat* image, cv::Mat* mask,
+                cv::Mat* parts = nullptr);
+
+/// Part labels (RenderPose's `parts`: 0 background, 1 + Part) turned into
+/// group labels: 0 background, 1 + PartGroup.
+cv::Mat PartGroupLabels(const cv::Mat& parts);
 
 /// The background alone (what is behind the figure).
 cv::Mat RenderBackground(const RenderOptions& options);

@@ -82,6 +82,39 @@ TEST(Puppet, RenderingIsDeterministic) {
   EXPECT_EQ(cv::norm(ma, mb, cv::NORM_INF), 0);
 }
 
+// The part labels are the mask's pixels, each the front-most part there
+// (PartAt), and the groups follow the parts.
+TEST(Puppet, PartLabelsAreTheFrontMostPartOnTheMask) {
+  const SequenceOptions o = Options("walk", "adult", 6);
+  const Sequence seq = GenerateSequence(o);
+  cv::Mat image, mask, parts;
+  RenderPose(seq.poses[5], o.render, &image, &mask, &parts);
+  ASSERT_EQ(parts.type(), CV_8UC1);
+  int seen[kPartCount] = {};
+  for (int y = 0; y < parts.rows; ++y) {
+    for (int x = 0; x < parts.cols; ++x) {
+      const int label = parts.at<uchar>(y, x);
+      ASSERT_EQ(label > 0, mask.at<uchar>(y, x) == 255) << x << "," << y;
+      ASSERT_EQ(label - 1, seq.poses[5].PartAt(Vec2(x + 0.5, y + 0.5))) << x << "," << y;
+      if (label > 0) ++seen[label - 1];
+    }
+  }
+  EXPECT_GT(seen[static_cast<int>(Part::kHead)], 100);
+  EXPECT_GT(seen[static_cast<int>(Part::kFoot0)] + seen[static_cast<int>(Part::kFoot1)], 20);
+  const cv::Mat groups = PartGroupLabels(parts);
+  for (int y = 0; y < parts.rows; ++y) {
+    for (int x = 0; x < parts.cols; ++x) {
+      const int label = parts.at<uchar>(y, x);
+      const int expected = label == 0 ? 0 : 1 + static_cast<int>(GroupOfPart(label - 1));
+      ASSERT_EQ(groups.at<uchar>(y, x), expected);
+    }
+  }
+  EXPECT_EQ(GroupOfPart(static_cast<int>(Part::kHand1)), PartGroup::kArms);
+  EXPECT_EQ(GroupOfPart(static_cast<int>(Part::kFoot0)), PartGroup::kLegs);
+  EXPECT_EQ(GroupOfPart(static_cast<int>(Part::kNeck)), PartGroup::kBody);
+  EXPECT_STREQ(PartGroupName(static_cast<int>(PartGroup::kArms)), "arms");
+}
+
 // MaterialInside and PointOf are inverse: a pixel's material maps back to it.
 TEST(Puppet, MaterialRoundTripsInsideTheFigure) {
   const Sequence seq = GenerateSequence(Options("jumpingjack", "child", 10));

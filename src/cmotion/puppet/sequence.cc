@@ -1,6 +1,7 @@
 #include "cmotion/puppet/sequence.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -215,8 +216,9 @@ RenderedSequence RenderSequence(const SequenceOptions& options, bool bgr) {
   RenderedSequence out;
   out.images.resize(sequence.poses.size());
   out.masks.resize(sequence.poses.size());
+  out.parts.resize(sequence.poses.size());
   for (std::size_t t = 0; t < sequence.poses.size(); ++t) {
-    RenderPose(sequence.poses[t], options.render, &out.images[t], &out.masks[t]);
+    RenderPose(sequence.poses[t], options.render, &out.images[t], &out.masks[t], &out.parts[t]);
     if (bgr && out.images[t].channels() == 4) {
       cv::cvtColor(out.images[t], out.images[t], cv::COLOR_BGRA2BGR);
     }
@@ -224,14 +226,21 @@ RenderedSequence RenderSequence(const SequenceOptions& options, bool bgr) {
   return out;
 }
 
+std::string PartsName(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "parts_%04d.png", index);
+  return buf;
+}
+
 void WriteSequenceFolder(const Sequence& sequence, const SequenceOptions& options,
                          const std::filesystem::path& output, bool force) {
   OutputFolder out(output, {}, force);
-  cv::Mat image, mask;
+  cv::Mat image, mask, parts;
   for (std::size_t t = 0; t < sequence.poses.size(); ++t) {
-    RenderPose(sequence.poses[t], options.render, &image, &mask);
+    RenderPose(sequence.poses[t], options.render, &image, &mask, &parts);
     WritePng(out / FrameName(static_cast<int>(t)), image);
     WritePng(out / MaskName(static_cast<int>(t)), mask);
+    WritePng(out / PartsName(static_cast<int>(t)), parts);
   }
   const std::string text = SequenceMeta(sequence, options).dump(1) + "\n";
   WriteFileAtomically(out / "meta.json", text.data(), text.size());

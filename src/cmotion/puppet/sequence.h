@@ -1,6 +1,6 @@
 // Sequences of the procedural figure: a body performing a motion over
 // frames, with ground-contact root placement, and their files on disk
-// (frame_NNNN.png, mask_NNNN.png, meta.json).
+// (frame_NNNN.png, mask_NNNN.png, parts_NNNN.png, meta.json).
 #pragma once
 
 #include <filesystem>
@@ -60,14 +60,18 @@ void ValidateSequenceMeta(const nlohmann::json& meta, const std::string& source)
 
 /// Every frame of `options`' sequence rendered in memory: colours as
 /// RenderPose gives them (BGR, or BGRA on a transparent background; with
-/// `bgr`, always BGR) and masks.
+/// `bgr`, always BGR), masks and part labels (RenderPose's `parts`).
 struct RenderedSequence {
-  std::vector<cv::Mat> images, masks;
+  std::vector<cv::Mat> images, masks, parts;
 };
 RenderedSequence RenderSequence(const SequenceOptions& options, bool bgr = false);
 
+/// "parts_0007.png" style names: a frame's part labels (RenderPose's
+/// `parts`: 0 background, 1 + Part; docs/usage.md has the table).
+std::string PartsName(int index);
+
 /// Renders every frame of `sequence` and writes the frame folder `output`
-/// atomically: frame_NNNN.png, mask_NNNN.png, meta.json.
+/// atomically: frame_NNNN.png, mask_NNNN.png, parts_NNNN.png, meta.json.
 void WriteSequenceFolder(const Sequence& sequence, const SequenceOptions& options,
                          const std::filesystem::path& output, bool force = false);
 
