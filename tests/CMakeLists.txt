@@ -32,6 +32,7 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/render/render_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/animate_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/carve_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/interior_motion_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/perspective_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/self_check_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/repair_test.cc

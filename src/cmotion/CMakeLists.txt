@@ -57,6 +57,7 @@ cmotion_add_library(cmotion_synth
 cmotion_add_library(cmotion_pipeline
   SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc pipeline/repair.cc
           pipeline/repair_clip.cc pipeline/video_person.cc pipeline/self_check.cc
+          pipeline/interior_motion.cc
   DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth cmotion_segment
        opencv_photo opencv_video)
 

@@ -29,7 +29,7 @@ struct Edge {
 struct ArapDeformer::Impl {
   int vertex_count = 0;
   std::vector<Edge> edges;
-  double weight = 1;
+  std::vector<double> weights;                               // ω times each handle's own weight
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> step1;  // 2V unknowns (x0 y0 x1 y1 ...)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> step2;  // V unknowns, x and y apart
 };
@@ -38,14 +38,23 @@ void ArapOptions::Check() const { CMOTION_CHECK(handle_weight > 0) << "ArapOptio
 
 ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
                            const ArapOptions& options)
+    : ArapDeformer(rest, handles, std::vector<double>(handles.size(), 1.0), options) {}
+
+ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
+                           std::vector<double> weights, const ArapOptions& options)
     : impl_(std::make_unique<Impl>()), handles_(std::move(handles)) {
   options.Check();
+  CMOTION_CHECK_EQ(weights.size(), handles_.size()) << "one weight per handle";
   const int v_count = static_cast<int>(rest.vertices.cols());
   CMOTION_CHECK_GE(v_count, 3);
   CMOTION_CHECK_GE(handles_.size(), 2u) << "ARAP needs at least two handles";
   for (int h : handles_) CMOTION_CHECK(h >= 0 && h < v_count) << "handle " << h;
   impl_->vertex_count = v_count;
-  impl_->weight = options.handle_weight;
+  impl_->weights.reserve(weights.size());
+  for (double w : weights) {
+    CMOTION_CHECK(w > 0) << "handle weight " << w;
+    impl_->weights.push_back(options.handle_weight * w);
+  }
 
   // Edges and their opposite vertices.
   std::map<std::pair<int, int>, std::vector<int>> opposite;
@@ -104,10 +113,12 @@ ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
     t2.emplace_back(e.i, e.j, -1.0);
     t2.emplace_back(e.j, e.i, -1.0);
   }
-  for (int h : handles_) {
-    t1.emplace_back(2 * h, 2 * h, impl_->weight);
-    t1.emplace_back(2 * h + 1, 2 * h + 1, impl_->weight);
-    t2.emplace_back(h, h, impl_->weight);
+  for (std::size_t k = 0; k < handles_.size(); ++k) {
+    const int h = handles_[k];
+    const double w = impl_->weights[k];
+    t1.emplace_back(2 * h, 2 * h, w);
+    t1.emplace_back(2 * h + 1, 2 * h + 1, w);
+    t2.emplace_back(h, h, w);
   }
   Eigen::SparseMatrix<double> a1(2 * v_count, 2 * v_count), a2(v_count, v_count);
   a1.setFromTriplets(t1.begin(), t1.end());
@@ -124,8 +135,8 @@ Points2 ArapDeformer::SolveSimilarity(const Points2& targets) const {
   CMOTION_CHECK_EQ(targets.cols(), static_cast<Eigen::Index>(handles_.size()));
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * impl_->vertex_count);
   for (std::size_t k = 0; k < handles_.size(); ++k) {
-    rhs(2 * handles_[k]) += impl_->weight * targets(0, k);
-    rhs(2 * handles_[k] + 1) += impl_->weight * targets(1, k);
+    rhs(2 * handles_[k]) += impl_->weights[k] * targets(0, k);
+    rhs(2 * handles_[k] + 1) += impl_->weights[k] * targets(1, k);
   }
   const Eigen::VectorXd x = impl_->step1.solve(rhs);
   return Eigen::Map<const Points2>(x.data(), 2, impl_->vertex_count);
@@ -151,8 +162,8 @@ Points2 ArapDeformer::Solve(const Points2& targets) const {
     by(e.i) -= target.y();
   }
   for (std::size_t k = 0; k < handles_.size(); ++k) {
-    bx(handles_[k]) += impl_->weight * targets(0, k);
-    by(handles_[k]) += impl_->weight * targets(1, k);
+    bx(handles_[k]) += impl_->weights[k] * targets(0, k);
+    by(handles_[k]) += impl_->weights[k] * targets(1, k);
   }
   Points2 out(2, impl_->vertex_count);
   out.row(0) = impl_->step2.solve(bx).transpose();

@@ -26,8 +26,12 @@ struct ArapOptions {
 /// handle vertices) then solve each frame by back-substitution.
 class ArapDeformer {
  public:
-  /// `handles`: indices of the constrained vertices.
+  /// `handles`: indices of the constrained vertices, each held with weight ω.
   ArapDeformer(const TriangleMesh& rest, std::vector<int> handles, const ArapOptions& options = {});
+  /// Handle k held with weight ω · `weights[k]` (> 0; one per handle): soft
+  /// handles (interior targets) beside firm ones (the contour's).
+  ArapDeformer(const TriangleMesh& rest, std::vector<int> handles, std::vector<double> weights,
+               const ArapOptions& options = {});
   ~ArapDeformer();
   ArapDeformer(const ArapDeformer&) = delete;
   ArapDeformer& operator=(const ArapDeformer&) = delete;

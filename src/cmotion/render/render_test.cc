@@ -128,6 +128,51 @@ TEST(Arap, TwoTrianglesStretchSymmetrically) {
   EXPECT_LT((out.col(1) - Eigen::Vector2d(1, 0)).norm(), 1e-4);
 }
 
+// Weights of one are the plain deformer, bit for bit; a soft interior
+// handle pulled away from where the contour puts it moves part of the way,
+// farther the firmer it is, and a firm one reaches its target.
+TEST(Arap, HandleWeightsSoftenInteriorTargets) {
+  const Figure f = MakeFigure();
+  const TriangleMesh mesh = TriangulateContour(f.contour);
+  const int n = mesh.boundary_handles;
+  ASSERT_GT(mesh.vertices.cols(), n + 10);
+  std::vector<int> contour(n);
+  for (int i = 0; i < n; ++i) contour[i] = i;
+  const Eigen::Matrix2d r = Rotation(0.2);
+  const Points2 moved = (r * mesh.vertices).colwise() + Eigen::Vector2d(4, 2);
+  const ArapDeformer plain(mesh, contour);
+  const ArapDeformer ones(mesh, contour, std::vector<double>(n, 1.0));
+  EXPECT_EQ(plain.Solve(moved.leftCols(n)), ones.Solve(moved.leftCols(n)));
+
+  // The interior vertex farthest from the contour, pulled 6 px sideways.
+  int inner = n;
+  double deepest = -1;
+  for (int v = n; v < mesh.vertices.cols(); ++v) {
+    const double d =
+        (mesh.vertices.leftCols(n).colwise() - mesh.vertices.col(v)).colwise().norm().minCoeff();
+    if (d > deepest) deepest = d, inner = v;
+  }
+  std::vector<int> handles = contour;
+  handles.push_back(inner);
+  Points2 targets(2, n + 1);
+  targets.leftCols(n) = moved.leftCols(n);
+  targets.col(n) = moved.col(inner) + Eigen::Vector2d(6, 0);
+  const auto reach = [&](double weight) {
+    std::vector<double> w(n, 1.0);
+    w.push_back(weight);
+    const ArapDeformer arap(mesh, handles, w);
+    const Points2 out = arap.Solve(targets);
+    // The contour stays where its firm handles are.
+    EXPECT_LT((out.leftCols(n) - moved.leftCols(n)).cwiseAbs().maxCoeff(), 0.05);
+    return (out.col(inner) - moved.col(inner)).x();
+  };
+  const double soft = reach(0.001), middle = reach(0.05), firm = reach(1.0);
+  EXPECT_GT(soft, 0.0);
+  EXPECT_LT(soft, middle);
+  EXPECT_LT(middle, firm);
+  EXPECT_NEAR(firm, 6.0, 0.1);
+}
+
 TEST(Texture, IdentityDeformationReproducesThePhoto) {
   const Figure f = MakeFigure();
   const TriangleMesh mesh = TriangulateContour(f.contour);
