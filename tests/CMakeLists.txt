@@ -36,6 +36,8 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/perspective_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/self_check_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/repair_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/repair/report_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/repair/find_missing_test.cc
 )
 add_executable(cmotion_tests ${CMOTION_TEST_SOURCES})
 target_link_libraries(cmotion_tests PRIVATE cmotion_puppet cmotion_eval cmotion_match cmotion_manifold cmotion_render

@@ -55,11 +55,22 @@ cmotion_add_library(cmotion_synth
   DEPS cmotion_core cmotion_contour)
 
 cmotion_add_library(cmotion_pipeline
-  SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc pipeline/repair.cc
+  SOURCES pipeline/animate.cc pipeline/carve.cc pipeline/perspective.cc
           pipeline/repair_clip.cc pipeline/video_person.cc pipeline/self_check.cc
           pipeline/interior_motion.cc
+          pipeline/repair/method.cc pipeline/repair/frame_ranges.cc pipeline/repair/options.cc
+          pipeline/repair/layers.cc pipeline/repair/reference.cc pipeline/repair/end_distances.cc
+          pipeline/repair/span_search.cc pipeline/repair/blend.cc pipeline/repair/composite.cc
+          pipeline/repair/synthesis.cc pipeline/repair/paper.cc pipeline/repair/hold.cc
+          pipeline/repair/linear.cc pipeline/repair/flow.cc pipeline/repair/xu2008.cc
+          pipeline/repair/ding2007.cc pipeline/repair/templates.cc pipeline/repair/repair_gap.cc
+          pipeline/repair/own_motion.cc pipeline/repair/clip_source.cc
+          pipeline/repair/clip_options.cc pipeline/repair/report.cc
+          pipeline/repair/person_masks.cc pipeline/repair/find_missing.cc
+          pipeline/repair/gap_frames.cc pipeline/repair/clip_gaps.cc
+          pipeline/repair/damaged_frame.cc pipeline/repair/clip_writer.cc
   DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth cmotion_segment
-       opencv_photo opencv_video)
+       opencv_photo opencv_video nlohmann_json::nlohmann_json)
 
 cmotion_add_library(cmotion_eval
   SOURCES eval/metrics.cc eval/part_scores.cc eval/correspondence_truth.cc eval/correspondence_study.cc eval/noise.cc

@@ -1,6 +1,7 @@
 // cmotion repair: a clip of a person with missing or damaged frames + a
 // reference motion (a folder of masks) -> every frame of the clip, the
-// missing ones filled.
+// missing ones filled. Flags -> ClipRepairOptions -> RepairClip -> the
+// frames and run.json (RepairReport::ToJson).
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -23,52 +24,57 @@
 #include "cmotion/pipeline/repair_clip.h"
 
 namespace cmotion {
+namespace {
 
-int RunRepair(int argc, char** argv) {
-  CLI::App app(
-      "Repair the missing or damaged frames of a person in a clip with a reference motion "
-      "performed by someone else (the paper's motion repairing, eq. 16). The output holds every "
-      "frame of the clip: the good ones as they were, the missing ones filled.",
-      "cmotion repair");
-  std::string video, masks, missing, reference, output, method = "paper";
+// What the flags hold besides the options they write directly.
+struct RepairArgs {
+  std::string video, masks, missing, reference, output, method = "paper", person;
   ClipRepairOptions options;
+  ReferenceFlags ref_flags;
+  RepairFlags flags;
   double fps = 0;
-  bool quiet = false, force = false;
-  app.add_option("--video", video,
+  bool quiet = false, force = false, whole = false;
+};
+
+// The clip, the frames to repair, the reference and the person.
+void AddInputFlags(CLI::App& app, RepairArgs* a) {
+  app.add_option("--video", a->video,
                  "the clip: a frame folder (frame_NNNN.png; a number absent from it is a missing "
                  "frame) or a video file")
       ->required();
-  app.add_option("--masks", masks,
+  app.add_option("--masks", a->masks,
                  "folder of the person's masks (mask_NNNN.png); default: the clip folder's own, "
                  "else extracted against the clip's median background (static camera)");
-  app.add_option("--missing", missing,
+  app.add_option("--missing", a->missing,
                  "frames to repair: A-B[,C-D...] (inclusive, 0-based; replaced even when a file "
                  "exists), or auto (absent, blank or near-black frames, and silhouettes missing "
                  "or abnormal against their neighbours)")
       ->required();
-  app.add_option("--reference", reference,
+  app.add_option("--reference", a->reference,
                  "folder of the reference motion's masks (and its frames, whose colours help "
                  "match them), a video file or folder of frames whose person is extracted and "
                  "tracked first, or self: the person's own motion in the runs of good frames "
                  "either side of each gap")
       ->required();
-  ReferenceFlags ref_flags;
-  AddReferenceFlags(app, &ref_flags);
-  std::string person;
-  app.add_option("--person", person,
+  AddReferenceFlags(app, &a->ref_flags);
+  app.add_option("--person", a->person,
                  "X,Y: a point on the person to repair in frame --person-frame, for a clip of "
                  "several people without masks (everyone is tracked against the clip's median and "
                  "that person's track is repaired); default: each frame's largest foreground "
                  "region");
-  app.add_option("--person-id", options.person_id,
+  app.add_option("--person-id", a->options.person_id,
                  "the person to repair by track id (the ids of `cmotion silhouettes --all "
                  "--method median` on the clip)");
-  app.add_option("--person-frame", options.person_frame,
+  app.add_option("--person-frame", a->options.person_frame,
                  "the frame --person points into (default: the one before the first gap named, "
                  "else 0)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--output", output, "output folder, or a .mp4/.avi/.gif file")->required();
-  app.add_option("--method", method,
+}
+
+// The method and its parameters, the output and how it is made.
+void AddRepairAndOutputFlags(CLI::App& app, RepairArgs* a) {
+  app.add_option("--output", a->output, "output folder, or a .mp4/.avi/.gif file")->required();
+  app.add_option("--method", a->method,
                  "paper (eq. 16 span search, synthesis from both ends), hold, linear "
                  "(corresponded contours interpolated, same renderer), flow (frames "
                  "interpolated along DIS optical flow), xu2008 (reference templates "
@@ -76,135 +82,54 @@ int RunRepair(int argc, char** argv) {
                  "LLE embedding)")
       ->capture_default_str()
       ->check(CLI::IsMember(RepairMethodNames()));
-  RepairFlags flags;
-  AddRepairFlags(app, &options.repair, &flags);
-  bool whole = false;
-  app.add_flag("--replace-whole", whole,
+  AddRepairFlags(app, &a->options.repair, &a->flags);
+  app.add_flag("--replace-whole", a->whole,
                "replace a damaged frame (one present but named missing, or found so) whole; by "
                "default only the person and where its own silhouette lay are replaced, the frame "
                "kept as it is elsewhere");
-  app.add_option("--fps", fps, "frame rate of a video output (0: the clip's, or 25)")
+  app.add_option("--fps", a->fps, "frame rate of a video output (0: the clip's, or 25)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 240.0));
-  app.add_flag("--force", force,
+  app.add_flag("--force", a->force,
                "replace an existing output folder even if it holds files cmotion did not write");
-  app.add_option("--threads", options.repair.threads,
+  app.add_option("--threads", a->options.repair.threads,
                  "threads describing the frames, reading the clip ahead, repairing gaps side by "
                  "side and writing a folder's PNGs (0: every core); the output is the same for "
                  "any count")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));
-  app.add_flag("--quiet,-q", quiet, "no progress bar");
-  int exit_code = 0;
-  if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
-  ApplyRepairFlags(flags, &options.repair);
-  if (!person.empty()) options.person_seed = ParsePoint(person, "--person");
-  if (!person.empty() && options.person_id >= 0)
-    throw InputError("--person", "give --person or --person-id, not both");
-  if (options.person_frame >= 0 && person.empty())
-    throw InputError("--person-frame", "goes with --person");
-  options.keep_damaged_background = !whole;
-  options.missing = missing;
-  options.masks = masks;
-  options.repair.method = RepairMethodByName(method);
-  const bool self = reference == "self";
-  if (self && (!ref_flags.range.empty() || !ref_flags.track.empty() || ref_flags.track_id >= 0))
-    throw InputError("--reference", "self takes no --reference-range, --track or --track-id");
-  const std::vector<std::filesystem::path> inputs = {video, masks,
-                                                     self ? std::string() : reference};
-  const bool video_out = IsVideoPath(output);
-  if (video_out)
-    CheckOutputFile(output, inputs);
-  else
-    CheckOutputFolder(output, inputs, force);
+  app.add_flag("--quiet,-q", a->quiet, "no progress bar");
+}
 
-  const auto start = std::chrono::steady_clock::now();
-  const ClipSource clip(video, ThreadCount(options.repair.threads) > 1);
+// After parsing: the flags into the options; InputError for flags that do
+// not go together.
+void ApplyArgs(RepairArgs* a) {
+  ClipRepairOptions& options = a->options;
+  ApplyRepairFlags(a->flags, &options.repair);
+  if (!a->person.empty()) options.person_seed = ParsePoint(a->person, "--person");
+  if (!a->person.empty() && options.person_id >= 0)
+    throw InputError("--person", "give --person or --person-id, not both");
+  if (options.person_frame >= 0 && a->person.empty())
+    throw InputError("--person-frame", "goes with --person");
+  options.keep_damaged_background = !a->whole;
+  options.missing = a->missing;
+  options.masks = a->masks;
+  options.repair.method = RepairMethodByName(a->method);
+  const ReferenceFlags& rf = a->ref_flags;
+  if (a->reference == "self" && (!rf.range.empty() || !rf.track.empty() || rf.track_id >= 0))
+    throw InputError("--reference", "self takes no --reference-range, --track or --track-id");
+}
+
+void CheckPersonSeed(const ClipRepairOptions& options, const ClipSource& clip) {
   if (options.person_seed.x >= 0 &&
       !options.person_seed.inside(cv::Rect(cv::Point(), clip.size()))) {
     throw InputError("--person", "point is outside the " + std::to_string(clip.size().width) + "x" +
                                      std::to_string(clip.size().height) + " frames");
   }
-  std::optional<RepairReference> ref_motion;
-  nlohmann::json reference_info = {{"from", self ? "self" : "masks"}};
-  if (!self) {
-    const ReferenceMotion ref =
-        LoadReference(reference, ref_flags, ColourFrames::kNow, quiet, options.repair.threads);
-    reference_info = ref.info;
-    ref_motion.emplace(ref.masks.FullAll(), ref.images, options.repair.points);
-  }
+}
 
-  // A folder's PNGs encoded on every core beside the repair.
-  FrameOutput out(output, inputs, force, fps > 0 ? fps : clip.fps(), options.repair.threads);
-  Progress bar("repair", clip.frames(), quiet);
-  const ClipRepairReport report = RepairClip(
-      clip, ref_motion ? &*ref_motion : nullptr, options,
-      [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {
-        out.Write(index, frame, mask);
-      },
-      [&bar](int done, int) { bar.Update(done); });
-  out.Flush();
-  bar.Finish();
-  const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  nlohmann::json gaps = nlohmann::json::array();
-  for (const GapResult& g : report.gaps) {
-    nlohmann::json spans = nlohmann::json::array();
-    for (const SpanChoice& s : g.spans) {
-      spans.push_back({{"start", s.start}, {"end", s.end}, {"rate", s.rate}, {"cost", s.cost}});
-    }
-    gaps.push_back(
-        {{"first", g.gap.first},
-         {"last", g.gap.last},
-         {"before", g.before},
-         {"after", g.after},
-         {"method", g.method},
-         {"note", g.note},
-         {"mirrored", g.mirrored},
-         {"linear_mix", g.linear_mix},
-         {"reference_frames",
-          g.reference_frames.first < 0
-              ? nlohmann::json()
-              : nlohmann::json{g.reference_frames.first, g.reference_frames.second}},
-         {"spans", spans},
-         {"templates", g.templates},
-         {"seconds", {{"search", g.search_seconds}, {"synthesis", g.synthesis_seconds}}}});
-  }
-  nlohmann::json found = nlohmann::json::array();
-  for (const MissingFrame& f : report.missing) {
-    found.push_back({{"index", f.index}, {"reason", f.reason}});
-  }
-  const nlohmann::json run = {
-      {"command", "repair"},
-      {"video", video},
-      {"masks", masks},
-      {"masks_from", report.masks_from},
-      {"several_people_at", report.several_people_at},
-      {"person", report.person_track < 0
-                     ? nlohmann::json()
-                     : nlohmann::json{{"track", report.person_track},
-                                      {"why", report.person_why},
-                                      {"frames", {report.person_first, report.person_last}},
-                                      {"people", report.people}}},
-      {"reference", reference},
-      {"reference_source", reference_info},
-      {"frames", report.frames},
-      {"missing_asked", missing},
-      {"missing", found},
-      {"method", method},
-      {"parameters",
-       {{"points", options.repair.points},
-        {"context", options.repair.context},
-        {"blend", options.repair.blend},
-        {"mirror", options.repair.allow_mirror},
-        {"height_weight", options.repair.height_weight},
-        {"rate_weight", options.repair.rate_weight},
-        {"linear_mix", {options.repair.linear_mix_from, options.repair.linear_mix_to}},
-        {"max_cost", options.repair.max_cost}}},
-      {"gaps", gaps},
-      {"seconds", {{"total", total}}}};
-  out.Finish(run.dump(1) + "\n");
+// The warning of several people, the person tracked, and the summary line.
+void PrintSummary(const RepairReport& report, bool quiet, const std::string& output) {
   if (!report.several_people_at.empty()) {
     std::string at;
     for (std::size_t k = 0; k < report.several_people_at.size() && k < 6; ++k)
@@ -223,9 +148,63 @@ int RunRepair(int argc, char** argv) {
   }
   if (!quiet) {
     std::cerr << "cmotion repair: " << report.missing.size() << " frames in " << report.gaps.size()
-              << " gaps repaired, " << report.frames << " frames in " << total << " s -> " << output
-              << "\n";
+              << " gaps repaired, " << report.frames << " frames in " << report.seconds << " s -> "
+              << output << "\n";
   }
+}
+
+}  // namespace
+
+int RunRepair(int argc, char** argv) {
+  CLI::App app(
+      "Repair the missing or damaged frames of a person in a clip with a reference motion "
+      "performed by someone else (the paper's motion repairing, eq. 16). The output holds every "
+      "frame of the clip: the good ones as they were, the missing ones filled.",
+      "cmotion repair");
+  RepairArgs a;
+  AddInputFlags(app, &a);
+  AddRepairAndOutputFlags(app, &a);
+  int exit_code = 0;
+  if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
+  ApplyArgs(&a);
+  const ClipRepairOptions& options = a.options;
+  const bool self = a.reference == "self";
+  const std::vector<std::filesystem::path> inputs = {a.video, a.masks,
+                                                     self ? std::string() : a.reference};
+  if (IsVideoPath(a.output))
+    CheckOutputFile(a.output, inputs);
+  else
+    CheckOutputFolder(a.output, inputs, a.force);
+
+  const auto start = std::chrono::steady_clock::now();
+  const ClipSource clip(a.video, ThreadCount(options.repair.threads) > 1);
+  CheckPersonSeed(options, clip);
+  std::optional<RepairReference> ref_motion;
+  nlohmann::json reference_info = {{"from", "self"}};
+  if (!self) {
+    const ReferenceMotion ref = LoadReference(a.reference, a.ref_flags, ColourFrames::kNow, a.quiet,
+                                              options.repair.threads);
+    reference_info = ref.info;
+    ref_motion.emplace(ref.masks.FullAll(), ref.images, options.repair.points);
+  }
+
+  // A folder's PNGs encoded on every core beside the repair.
+  FrameOutput out(a.output, inputs, a.force, a.fps > 0 ? a.fps : clip.fps(),
+                  options.repair.threads);
+  Progress bar("repair", clip.frames(), a.quiet);
+  RepairReport report = RepairClip(
+      clip, ref_motion ? &*ref_motion : nullptr, options,
+      [&](int index, const cv::Mat& frame, const cv::Mat& mask, bool) {
+        out.Write(index, frame, mask);
+      },
+      [&bar](int done, int) { bar.Update(done); });
+  out.Flush();
+  bar.Finish();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.reference = a.reference;
+  report.reference_source = reference_info.dump();
+  out.Finish(report.ToJson().dump(1) + "\n");
+  PrintSummary(report, a.quiet, a.output);
   return 0;
 }
 

@@ -13,7 +13,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "cmotion/pipeline/repair_clip.h"
+#include "cmotion/pipeline/repair/clip_source.h"
 #include "cmotion/segment/silhouettes.h"
 #include "cmotion/segment/tracks.h"
 
