@@ -6,6 +6,8 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/core/fast_log_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/core/parallel_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/atomic_output_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/io/output_mark_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/io/temporaries_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/image_io_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/frame_folder_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/io/video_io_test.cc
@@ -56,6 +58,12 @@ set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 1500)
 add_test(NAME cli_matrix
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_matrix_test.sh $<TARGET_FILE:cmotion>)
 set_tests_properties(cli_matrix PROPERTIES TIMEOUT 900)
+# A user's files safe: no video or photo replaced that cmotion did not write,
+# no input written over, no temporary left after a kill or a Ctrl-C, photos
+# refused as masks and words as numbers.
+add_test(NAME cli_safety
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_safety_test.sh $<TARGET_FILE:cmotion>)
+set_tests_properties(cli_safety PROPERTIES TIMEOUT 900)
 # The README's tour and tutorial, run as they are written.
 add_test(NAME readme_tour
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh $<TARGET_FILE:cmotion>

@@ -10,7 +10,7 @@ cmotion_add_library(cmotion_core
 cmotion_add_library(cmotion_io
   SOURCES io/atomic_output.cc io/image_io.cc io/frame_folder.cc io/video_io.cc io/frame_output.cc
           io/cropped_masks.cc
-          io/h264_writer.cc
+          io/h264_writer.cc io/output_mark.cc io/temporaries.cc
   DEPS cmotion_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio GIF::GIF
        PkgConfig::FFMPEG)
 

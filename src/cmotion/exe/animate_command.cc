@@ -33,7 +33,7 @@ namespace {
 cv::Mat PhotoMask(const cv::Mat& image, const std::string& image_path, const std::string& mask_path,
                   const std::string& bbox, nlohmann::json* how, bool quiet) {
   if (!mask_path.empty()) {
-    cv::Mat mask = ReadMask(mask_path);
+    cv::Mat mask = ReadPersonMask(mask_path);
     CheckSameSize(mask, image.size(), mask_path);
     *how = {{"from", "mask"}};
     return mask;
@@ -213,8 +213,7 @@ int RunAnimate(int argc, char** argv) {
                  "reference frame the photo's pose matches (the motion plays from it): a "
                  "number, or auto (the frame most like the photo, eq. 16)")
       ->capture_default_str();
-  app.add_flag("--force", force,
-               "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_flag("--force", force, kForceHelp);
   app.add_option("--travel", options.travel,
                  "how much of the reference's travel the person follows (1: as the reference, "
                  "scaled by the height ratio; 0: in place; its up-and-down motion is kept)")
@@ -290,13 +289,13 @@ int RunAnimate(int argc, char** argv) {
   const bool video_out = IsVideoPath(output);
   const std::vector<std::filesystem::path> inputs = {image_path, mask_path, reference};
   if (video_out)
-    CheckOutputFile(output, inputs);
+    CheckOutputFile(output, inputs, force);
   else
     CheckOutputFolder(output, inputs, force);
   if (!save_mask.empty()) {
     if (std::filesystem::path(save_mask).extension() != ".png")
       throw InputError("--save-mask", "must name a .png file");
-    CheckOutputFile(save_mask, inputs);
+    CheckOutputFile(save_mask, inputs, force);
   }
 
   const cv::Mat image = ReadImage(image_path);
@@ -453,7 +452,7 @@ int RunAnimate(int argc, char** argv) {
     }
     out.Finish(run.dump(1) + "\n");
   }
-  if (!save_mask.empty()) WritePng(save_mask, mask);
+  if (!save_mask.empty()) WriteMarkedPng(save_mask, mask);
   if (result.leaves_picture_at >= 0) {
     // A warning, quiet or not: the frames are written, but the person is cut.
     std::cerr << "cmotion animate: warning: the person leaves the picture at frame "

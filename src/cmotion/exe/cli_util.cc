@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <regex>
 #include <string>
@@ -56,6 +58,23 @@ std::string Suggestion(const CLI::App& app, const std::string& name) {
   return best.empty() ? "" : " (did you mean " + best + "?)";
 }
 
+// Whether CLI11's type name ("FLOAT", "INT:INT in [0 - 256]", ...) is a
+// number's.
+bool IsNumberType(const std::string& type) {
+  for (const char* number : {"FLOAT", "INT", "UINT", "NUMBER"}) {
+    const std::size_t n = std::strlen(number);
+    if (type.compare(0, n, number) == 0 && (type.size() == n || type[n] == ':')) return true;
+  }
+  return false;
+}
+
+bool IsNumber(const std::string& text) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
 }  // namespace
 
 cv::Point ParsePoint(const std::string& text, const std::string& flag) {
@@ -88,6 +107,15 @@ bool ParseOrExit(CLI::App& app, int argc, char** argv, int* exit_code) {
       if (app.get_option_no_throw(name) != nullptr) continue;
       throw InputError(
           name, "unknown flag" + Suggestion(app, name) + " (see " + app.get_name() + " --help)");
+    }
+    // A word given to a number flag: CLI11's range check says "not in range".
+    for (const CLI::Option* option : app.get_options()) {
+      if (!IsNumberType(option->get_type_name())) continue;
+      for (const std::string& value : option->results()) {
+        if (!IsNumber(value)) {
+          throw InputError(option->get_name(), "'" + value + "' is not a number");
+        }
+      }
     }
     // CLI11's message names the flag first ("--x: ..."): it becomes the
     // subject, so that the command is not named twice.

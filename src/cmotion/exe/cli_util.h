@@ -9,6 +9,12 @@
 
 namespace cmotion {
 
+/// --force's help: what it lets a run replace, and what it never does.
+inline constexpr const char* kForceHelp =
+    "replace an existing output that cmotion did not write (a folder holding other files, a "
+    "picture or video without cmotion's mark); an output that is one of the inputs is refused "
+    "even so";
+
 /// Parses "WxH" (e.g. "360x300"); throws InputError naming `flag`.
 cv::Size ParseSize(const std::string& text, const std::string& flag);
 

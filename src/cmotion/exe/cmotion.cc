@@ -15,6 +15,7 @@
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
 #include "cmotion/exe/commands.h"
+#include "cmotion/io/temporaries.h"
 #include "cmotion/version.h"
 
 namespace {
@@ -52,6 +53,31 @@ void PrintUsage(std::FILE* out) {
   for (const Command& c : Commands()) std::fprintf(out, "  %-12s %s\n", c.name, c.summary);
 }
 
+// The one line of the error being thrown, and the exit status it gives. An
+// error that an interruption caused (its temporary removed under a writer)
+// is not reported: the interruption's own line and status end the process.
+int ReportError(const char* name) {
+  if (cmotion::Interrupted()) cmotion::AwaitInterruptExit();
+  try {
+    throw;
+  } catch (const cmotion::InputError& e) {
+    std::fprintf(stderr, "cmotion %s: error: %s\n", name, e.what());
+    return cmotion::kExitBadInput;
+  } catch (const cv::Exception& e) {
+    std::fprintf(stderr, "cmotion %s: error: OpenCV: %s\n", name, e.err.c_str());
+    return cmotion::kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "cmotion %s: error: out of memory\n", name);
+    return 1;
+  } catch (const cmotion::CheckError& e) {
+    std::fprintf(stderr, "cmotion %s: internal error: %s\n", name, e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cmotion %s: error: %s\n", name, e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,23 +105,12 @@ int main(int argc, char** argv) {
   }
   for (const Command& c : Commands()) {
     if (name != c.name) continue;
+    // SIGINT and SIGTERM remove the run's temporaries (before any thread).
+    cmotion::RemoveTemporariesOnInterrupt(c.name);
     try {
       return c.run(argc - 1, argv + 1);
-    } catch (const cmotion::InputError& e) {
-      std::fprintf(stderr, "cmotion %s: error: %s\n", c.name, e.what());
-      return cmotion::kExitBadInput;
-    } catch (const cv::Exception& e) {
-      std::fprintf(stderr, "cmotion %s: error: OpenCV: %s\n", c.name, e.err.c_str());
-      return cmotion::kExitBadInput;
-    } catch (const std::bad_alloc&) {
-      std::fprintf(stderr, "cmotion %s: error: out of memory\n", c.name);
-      return 1;
-    } catch (const cmotion::CheckError& e) {
-      std::fprintf(stderr, "cmotion %s: internal error: %s\n", c.name, e.what());
-      return 1;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "cmotion %s: error: %s\n", c.name, e.what());
-      return 1;
+    } catch (...) {
+      return ReportError(c.name);
     }
   }
   std::fprintf(stderr, "cmotion: error: unknown command '%s' (see cmotion --help)\n", name.c_str());

@@ -122,11 +122,12 @@ int RunCorrespond(int argc, char** argv) {
       "cmotion correspond");
   std::string path_a, path_b, output;
   int points = 200;
-  bool json = false;
+  bool json = false, force = false;
   app.add_option("A", path_a, "first mask (grey > 127, or an RGBA image's alpha)")->required();
   app.add_option("B", path_b, "second mask")->required();
   app.add_option("--output", output, "picture to write (.png)")->required();
   app.add_option("--points", points, "contour points")->capture_default_str();
+  app.add_flag("--force", force, kForceHelp);
   std::vector<std::string> colour_paths;
   app.add_option("--colours", colour_paths,
                  "FRAME_A FRAME_B: the two masks' colour frames, when A and B are frames of one "
@@ -140,7 +141,7 @@ int RunCorrespond(int argc, char** argv) {
   if (points < 8 || points > 5000) throw InputError("--points", "must be 8..5000");
   std::vector<std::filesystem::path> inputs = {path_a, path_b};
   for (const std::string& p : colour_paths) inputs.push_back(p);
-  CheckOutputFile(output, inputs);
+  CheckOutputFile(output, inputs, force);
 
   ContourOptions contour_options;
   contour_options.points = points;
@@ -151,7 +152,7 @@ int RunCorrespond(int argc, char** argv) {
   DescribeBoth(a, b, mask_a, mask_b, path_a, path_b, colour_paths, &da, &db);
   const Correspondence c = Correspond(da, db);
   const cv::Mat canvas = DrawCorrespondence(a, b, c, !colour_paths.empty());
-  WritePng(output, canvas);
+  WriteMarkedPng(output, canvas);
   if (json) std::cout << CorrespondenceJson(a, c).dump() << "\n";
   return 0;
 }

@@ -181,7 +181,7 @@ int RunManifold(int argc, char** argv) {
   std::string reference, output, feature = "window";
   int points = 200, dims = 6;
   bool quiet = false;
-  bool json = false;
+  bool json = false, force = false;
   app.add_option("--reference", reference, "folder of masks (mask_NNNN.png, or any images)")
       ->required();
   app.add_option("--output", output, "picture to write (.png)")->required();
@@ -190,6 +190,7 @@ int RunManifold(int argc, char** argv) {
   app.add_option("--feature", feature, "node features: window or literal (x, y, t)")
       ->capture_default_str();
   app.add_flag("--json", json, "print the embedding and the back-projection as JSON");
+  app.add_flag("--force", force, kForceHelp);
   app.add_flag("--quiet,-q", quiet, "no progress bar");
   int exit_code = 0;
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
@@ -203,14 +204,14 @@ int RunManifold(int argc, char** argv) {
                      "is a video: extract the person's masks first with "
                      "`cmotion silhouettes --input VIDEO --track X,Y --output DIR`");
   }
-  CheckOutputFile(output, {reference});
+  CheckOutputFile(output, {reference}, force);
   const std::vector<Points2> traj = ReferenceTrajectories(reference, points, quiet);
   ContourManifoldOptions mo;
   mo.dims = dims;
   mo.feature = feature == "literal" ? FeatureMap::kLiteral : FeatureMap::kWindow;
   const ContourManifold manifold(traj, mo);
   const cv::Mat canvas = DrawFigure(traj, manifold);
-  WritePng(output, canvas);
+  WriteMarkedPng(output, canvas);
   if (json) std::cout << ManifoldJson(manifold).dump() << "\n";
   return 0;
 }

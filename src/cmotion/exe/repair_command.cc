@@ -90,8 +90,7 @@ void AddRepairAndOutputFlags(CLI::App& app, RepairArgs* a) {
   app.add_option("--fps", a->fps, "frame rate of a video output (0: the clip's, or 25)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 240.0));
-  app.add_flag("--force", a->force,
-               "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_flag("--force", a->force, kForceHelp);
   app.add_option("--threads", a->options.repair.threads,
                  "threads describing the frames, reading the clip ahead, repairing gaps side by "
                  "side and writing a folder's PNGs (0: every core); the output is the same for "
@@ -172,7 +171,7 @@ int RunRepair(int argc, char** argv) {
   const std::vector<std::filesystem::path> inputs = {a.video, a.masks,
                                                      self ? std::string() : a.reference};
   if (IsVideoPath(a.output))
-    CheckOutputFile(a.output, inputs);
+    CheckOutputFile(a.output, inputs, a.force);
   else
     CheckOutputFolder(a.output, inputs, a.force);
 

@@ -124,8 +124,7 @@ void DeclareFlags(CLI::App& app, SilhouettesFlags& f) {
   app.add_option("--max-jump", to.max_jump, "largest move between frames, pixels")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_flag("--force", f.force,
-               "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_flag("--force", f.force, kForceHelp);
   app.add_flag("--quiet,-q", f.quiet, "no progress bar");
 }
 
@@ -147,7 +146,7 @@ void CheckFlags(SilhouettesFlags& f) {
   CheckOutputFolder(f.output, {f.input}, f.force);
   if (!f.overlay.empty()) {
     if (!IsVideoPath(f.overlay)) throw InputError("--overlay", "must name an .mp4, .avi or .gif");
-    CheckOutputFile(f.overlay, {f.input});
+    CheckOutputFile(f.overlay, {f.input}, f.force);
   }
 }
 
@@ -303,7 +302,7 @@ int RunSilhouettes(int argc, char** argv) {
   OutputFolder out(f.output, {f.input}, f.force);
   std::optional<VideoWriter> writer;
   if (!f.overlay.empty())
-    writer.emplace(f.overlay, tracks.fps, std::vector<std::filesystem::path>{f.input});
+    writer.emplace(f.overlay, tracks.fps, std::vector<std::filesystem::path>{f.input}, f.force);
   bool overlay_done = false;  // drawn in the pass that writes the tracks
   if (f.all) {
     overlay_done = WriteAllTracks(clip, tracks, f, out, writer ? &*writer : nullptr, run);

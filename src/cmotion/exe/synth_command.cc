@@ -47,8 +47,7 @@ void AddFlags(CLI::App& app, SynthFlags* f) {
       ->capture_default_str();
   app.add_option("--fps", f->fps, "frame rate of a video output")->capture_default_str();
   app.add_flag("--no-pattern", f->no_pattern, "plain clothes (no stripes or checks)");
-  app.add_flag("--force", f->force,
-               "replace an existing output folder even if it holds files cmotion did not write");
+  app.add_flag("--force", f->force, kForceHelp);
   app.add_flag("--quiet,-q", f->quiet, "no progress bar");
 }
 
@@ -85,7 +84,7 @@ puppet::SequenceOptions SequenceOptionsOf(const SynthFlags& f) {
 
 void WriteVideo(const puppet::Sequence& sequence, const puppet::SequenceOptions& options,
                 const SynthFlags& f) {
-  VideoWriter writer(f.output, f.fps);
+  VideoWriter writer(f.output, f.fps, {}, f.force);
   Progress progress("synth", f.frames, f.quiet);
   cv::Mat image;
   for (int t = 0; t < f.frames; ++t) {
@@ -110,7 +109,7 @@ int RunSynth(int argc, char** argv) {
   if (ParseOrExit(app, argc, argv, &exit_code)) return exit_code;
   const puppet::SequenceOptions options = SequenceOptionsOf(f);
   if (IsVideoPath(f.output))
-    CheckOutputFile(f.output, {});
+    CheckOutputFile(f.output, {}, f.force);
   else
     CheckOutputFolder(f.output, {}, f.force);
   const puppet::Sequence sequence = puppet::GenerateSequence(options);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -12,6 +11,8 @@
 #include <set>
 
 #include "cmotion/core/error.h"
+#include "cmotion/io/output_mark.h"
+#include "cmotion/io/temporaries.h"
 
 namespace cmotion {
 namespace fs = std::filesystem;
@@ -67,47 +68,6 @@ std::set<std::string> ReadMarker(const fs::path& path) {
   return listed;
 }
 
-std::string LowerExtension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
-// Whether the file at `path` (not empty) is of the kind `ext` names, by its
-// first bytes; `kind` gets that kind's name.
-bool IsFileOfKind(const fs::path& path, const std::string& ext, std::string* kind) {
-  char head[16] = {};
-  std::ifstream in(path, std::ios::binary);
-  in.read(head, sizeof(head));
-  const std::string h(head, static_cast<std::size_t>(in.gcount()));
-  auto starts = [&h](std::size_t at, const std::string& with) {
-    return h.size() >= at + with.size() && h.compare(at, with.size(), with) == 0;
-  };
-  if (ext == ".png") {
-    *kind = "PNG";
-    return starts(0, "\x89PNG\r\n\x1a\n");
-  }
-  if (ext == ".gif") {
-    *kind = "GIF";
-    return starts(0, "GIF87a") || starts(0, "GIF89a");
-  }
-  if (ext == ".mp4" || ext == ".mov" || ext == ".m4v") {
-    *kind = "MP4";
-    return starts(4, "ftyp");
-  }
-  if (ext == ".avi") {
-    *kind = "AVI";
-    return starts(0, "RIFF") && starts(8, "AVI ");
-  }
-  if (ext == ".json") {
-    *kind = "JSON";
-    const std::size_t first = h.find_first_not_of(" \t\r\n");
-    return first != std::string::npos && (h[first] == '{' || h[first] == '[');
-  }
-  *kind = "'" + ext + "'";
-  return false;
-}
-
 fs::path ParentOf(const fs::path& target) {
   fs::path parent = Absolute(target).parent_path();
   return parent.empty() ? fs::path(".") : parent;
@@ -142,6 +102,11 @@ fs::path TemporarySibling(const fs::path& target, const std::string& suffix) {
 void WriteFileAtomically(const fs::path& path, const void* data, std::size_t size) {
   CheckParent(path);
   const fs::path temp = TemporarySibling(path, path.extension().string());
+  RegisterTemporary(temp);
+  struct Unregister {
+    const fs::path& temp;
+    ~Unregister() { UnregisterTemporary(temp); }
+  } unregister{temp};
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) {
@@ -157,7 +122,7 @@ void WriteFileAtomically(const fs::path& path, const void* data, std::size_t siz
     }
   }
   std::error_code ec;
-  fs::rename(temp, path, ec);
+  WithoutInterruption([&] { fs::rename(temp, path, ec); });
   if (ec) {
     fs::remove(temp, ec);
     throw InputError(path.string(), "cannot be written: " + ec.message());
@@ -176,7 +141,7 @@ void CheckOutputTarget(const fs::path& output, const std::vector<fs::path>& inpu
   for (const fs::path& input : inputs) {
     if (input.empty()) continue;
     const fs::path in_abs = Absolute(input);
-    if (IsWithin(in_abs, out_abs) || IsWithin(out_abs, in_abs)) {
+    if (IsWithin(in_abs, out_abs) || IsWithin(out_abs, in_abs) || fs::equivalent(input, output, ec)) {
       throw InputError(output.string(),
                        "would overwrite or sit inside the input " + input.string());
     }
@@ -186,6 +151,7 @@ void CheckOutputTarget(const fs::path& output, const std::vector<fs::path>& inpu
 void CheckOutputFolder(const fs::path& output, const std::vector<fs::path>& inputs, bool force) {
   const fs::path target = WithoutTrailingSeparators(output);
   CheckOutputTarget(target, inputs);
+  RemoveStaleTemporaries(ParentOf(target));
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(target, ec);
   if (!fs::exists(status)) return;
@@ -210,8 +176,9 @@ void CheckOutputFolder(const fs::path& output, const std::vector<fs::path>& inpu
   }
 }
 
-void CheckOutputFile(const fs::path& output, const std::vector<fs::path>& inputs) {
+void CheckOutputFile(const fs::path& output, const std::vector<fs::path>& inputs, bool force) {
   CheckOutputTarget(output, inputs);
+  RemoveStaleTemporaries(ParentOf(output));
   std::error_code ec;
   const fs::file_status status = fs::status(output, ec);
   if (!fs::exists(status)) return;
@@ -222,13 +189,10 @@ void CheckOutputFile(const fs::path& output, const std::vector<fs::path>& inputs
   if (!fs::is_regular_file(status)) {
     throw InputError(output.string(), "exists and is not a regular file; choose another output");
   }
-  if (fs::file_size(output, ec) == 0 && !ec) return;
-  std::string kind;
-  if (!IsFileOfKind(output, LowerExtension(output), &kind)) {
-    throw InputError(output.string(), "exists and is not a " + kind +
-                                          " file; cmotion replaces only a file of the kind it "
-                                          "writes (remove it or choose another output)");
-  }
+  if (force || (fs::file_size(output, ec) == 0 && !ec) || CarriesMark(output)) return;
+  throw InputError(output.string(),
+                   "exists and cmotion did not write it; remove it, choose another output, or "
+                   "give --force to replace it");
 }
 
 OutputFolder::OutputFolder(fs::path target, const std::vector<fs::path>& inputs, bool force)
@@ -236,7 +200,9 @@ OutputFolder::OutputFolder(fs::path target, const std::vector<fs::path>& inputs,
   CheckOutputFolder(target_, inputs, force);
   std::error_code ec;
   staging_ = TemporarySibling(target_, "");
+  RegisterTemporary(staging_);
   if (!fs::create_directory(staging_, ec) || ec) {
+    UnregisterTemporary(staging_);
     throw InputError(target_.string(), "cannot be written: " + ec.message());
   }
 }
@@ -245,6 +211,7 @@ OutputFolder::~OutputFolder() {
   if (!committed_) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
+    UnregisterTemporary(staging_);
   }
 }
 
@@ -254,32 +221,38 @@ void OutputFolder::Commit() {
   WriteFileAtomically(staging_ / kOutputMarker, marker.data(), marker.size());
   std::error_code ec;
   fs::path old;
-  if (fs::exists(target_, ec)) {
-    old = TemporarySibling(target_, ".old");
-    fs::rename(target_, old, ec);
-    if (ec) {
-      throw InputError(target_.string(), "cannot replace the old output: " + ec.message());
+  // Both renames or neither: an interruption waits for them.
+  WithoutInterruption([&] {
+    if (fs::exists(target_, ec)) {
+      old = TemporarySibling(target_, ".old");
+      fs::rename(target_, old, ec);
+      if (ec) {
+        throw InputError(target_.string(), "cannot replace the old output: " + ec.message());
+      }
     }
-  }
-  fs::rename(staging_, target_, ec);
-  if (ec) {
-    if (!old.empty()) fs::rename(old, target_, ec);
-    throw InputError(target_.string(), "cannot be written: " + ec.message());
-  }
-  committed_ = true;
+    fs::rename(staging_, target_, ec);
+    if (ec) {
+      if (!old.empty()) fs::rename(old, target_, ec);
+      throw InputError(target_.string(), "cannot be written: " + ec.message());
+    }
+    committed_ = true;
+    UnregisterTemporary(staging_);
+  });
   if (!old.empty()) fs::remove_all(old, ec);
 }
 
-OutputFile::OutputFile(fs::path target, const std::vector<fs::path>& inputs)
+OutputFile::OutputFile(fs::path target, const std::vector<fs::path>& inputs, bool force)
     : target_(std::move(target)) {
-  CheckOutputFile(target_, inputs);
+  CheckOutputFile(target_, inputs, force);
   staging_ = TemporarySibling(target_, target_.extension().string());
+  RegisterTemporary(staging_);
 }
 
 OutputFile::~OutputFile() {
   if (!committed_) {
     std::error_code ec;
     fs::remove(staging_, ec);
+    UnregisterTemporary(staging_);
   }
 }
 
@@ -288,11 +261,12 @@ void OutputFile::Commit() {
   if (!fs::exists(staging_, ec)) {
     throw InputError(target_.string(), "nothing was written");
   }
-  fs::rename(staging_, target_, ec);
-  if (ec) {
-    throw InputError(target_.string(), "cannot be written: " + ec.message());
-  }
-  committed_ = true;
+  WithoutInterruption([&] {
+    fs::rename(staging_, target_, ec);
+    if (ec) throw InputError(target_.string(), "cannot be written: " + ec.message());
+    committed_ = true;
+    UnregisterTemporary(staging_);
+  });
 }
 
 }  // namespace cmotion

@@ -15,8 +15,9 @@ namespace cmotion {
 void WriteFileAtomically(const std::filesystem::path& path, const void* data, std::size_t size);
 
 /// Throws InputError unless `output` may be written: its parent folder exists,
-/// `output` is none of `inputs`, does not contain them or the current
-/// folder, and is not inside an input folder.
+/// `output` is none of `inputs` (nor a link to one, nor the same file under
+/// another name), does not contain them or the current folder, and is not
+/// inside an input folder. No --force overrides it.
 void CheckOutputTarget(const std::filesystem::path& output,
                        const std::vector<std::filesystem::path>& inputs);
 
@@ -33,11 +34,12 @@ void CheckOutputFolder(const std::filesystem::path& output,
                        const std::vector<std::filesystem::path>& inputs, bool force = false);
 
 /// Throws InputError unless a single output file may be written at `output`
-/// (CheckOutputTarget, and then): nothing is there, or a file of the kind
-/// its extension names (.png, .gif, .mp4, .avi, .json by their first bytes;
-/// an empty file) that it replaces. A folder at `output` is always refused.
+/// (CheckOutputTarget, and then): nothing is there, an empty file, or a file
+/// that carries cmotion's mark (CarriesMark: a picture or video cmotion
+/// wrote). With `force`, any regular file (still never an input). A folder
+/// at `output` is always refused.
 void CheckOutputFile(const std::filesystem::path& output,
-                     const std::vector<std::filesystem::path>& inputs);
+                     const std::vector<std::filesystem::path>& inputs, bool force = false);
 
 /// A folder of outputs built under a temporary name; CheckOutputFolder
 /// decides whether an existing folder at the target may be replaced.
@@ -68,10 +70,11 @@ class OutputFolder {
 
 /// One output file (a video, a picture) written under a temporary name with
 /// the same extension, renamed into place on Commit(); CheckOutputFile
-/// decides whether an existing file may be replaced.
+/// decides whether an existing file may be replaced (`force`).
 class OutputFile {
  public:
-  OutputFile(std::filesystem::path target, const std::vector<std::filesystem::path>& inputs = {});
+  OutputFile(std::filesystem::path target, const std::vector<std::filesystem::path>& inputs = {},
+             bool force = false);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;

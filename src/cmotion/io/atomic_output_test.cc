@@ -1,7 +1,7 @@
 // The rules for an existing output: a folder is replaced only when cmotion
 // can show it wrote it (its marker lists everything in it), or with force;
-// a single file only by a file of its own kind; never a folder holding an
-// input or the current folder.
+// a single file only when it carries cmotion's mark, or with force; never an
+// input under any name, nor a folder holding an input or the current folder.
 #include "cmotion/io/atomic_output.h"
 
 #include <sys/stat.h>
@@ -149,20 +149,36 @@ TEST_F(AtomicOutputTest, AFileIsNeverReplacedByAFolderNorAFolderByAFile) {
   EXPECT_TRUE(fs::is_directory(dir_ / "video.mp4"));
 }
 
-TEST_F(AtomicOutputTest, ASingleFileReplacesOnlyAFileOfItsKind) {
-  WritePng(dir_ / "picture.png", cv::Mat(3, 3, CV_8UC3, cv::Scalar(1, 2, 3)));
-  EXPECT_NO_THROW(CheckOutputFile(dir_ / "picture.png", {}));
-  WriteText(dir_ / "notes.png", "text with a picture's name");
-  const std::string error = ErrorOf([&] { CheckOutputFile(dir_ / "notes.png", {}); });
-  EXPECT_NE(error.find("is not a PNG file"), std::string::npos) << error;
+TEST_F(AtomicOutputTest, ASingleFileIsReplacedOnlyWhenCmotionWroteItOrWithForce) {
+  const cv::Mat picture(3, 3, CV_8UC3, cv::Scalar(1, 2, 3));
+  WriteMarkedPng(dir_ / "marked.png", picture);
+  EXPECT_NO_THROW(CheckOutputFile(dir_ / "marked.png", {}));
+  // A user's own picture of the same kind, and a file of another kind.
+  WritePng(dir_ / "photo.png", picture);
+  const std::string error = ErrorOf([&] { CheckOutputFile(dir_ / "photo.png", {}); });
+  EXPECT_NE(error.find("cmotion did not write it"), std::string::npos) << error;
+  EXPECT_NE(error.find("--force"), std::string::npos) << error;
+  EXPECT_NO_THROW(CheckOutputFile(dir_ / "photo.png", {}, /*force=*/true));
   WriteText(dir_ / "clip.gif", "GIF89a....");
-  EXPECT_NO_THROW(CheckOutputFile(dir_ / "clip.gif", {}));
-  WriteText(dir_ / "clip.mp4", "not a video");
-  EXPECT_THROW(CheckOutputFile(dir_ / "clip.mp4", {}), InputError);
+  EXPECT_THROW(CheckOutputFile(dir_ / "clip.gif", {}), InputError);
   WriteText(dir_ / "clip.avi", std::string("RIFF\0\0\0\0AVI LIST", 16));
-  EXPECT_NO_THROW(CheckOutputFile(dir_ / "clip.avi", {}));
+  EXPECT_THROW(CheckOutputFile(dir_ / "clip.avi", {}), InputError);
+  EXPECT_THROW(OutputFile(dir_ / "clip.avi"), InputError);
+  EXPECT_NO_THROW(OutputFile(dir_ / "clip.avi", {}, /*force=*/true));
   WriteText(dir_ / "nothing.mp4", "");
   EXPECT_NO_THROW(CheckOutputFile(dir_ / "nothing.mp4", {}));
+}
+
+TEST_F(AtomicOutputTest, AnInputIsRefusedEvenWithForceUnderAnyName) {
+  WriteMarkedPng(dir_ / "photo.png", cv::Mat(3, 3, CV_8UC3, cv::Scalar(1, 2, 3)));
+  EXPECT_THROW(CheckOutputFile(dir_ / "photo.png", {dir_ / "photo.png"}, true), InputError);
+  fs::create_hard_link(dir_ / "photo.png", dir_ / "same.png");
+  fs::create_symlink(dir_ / "photo.png", dir_ / "link.png");
+  const std::string error =
+      ErrorOf([&] { CheckOutputFile(dir_ / "same.png", {dir_ / "photo.png"}, true); });
+  EXPECT_NE(error.find("input"), std::string::npos) << error;
+  EXPECT_THROW(CheckOutputFile(dir_ / "link.png", {dir_ / "photo.png"}, true), InputError);
+  EXPECT_THROW(CheckOutputFile(dir_ / "photo.png", {dir_ / "link.png"}, true), InputError);
 }
 
 TEST_F(AtomicOutputTest, TheCurrentFolderOrOneAboveItIsRefused) {

@@ -134,7 +134,10 @@ MaskSequence ReadMaskFolder(const fs::path& folder, ColourFrames colour_frames, 
         if (((with_images && !later) || from_image) && !e.image.empty()) {
           images[i] = ReadImage(e.image);
         }
-        masks[i] = from_image ? MaskFromImage(images[i]) : ReadMask(e.mask);
+        // A photo or a colour frame where a mask belongs is refused (a
+        // reference's frame may be all person: its coverage is not checked).
+        if (from_image) CheckLooksLikeMask(images[i], e.image, /*coverage=*/false);
+        masks[i] = from_image ? MaskFromImage(images[i]) : ReadPersonMask(e.mask, false);
         sizes[i] = masks[i].size();
         if (cropped != nullptr) {
           cropped->Set(i, masks[i]);

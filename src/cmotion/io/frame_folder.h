@@ -41,7 +41,8 @@ bool HasImageExtension(const std::filesystem::path& path);
 /// frame_NNNN image when it has a mask of its own, or its image with alpha
 /// when that is the mask; none at all when a frame has no colours (a folder
 /// of masks alone, or grey images taken as masks). Throws InputError on an
-/// unreadable file, masks of different sizes, or an image of another size
+/// unreadable file, a mask that is none (CheckLooksLikeMask without its
+/// coverage: a photo, a colour frame), masks of different sizes, or an image of another size
 /// than its mask.
 /// ColourFrames::kLater: where every frame has a mask file and an image
 /// file of its own, the images are not decoded but named (`image_files`),

@@ -9,7 +9,7 @@ FrameOutput::FrameOutput(const std::filesystem::path& target,
                          const std::vector<std::filesystem::path>& inputs, bool force, double fps,
                          int threads) {
   if (IsVideoPath(target)) {
-    video_.emplace(target, fps, inputs);
+    video_.emplace(target, fps, inputs, force);
     return;
   }
   folder_.emplace(target, inputs, force);

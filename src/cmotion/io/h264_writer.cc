@@ -105,6 +105,7 @@ std::unique_ptr<H264Writer> H264Writer::Open(const std::filesystem::path& path, 
   Require(avcodec_parameters_from_context(w.stream->codecpar, w.codec), "the .mp4 stream");
   w.stream->time_base = w.codec->time_base;
   w.stream->avg_frame_rate = rate;
+  if (options.comment != nullptr) av_dict_set(&w.format->metadata, "comment", options.comment, 0);
   Require(avio_open(&w.format->pb, path.c_str(), AVIO_FLAG_WRITE), "opening " + path.string());
   w.opened = true;
   Require(avformat_write_header(w.format, nullptr), "writing the .mp4 header");

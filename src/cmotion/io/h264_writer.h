@@ -14,6 +14,8 @@ struct H264Options {
   /// x264's speed preset and constant rate factor (lower: better, larger).
   const char* preset = "veryfast";
   int crf = 20;
+  /// The container's comment metadata (none when null).
+  const char* comment = nullptr;
 };
 
 class H264Writer {

@@ -1,5 +1,6 @@
 #include "cmotion/io/image_io.h"
 
+#include <cmath>
 #include <fstream>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "cmotion/core/check.h"
 #include "cmotion/core/error.h"
 #include "cmotion/io/atomic_output.h"
+#include "cmotion/io/output_mark.h"
 
 namespace cmotion {
 namespace {
@@ -111,6 +113,65 @@ cv::Mat ReadMask(const std::filesystem::path& path) {
   return MaskFromImage(image);
 }
 
+namespace {
+
+constexpr const char* kWhatAMaskIs =
+    "a mask is white (over 127) on the person and black elsewhere, the person no more than "
+    "85% of it";
+
+std::string Percent(double share) { return std::to_string(std::lround(100 * share)) + "%"; }
+
+// The share of a colour picture's pixels whose channels differ by more than
+// 48 (none for a grey picture saved in colour).
+double ColourfulShare(const cv::Mat& bgr) {
+  std::vector<cv::Mat> channels;
+  cv::split(bgr, channels);
+  cv::Mat high = cv::max(cv::max(channels[0], channels[1]), channels[2]);
+  cv::Mat low = cv::min(cv::min(channels[0], channels[1]), channels[2]);
+  return cv::countNonZero(high - low > 48) / static_cast<double>(bgr.total());
+}
+
+}  // namespace
+
+void CheckLooksLikeMask(const cv::Mat& image, const std::filesystem::path& path, bool coverage) {
+  CMOTION_CHECK_EQ(image.depth(), CV_8U);
+  cv::Mat grey;
+  if (image.channels() == 4) {
+    cv::extractChannel(image, grey, 3);
+  } else if (image.channels() == 3) {
+    const double colourful = ColourfulShare(image);
+    if (colourful > 0.02) {
+      throw InputError(path.string(), "is a colour picture (" + Percent(colourful) +
+                                          " of it in colour), not a mask; " + kWhatAMaskIs);
+    }
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  } else {
+    grey = image;
+  }
+  const double total = static_cast<double>(grey.total());
+  const double black_or_white = cv::countNonZero((grey <= 32) | (grey >= 223)) / total;
+  if (black_or_white < 0.9) {
+    throw InputError(path.string(), "is not a mask: only " + Percent(black_or_white) +
+                                        " of its pixels are black or white (a photo?); " +
+                                        kWhatAMaskIs);
+  }
+  const double on = cv::countNonZero(grey > 127) / total;
+  if (coverage && on > 0.85) {
+    throw InputError(path.string(), "is not a mask: " + Percent(on) +
+                                        " of it is foreground (inverted, or a photo?); " +
+                                        kWhatAMaskIs);
+  }
+}
+
+cv::Mat ReadPersonMask(const std::filesystem::path& path, bool coverage) {
+  cv::Mat image = To8Bit(DecodeFile(path), path);
+  if (image.channels() != 1 && image.channels() != 3 && image.channels() != 4) {
+    throw InputError(path.string(), "has an unsupported channel count");
+  }
+  CheckLooksLikeMask(image, path, coverage);
+  return MaskFromImage(image);
+}
+
 cv::Mat CompositeOver(const cv::Mat& foreground, const cv::Mat& background) {
   CMOTION_CHECK_EQ(foreground.type(), CV_8UC4);
   CMOTION_CHECK_EQ(background.type(), CV_8UC3);
@@ -151,6 +212,15 @@ void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
     throw InputError(path.string(), "cannot encode image as PNG");
   }
   WriteFileAtomically(path, bytes.data(), bytes.size());
+}
+
+void WriteMarkedPng(const std::filesystem::path& path, const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) {
+    throw InputError(path.string(), "cannot encode image as PNG");
+  }
+  const std::vector<uchar> marked = WithPngMark(bytes);
+  WriteFileAtomically(path, marked.data(), marked.size());
 }
 
 cv::Mat AsBgr(cv::Mat image) {

@@ -18,6 +18,19 @@ cv::Mat ReadImage(const std::filesystem::path& path);
 /// channel of an RGBA image. Returns CV_8UC1 with values 0 and 255.
 cv::Mat ReadMask(const std::filesystem::path& path);
 
+/// ReadMask for a person's mask a user gives (--mask, a reference's masks):
+/// throws InputError naming `path`, saying what a mask must be, when it is
+/// none (CheckLooksLikeMask, `coverage` too).
+cv::Mat ReadPersonMask(const std::filesystem::path& path, bool coverage = true);
+
+/// Throws InputError naming `path` unless `image` (8-bit; its alpha when it
+/// has one) looks like a person's mask: not a colour picture, mostly black
+/// and white (at least 90% of its pixels within 32 of 0 or 255), and, with
+/// `coverage`, the person not most of the picture (at most 85% of it: more
+/// is an inverted mask, or a photo).
+void CheckLooksLikeMask(const cv::Mat& image, const std::filesystem::path& path,
+                        bool coverage = true);
+
 /// The foreground of an image already in memory, by the same rule as
 /// ReadMask. `image` is CV_8UC1, CV_8UC3 or CV_8UC4.
 cv::Mat MaskFromImage(const cv::Mat& image);
@@ -40,5 +53,10 @@ void CheckSameSize(const cv::Size& got, const cv::Size& size, const std::filesys
 /// Encodes `image` to PNG and writes it to `path` through a temporary file
 /// renamed into place, so a failure never leaves a partial file.
 void WritePng(const std::filesystem::path& path, const cv::Mat& image);
+
+/// WritePng for a picture that stands alone (not in an output folder, whose
+/// marker vouches for its files): it carries cmotion's mark (WithPngMark),
+/// so that a later run may replace it.
+void WriteMarkedPng(const std::filesystem::path& path, const cv::Mat& image);
 
 }  // namespace cmotion

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "cmotion/core/error.h"
 #include "cmotion/io/atomic_output.h"
@@ -156,6 +157,46 @@ TEST_F(ImageIoTest, OutputMayNotOverwriteOrContainAnInput) {
   EXPECT_THROW(CheckOutputTarget(dir_, {dir_ / "in" / "a.png"}), InputError);
   EXPECT_THROW(CheckOutputTarget(dir_ / "in" / "out", {dir_ / "in"}), InputError);
   EXPECT_NO_THROW(CheckOutputTarget(dir_ / "out", {dir_ / "in"}));
+}
+
+// The error CheckLooksLikeMask throws for `image`, or "" when it passes.
+std::string MaskProblem(const cv::Mat& image) {
+  try {
+    CheckLooksLikeMask(image, "m.png");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(ImageIoTest, APhotoOrAColourFrameIsNoMask) {
+  // A mask: a figure on black, soft at its edge, saved grey or in colour.
+  cv::Mat mask(100, 80, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(mask, cv::Rect(20, 10, 40, 80), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(mask, cv::Rect(19, 9, 42, 82), cv::Scalar(128), 1);
+  EXPECT_EQ(MaskProblem(mask), "");
+  cv::Mat bgr;
+  cv::cvtColor(mask, bgr, cv::COLOR_GRAY2BGR);
+  EXPECT_EQ(MaskProblem(bgr), "");
+  // A grey photo: every level.
+  cv::Mat photo(100, 80, CV_8UC1);
+  cv::randu(photo, 0, 256);
+  EXPECT_NE(MaskProblem(photo).find("black or white"), std::string::npos) << MaskProblem(photo);
+  // A colour frame: a red figure on a plain white ground (two levels of grey
+  // at most, but in colour).
+  cv::Mat frame(100, 80, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::rectangle(frame, cv::Rect(20, 10, 40, 80), cv::Scalar(30, 30, 220), cv::FILLED);
+  EXPECT_NE(MaskProblem(frame).find("colour picture"), std::string::npos) << MaskProblem(frame);
+  // Inverted: the person black on white, 91% of it "on".
+  cv::Mat inverted(100, 100, CV_8UC1, cv::Scalar(255));
+  cv::rectangle(inverted, cv::Rect(40, 30, 18, 50), cv::Scalar(0), cv::FILLED);
+  const std::string error = MaskProblem(inverted);
+  EXPECT_NE(error.find("91% of it is foreground"), std::string::npos) << error;
+  EXPECT_NE(error.find("a mask is white"), std::string::npos) << error;
+  // Read from a file: the file is named.
+  cv::imwrite((dir_ / "photo.png").string(), photo);
+  EXPECT_THROW(ReadPersonMask(dir_ / "photo.png"), InputError);
+  EXPECT_NO_THROW(ReadMask(dir_ / "photo.png"));
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "cmotion/io/atomic_output.h"
 #include "cmotion/io/h264_writer.h"
 #include "cmotion/io/image_io.h"
+#include "cmotion/io/output_mark.h"
 
 namespace cmotion {
 namespace fs = std::filesystem;
@@ -104,6 +105,7 @@ class GifStream {
       Check(EGifPutExtensionBlock(gif_, 11, app));
       Check(EGifPutExtensionBlock(gif_, 3, loop));
       Check(EGifPutExtensionTrailer(gif_));
+      Check(EGifPutComment(gif_, kMarkText));  // cmotion's mark (GifMarkExtension)
       started_ = true;
     }
     CMOTION_CHECK(frame.size() == size_) << "GIF frames must share one size";
@@ -240,7 +242,8 @@ std::vector<cv::Mat> ReadVideo(const fs::path& path, int max_frames, double* fps
 }
 
 struct VideoWriter::Impl {
-  Impl(const fs::path& target, const std::vector<fs::path>& inputs) : file(target, inputs) {}
+  Impl(const fs::path& target, const std::vector<fs::path>& inputs, bool force)
+      : file(target, inputs, force) {}
   OutputFile file;
   double fps = 10;
   cv::Scalar matte;
@@ -252,8 +255,8 @@ struct VideoWriter::Impl {
 };
 
 VideoWriter::VideoWriter(const fs::path& target, double fps, const std::vector<fs::path>& inputs,
-                         cv::Scalar matte)
-    : impl_(std::make_unique<Impl>(target, inputs)) {
+                         bool force, cv::Scalar matte)
+    : impl_(std::make_unique<Impl>(target, inputs, force)) {
   QuietFfmpegOnce();
   const std::string ext = LowerExtension(target);
   if (ext != ".mp4" && ext != ".avi" && ext != ".gif") {
@@ -284,7 +287,9 @@ void VideoWriter::Write(const cv::Mat& frame) {
     const bool mp4 = LowerExtension(staging) == ".mp4";
     if (mp4) {
       try {
-        impl_->h264 = H264Writer::Open(staging, impl_->size, impl_->fps);
+        H264Options h264;
+        h264.comment = kMarkText;
+        impl_->h264 = H264Writer::Open(staging, impl_->size, impl_->fps, h264);
       } catch (const std::runtime_error& e) {
         throw InputError(impl_->file.target().string(),
                          std::string("cannot be written: ") + e.what());
@@ -339,6 +344,9 @@ void VideoWriter::Finish() {
     }
   } else {
     impl_->cv_writer.release();
+    // (OpenCV's writer takes no metadata: an .avi's software tag is marked
+    // after; an .mp4 of the fallback encoder stays unmarked.)
+    if (LowerExtension(impl_->file.staging()) == ".avi") MarkAviSoftware(impl_->file.staging());
   }
   impl_->file.Commit();
 }

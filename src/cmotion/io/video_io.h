@@ -47,11 +47,14 @@ std::vector<cv::Mat> ReadVideo(const std::filesystem::path& path, int max_frames
 
 /// Writes frames to an .mp4, .avi or .gif file. Frames may be BGR or BGRA;
 /// for MP4/AVI alpha is composited over `matte`, for GIF alpha < 128 becomes
-/// the transparent colour. Nothing appears at the target until Finish().
+/// the transparent colour. Nothing appears at the target until Finish(); an
+/// existing file there is replaced by CheckOutputFile's rules (`force`). The
+/// file carries cmotion's mark (a GIF comment, an MP4's comment metadata, an
+/// AVI's software tag).
 class VideoWriter {
  public:
   VideoWriter(const std::filesystem::path& target, double fps,
-              const std::vector<std::filesystem::path>& inputs = {},
+              const std::vector<std::filesystem::path>& inputs = {}, bool force = false,
               cv::Scalar matte = cv::Scalar(255, 255, 255));
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
