@@ -33,6 +33,8 @@ set(CMOTION_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/src/cmotion/segment/photo_person_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/render/render_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/animate_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/animate/timing_test.cc
+  ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/animate/report_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/carve_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/interior_motion_test.cc
   ${PROJECT_SOURCE_DIR}/src/cmotion/pipeline/perspective_test.cc

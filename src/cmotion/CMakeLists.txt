@@ -69,6 +69,12 @@ cmotion_add_library(cmotion_pipeline
           pipeline/repair/person_masks.cc pipeline/repair/find_missing.cc
           pipeline/repair/gap_frames.cc pipeline/repair/clip_gaps.cc
           pipeline/repair/damaged_frame.cc pipeline/repair/clip_writer.cc
+          pipeline/animate/options.cc pipeline/animate/photo.cc pipeline/animate/reference.cc
+          pipeline/animate/start.cc pipeline/animate/chain.cc pipeline/animate/timing.cc
+          pipeline/animate/synthesis.cc pipeline/animate/canvas.cc pipeline/animate/mesh.cc
+          pipeline/animate/texture.cc pipeline/animate/carving.cc pipeline/animate/holes.cc
+          pipeline/animate/composite.cc pipeline/animate/check.cc pipeline/animate/frame.cc
+          pipeline/animate/sink.cc pipeline/animate/report.cc
   DEPS cmotion_io cmotion_render cmotion_match cmotion_manifold cmotion_synth cmotion_segment
        opencv_photo opencv_video nlohmann_json::nlohmann_json)
 
