@@ -91,7 +91,8 @@ add_executable(cmotion
   exe/manifold_command.cc exe/animate_command.cc exe/silhouettes_command.cc
   exe/measure_repair_command.cc exe/repair_command.cc exe/repair_flags.cc
   exe/reference_input.cc exe/measure_segmentation_command.cc
-  exe/measure_photo_command.cc exe/measure_fill_command.cc exe/part_table.cc)
+  exe/measure_photo_command.cc exe/measure_fill_command.cc exe/part_table.cc
+  exe/animate_flags.cc)
 target_include_directories(cmotion PRIVATE ${PROJECT_BINARY_DIR}/generated)
 # opencv_xphoto: `measure fill` compares OpenCV contrib's FSR inpainting.
 target_link_libraries(cmotion PRIVATE opencv_xphoto cmotion_puppet cmotion_eval cmotion_match cmotion_manifold
