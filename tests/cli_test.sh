@@ -341,6 +341,15 @@ n=$(ls "$work/anim_long" | grep -c '^frame_'); [ "$n" -eq 11 ] && pass || fail "
 # Less than a cycle of walk: not cyclic, so past its end the last posture
 # is held, and stderr and run.json say from which frame.
 grep -q "not cyclic.*from frame 8 on" "$work/anim_long.err" && pass || fail "animate --frames: no hold warning"
+# ... said before the first frame: the first line on stderr.
+head -n 1 "$work/anim_long.err" | grep -q "not cyclic" && pass || fail "animate --frames: the hold warning not first"
+# An output estimated above a few GB (frames x size) is refused without
+# --force, naming the estimate: nothing written, no temporary left.
+"$bin" synth --motion walk --body stocky --frames 1 --size 1280x720 --output "$work/photo720" -q
+expect_bad_input "animate output too large" "$work/anim_huge" -- "$bin" animate \
+  --image "$work/photo720/frame_0000.png" --mask "$work/photo720/mask_0000.png" --reference "$work/refw" \
+  --frames 3000 --background transparent --output "$work/anim_huge" -q
+grep -q "about 6.9 GB (3000 frames of 1280 x 720).*--force" "$work/stderr" && pass || fail "animate too large: $(cat "$work/stderr")"
 json_ok "$work/anim_long/run.json" -- 'j["cycle"]["held_from"] == 8 and not j["cycle"]["looped"]' \
   && pass || fail "animate --frames run.json cycle"
 "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \

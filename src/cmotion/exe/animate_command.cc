@@ -1,7 +1,9 @@
 // cmotion animate: a photo of a person + a reference motion (a folder of
 // masks) -> the person performing the motion.
+#include <iomanip>
 #include <iostream>
 #include <regex>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -110,6 +112,36 @@ void CheckOutputs(const AnimateFlags& flags, const std::vector<std::filesystem::
   CheckOutputFile(flags.save_mask, inputs, flags.force);
 }
 
+// The output's bytes as estimated before the first frame, frames x size:
+// a folder's frame and mask PNGs measure about 2.2 bytes a pixel on the
+// figure's inpainted backgrounds (7.1 MB for make demo's 30 frames of
+// 360 x 300), a GIF 0.42, an H.264 .mp4 0.023; taken as 2.5, 0.5 and 0.05,
+// and an .avi's motion JPEG as 0.5.
+double EstimatedBytes(const std::string& output, int frames, cv::Size size) {
+  const std::string ext = std::filesystem::path(output).extension().string();
+  const double per_pixel = !IsVideoPath(output) ? 2.5 : ext == ".mp4" ? 0.05 : 0.5;
+  return per_pixel * frames * static_cast<double>(size.area());
+}
+
+// Before the first frame: an output estimated over a few GB is refused
+// without --force (--frames 100000 of one held posture wrote 23 GB), and
+// the warnings known then are printed.
+void BeforeFrames(const AnimateFlags& flags, const AnimateReport& early) {
+  constexpr double kMostBytes = 4e9;
+  const cv::Size size = early.result.frame_size;
+  const double bytes = EstimatedBytes(flags.output, early.frames, size);
+  if (bytes > kMostBytes && !flags.force) {
+    std::ostringstream problem;
+    problem << "would take about " << std::fixed << std::setprecision(1) << bytes / 1e9 << " GB ("
+            << early.frames << " frames of " << size.width << " x " << size.height
+            << "); fewer --frames, or --force to write it";
+    throw InputError(flags.output, problem.str());
+  }
+  for (const std::string& warning : early.WarningsBeforeFrames()) {
+    std::cerr << "cmotion animate: warning: " << warning << "\n";
+  }
+}
+
 }  // namespace
 
 int RunAnimate(int argc, char** argv) {
@@ -141,6 +173,7 @@ int RunAnimate(int argc, char** argv) {
   callbacks.sink = [&out](int t, const cv::Mat& frame, const cv::Mat& coverage) {
     out.Write(t, frame, coverage);
   };
+  callbacks.before_frames = [&flags](const AnimateReport& early) { BeforeFrames(flags, early); };
   callbacks.progress = [&bar](int done, int total_frames) {
     bar.SetTotal(total_frames);
     bar.Update(done);

@@ -112,7 +112,8 @@ void AddTimingFlags(CLI::App& app, AnimateFlags* f) {
                  "reference frame the photo's pose matches (the motion plays from it): a "
                  "number, or auto (the frame most like the photo, eq. 16)")
       ->capture_default_str();
-  app.add_flag("--force", f->force, kForceHelp);
+  app.add_flag("--force", f->force,
+               std::string(kForceHelp) + "; and write an output estimated above 4 GB");
   app.add_option("--travel", f->options.travel,
                  "how much of the reference's travel the person follows (1: as the reference, "
                  "scaled by the height ratio; 0: in place; its up-and-down motion is kept)")

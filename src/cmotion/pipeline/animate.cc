@@ -92,9 +92,11 @@ void MoveOntoCanvas(const CanvasPadding& padding, DescribedReference* all, int f
   plan->match = MatchPhoto(plan->photo, plan->reference, padded.options);
 }
 
-// What the run found besides the frames.
+// What the run knows before its frames.
 void Report(const Plan& plan, const Carver& carver, const CanvasPadding& padding,
             AnimateResult* result) {
+  result->frame_count = plan.timeline.size();
+  result->frame_size = plan.photo.size();
   result->start = plan.start.start;
   result->start_distances = plan.start.distances;
   result->nearest_frame = plan.start.nearest;
@@ -142,7 +144,8 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
 AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                         const CroppedMasks& reference, const ReferenceImages& reference_images,
                         const AnimateOptions& options, const FrameSink& sink,
-                        const std::function<void(int, int)>& progress) {
+                        const std::function<void(int, int)>& progress,
+                        const std::function<void(const AnimateResult&)>& before_frames) {
   CheckInputs(photo, photo_mask, reference, reference_images, options);
   const int threads = ThreadCount(options.threads);
   AnimateResult result;
@@ -170,12 +173,13 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
   const FrameInputs inputs{options, plan.photo, plan.match, plan.timeline,
                            mesh,    carver,     backdrop,   figures};
   // The frames, each made on its own and handed to the sink in order.
+  Report(plan, carver, padding, &result);
+  if (before_frames) before_frames(result);
   const auto frames_from = Clock::now();
   StreamFrames(
       plan.timeline.size(), threads, [&](int t) { return MakeFrame(inputs, t); }, sink, progress,
       &result);
   tm.frames = Since(frames_from);
-  Report(plan, carver, padding, &result);
   return result;
 }
 

@@ -47,9 +47,13 @@ AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
 /// AnimateTo with the reference's colour frames read as they are needed
 /// and its masks held cropped (each made whole again while it is used):
 /// what the run holds of the reference is the person's boxes.
+/// `before_frames` (may be empty) is called once before the first frame
+/// with the result as far as it is known then (all but the frames' checks,
+/// leaves_picture_at and the frames' timings); what it throws ends the run.
 AnimateResult AnimateTo(const cv::Mat& photo, const cv::Mat& photo_mask,
                         const CroppedMasks& reference, const ReferenceImages& reference_images,
                         const AnimateOptions& options, const FrameSink& sink,
-                        const std::function<void(int, int)>& progress = {});
+                        const std::function<void(int, int)>& progress = {},
+                        const std::function<void(const AnimateResult&)>& before_frames = {});
 
 }  // namespace cmotion

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "cmotion/core/error.h"
 #include "cmotion/eval/metrics.h"
 #include "cmotion/puppet/sequence.h"
 
@@ -32,6 +33,49 @@ double InnerMargin(int photo_leg, double gain) {
   AnimateOptions options;
   options.carve_width_gain = gain;
   return Animate(photo, photo_mask, reference, {}, options, {}).carve_inner_margin;
+}
+
+TEST(Animate, AHeldPostureIsWarnedOfBeforeTheFirstFrame) {
+  // Three like frames: no cycle, so frames 3-5 hold the last posture.
+  const std::vector<cv::Mat> reference(3, Arch(12));
+  const cv::Mat photo_mask = Arch(12);
+  const cv::Mat photo(photo_mask.size(), CV_8UC3, cv::Scalar(90, 120, 150));
+  AnimateOptions options;
+  options.frames = 6;
+  std::vector<std::string> events;
+  AnimateCallbacks callbacks;
+  callbacks.sink = [&](int, const cv::Mat&, const cv::Mat&) { events.push_back("frame"); };
+  callbacks.before_frames = [&](const AnimateReport& early) {
+    events.push_back("before");
+    EXPECT_EQ(early.frames, 6);
+    EXPECT_EQ(early.result.held_from, 3);
+    EXPECT_EQ(early.result.frame_size, photo.size());
+    ASSERT_EQ(early.WarningsBeforeFrames().size(), 1u);
+    EXPECT_NE(early.WarningsBeforeFrames()[0].find("from frame 3 on the person holds"),
+              std::string::npos);
+  };
+  const AnimateReport report =
+      AnimateWithReport(photo, photo_mask, CroppedMasks(reference), {}, options, callbacks);
+  ASSERT_EQ(events.size(), 7u);
+  EXPECT_EQ(events[0], "before");
+  EXPECT_EQ(report.frames, 6);
+  for (const std::string& warning : report.Warnings()) {
+    EXPECT_EQ(warning.find("holds its last posture"), std::string::npos) << "said twice";
+  }
+}
+
+TEST(Animate, WhatTheBeforeFramesCallbackThrowsEndsTheRunBeforeAnyFrame) {
+  const std::vector<cv::Mat> reference(3, Arch(12));
+  const cv::Mat photo_mask = Arch(12);
+  const cv::Mat photo(photo_mask.size(), CV_8UC3, cv::Scalar(90, 120, 150));
+  int frames = 0;
+  AnimateCallbacks callbacks;
+  callbacks.sink = [&](int, const cv::Mat&, const cv::Mat&) { ++frames; };
+  callbacks.before_frames = [](const AnimateReport&) { throw InputError("out", "too large"); };
+  EXPECT_THROW(AnimateWithReport(photo, photo_mask, CroppedMasks(reference), {}, AnimateOptions{},
+                                 callbacks),
+               InputError);
+  EXPECT_EQ(frames, 0);
 }
 
 TEST(Animate, CarvingMarginFollowsTheLimbWidthDifference) {

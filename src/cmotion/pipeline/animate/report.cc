@@ -263,8 +263,12 @@ std::vector<std::string> AnimateReport::Warnings() const {
         ", where the reference's silhouette does not do so" +
         (to_video ? "" : " (run.json's self_check has every frame's figures)"));
   }
-  if (result.held_from >= 0) warnings.push_back(HeldWarning(*this));
   return warnings;
+}
+
+std::vector<std::string> AnimateReport::WarningsBeforeFrames() const {
+  if (result.held_from < 0) return {};
+  return {HeldWarning(*this)};
 }
 
 AnimateReport AnimateWithReport(const cv::Mat& photo, const cv::Mat& photo_mask,
@@ -276,13 +280,20 @@ AnimateReport AnimateWithReport(const cv::Mat& photo, const cv::Mat& photo_mask,
   report.reference_frames = reference.size();
   report.reference_colours = reference_images.count == 0 ? 0.0 : options.reference_colour_weight;
   const auto t0 = std::chrono::steady_clock::now();
+  const auto before_frames = [&](const AnimateResult& known) {
+    if (!callbacks.before_frames) return;
+    AnimateReport early = report;
+    early.result = known;
+    early.frames = known.frame_count;
+    callbacks.before_frames(early);
+  };
   report.result = AnimateTo(
       photo, photo_mask, reference, reference_images, options,
       [&](int t, const cv::Mat& frame, const cv::Mat& mask) {
         callbacks.sink(t, frame, mask);
         ++report.frames;
       },
-      callbacks.progress);
+      callbacks.progress, before_frames);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

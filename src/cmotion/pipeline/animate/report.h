@@ -52,16 +52,23 @@ struct AnimateReport {
   /// run.json: one object, keys sorted, indented by one space, a newline
   /// at the end.
   std::string ToJson() const;
-  /// The warnings, each one line without the command's prefix, in the
-  /// order they are to be read.
+  /// The warnings known before the first frame (a posture to be held past
+  /// a reference's end that is not cyclic), then those of the run's end
+  /// (the rest), each one line without the command's prefix, in the order
+  /// they are to be read.
+  std::vector<std::string> WarningsBeforeFrames() const;
   std::vector<std::string> Warnings() const;
 };
 
 /// How AnimateWithReport hands out what it makes: each frame to `sink`,
-/// (done, total) after each to `progress` (may be empty).
+/// (done, total) after each to `progress` (may be empty), and, before the
+/// first frame, the report as far as it is known then to `before_frames`
+/// (may be empty; `frames` the frames to come, the frames' checks empty;
+/// what it throws ends the run before any frame is made).
 struct AnimateCallbacks {
   FrameSink sink;
   std::function<void(int, int)> progress;
+  std::function<void(const AnimateReport&)> before_frames;
 };
 
 /// AnimateTo (pipeline/animate.h) with its report: the caller fills the

@@ -45,9 +45,12 @@ TEST(AnimateReport, WarnsOfAPoseFarFromTheReferenceAndOfAHeldPosture) {
   EXPECT_TRUE(report.PoseFar());
   EXPECT_FALSE(report.BetterStart());
   const std::vector<std::string> warnings = report.Warnings();
-  ASSERT_EQ(warnings.size(), 2u);
+  ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("far from every reference frame"), std::string::npos);
-  EXPECT_NE(warnings[1].find("from frame 10 on the person holds"), std::string::npos);
+  // The held posture is known before the frames, and said then alone.
+  const std::vector<std::string> before = report.WarningsBeforeFrames();
+  ASSERT_EQ(before.size(), 1u);
+  EXPECT_NE(before[0].find("from frame 10 on the person holds"), std::string::npos);
   const nlohmann::json run = nlohmann::json::parse(report.ToJson());
   EXPECT_EQ(run["pose_match"]["far"], true);
   EXPECT_EQ(run["cycle"]["held_from"], 10);

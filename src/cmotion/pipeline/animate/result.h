@@ -67,6 +67,10 @@ struct AnimateResult {
   /// The first output frame that holds the last posture of a reference
   /// that is not cyclic; -1: none.
   int held_from = -1;
+  /// The frames the run makes and their size (the photo's, or the grown
+  /// canvas's): known before the first frame.
+  int frame_count = 0;
+  cv::Size frame_size;
   /// Per output frame, its silhouette's figures beside those of the
   /// reference frame it follows (pipeline/self_check.h: FindProblems).
   std::vector<FrameCheck> checks;
