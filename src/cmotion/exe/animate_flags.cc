@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cmotion/core/error.h"
+#include "cmotion/exe/cli_util.h"
 
 namespace cmotion {
 namespace {
