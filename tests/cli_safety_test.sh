@@ -86,7 +86,8 @@ expect_refused "animate --save-mask onto the photo" "$photo" "input" -- run_anim
 no_temporaries "refusals"
 
 # --- no temporary survives a kill or a Ctrl-C ---------------------------------------
-# A long run killed at a random moment: SIGINT and SIGTERM remove its
+# A long run (4000 frames: longer than the sleep however fast the machine)
+# killed at a random moment (the warnings before its first frame aside): SIGINT and SIGTERM remove its
 # temporary and say so in one line (exit 130 / 143); SIGKILL leaves it, and
 # the next run beside it removes it.
 mkdir -p "$work/killed"
@@ -94,7 +95,7 @@ kill_at_random() {  # kill_at_random SIGNAL OUTPUT: the run's exit status
   # (Job control on: a background run of a script otherwise ignores SIGINT.)
   set -m
   "$bin" animate --image "$photo" --mask "$mask" --reference "$work/ref" --points 60 -q \
-    --frames 400 --threads 2 --output "$2" 2>"$work/kill_err" &
+    --frames 4000 --threads 2 --output "$2" 2>"$work/kill_err" &
   local pid=$!
   set +m
   sleep "$(python3 -c 'import random; print(round(random.uniform(0.3, 2.5), 2))')"
@@ -112,7 +113,7 @@ for round in 1 2; do
         pass  # (done before the signal came)
       elif [ $rc -ne "$expected" ]; then
         fail "SIG$signal to animate --output $out: exit $rc, expected $expected ($(head -c 300 "$work/kill_err"))"
-      elif [ "$(wc -l <"$work/kill_err")" -ne 1 ] || ! grep -q "interrupted by SIG$signal" "$work/kill_err"; then
+      elif [ "$(grep -vc 'warning:' "$work/kill_err")" -ne 1 ] || ! grep -q "interrupted by SIG$signal" "$work/kill_err"; then
         fail "SIG$signal to animate --output $out: stderr '$(cat "$work/kill_err")'"
       else
         hits=$((hits + 1))

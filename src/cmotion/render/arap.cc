@@ -34,28 +34,11 @@ struct ArapDeformer::Impl {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> step2;  // V unknowns, x and y apart
 };
 
-void ArapOptions::Check() const { CMOTION_CHECK(handle_weight > 0) << "ArapOptions.handle_weight"; }
-
-ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
-                           const ArapOptions& options)
-    : ArapDeformer(rest, handles, std::vector<double>(handles.size(), 1.0), options) {}
-
-ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
-                           std::vector<double> weights, const ArapOptions& options)
-    : impl_(std::make_unique<Impl>()), handles_(std::move(handles)) {
-  options.Check();
-  CMOTION_CHECK_EQ(weights.size(), handles_.size()) << "one weight per handle";
-  const int v_count = static_cast<int>(rest.vertices.cols());
-  CMOTION_CHECK_GE(v_count, 3);
-  CMOTION_CHECK_GE(handles_.size(), 2u) << "ARAP needs at least two handles";
-  for (int h : handles_) CMOTION_CHECK(h >= 0 && h < v_count) << "handle " << h;
-  impl_->vertex_count = v_count;
-  impl_->weights.reserve(weights.size());
-  for (double w : weights) {
-    CMOTION_CHECK(w > 0) << "handle weight " << w;
-    impl_->weights.push_back(options.handle_weight * w);
-  }
-
+namespace {
+// Each edge of the mesh with its neighbourhood {i, j, l, r} (eq. 13's N), the
+// similarity fit over it and the rows of eq. 12's step-1 residual.
+std::vector<Edge> EdgesOf(const TriangleMesh& rest) {
+  std::vector<Edge> edges;
   // Edges and their opposite vertices.
   std::map<std::pair<int, int>, std::vector<int>> opposite;
   for (Eigen::Index f = 0; f < rest.triangles.cols(); ++f) {
@@ -93,8 +76,36 @@ ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
     e.h(1, 1) -= 1;
     e.h(0, 2) += 1;  // +v_j'
     e.h(1, 3) += 1;
-    impl_->edges.push_back(std::move(e));
+    edges.push_back(std::move(e));
   }
+
+  return edges;
+}
+}  // namespace
+
+void ArapOptions::Check() const { CMOTION_CHECK(handle_weight > 0) << "ArapOptions.handle_weight"; }
+
+ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
+                           const ArapOptions& options)
+    : ArapDeformer(rest, handles, std::vector<double>(handles.size(), 1.0), options) {}
+
+ArapDeformer::ArapDeformer(const TriangleMesh& rest, std::vector<int> handles,
+                           std::vector<double> weights, const ArapOptions& options)
+    : impl_(std::make_unique<Impl>()), handles_(std::move(handles)) {
+  options.Check();
+  CMOTION_CHECK_EQ(weights.size(), handles_.size()) << "one weight per handle";
+  const int v_count = static_cast<int>(rest.vertices.cols());
+  CMOTION_CHECK_GE(v_count, 3);
+  CMOTION_CHECK_GE(handles_.size(), 2u) << "ARAP needs at least two handles";
+  for (int h : handles_) CMOTION_CHECK(h >= 0 && h < v_count) << "handle " << h;
+  impl_->vertex_count = v_count;
+  impl_->weights.reserve(weights.size());
+  for (double w : weights) {
+    CMOTION_CHECK(w > 0) << "handle weight " << w;
+    impl_->weights.push_back(options.handle_weight * w);
+  }
+
+  impl_->edges = EdgesOf(rest);
 
   // Step 1 normal equations: Σ H_kᵀ H_k + ω Σ_handles I.
   std::vector<Eigen::Triplet<double>> t1, t2;
