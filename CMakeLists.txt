@@ -13,9 +13,13 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/Dependencies.cmake)
+include(cmake/Python.cmake)
 include(cmake/Targets.cmake)
 
 add_subdirectory(src/cmotion)
+if(CMOTION_PYTHON)
+  add_subdirectory(src/pycmotion)
+endif()
 
 if(CMOTION_BUILD_TESTS)
   enable_testing()

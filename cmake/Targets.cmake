@@ -35,4 +35,10 @@ function(cmotion_add_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE cmotion_build_flags)
+  if(CMOTION_PYTHON)
+    # Linked into the Python module (a shared object) too. Without semantic
+    # interposition GCC inlines across functions as it does without -fPIC.
+    set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(${name} PRIVATE -fno-semantic-interposition)
+  endif()
 endfunction()

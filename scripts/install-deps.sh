@@ -10,10 +10,13 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3  # tests/cli_test.sh writes PNGs and reads JSON with it
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-matplotlib
 )
 # libav*-dev: H.264 .mp4 output through FFmpeg with x264 at a fast preset
 # (io/h264_writer.h). opencv-data: the Haar cascades that find the person in a photo given
-# without a mask (segment/photo_person.h).
+# without a mask (segment/photo_person.h). pybind11-dev, python3-dev, python3-numpy: the
+# Python module (src/pycmotion); python3-pytest its tests, python3-distributed
+# examples/repair_many.py (Dask), python3-matplotlib examples/notebook.py's pictures.
 
 missing=()
 for p in "${packages[@]}"; do

@@ -74,3 +74,21 @@ set_tests_properties(readme_tour PROPERTIES TIMEOUT 600)
 # The includes follow docs/ARCHITECTURE.md's order of the layers.
 add_test(NAME layering
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+
+# The Python module's tests (src/pycmotion/*_test.py) and its examples,
+# with the interpreter it was built for.
+if(CMOTION_PYTHON)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_pytest)
+    message(STATUS "cmotion: the Python tests need python3-pytest (scripts/install-deps.sh)")
+  else()
+    set(cmotion_pytest ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider)
+    set(cmotion_python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+        "CMOTION_BIN=$<TARGET_FILE:cmotion>")
+    add_test(NAME python_module COMMAND ${cmotion_pytest} ${PROJECT_SOURCE_DIR}/src/pycmotion)
+    add_test(NAME python_examples COMMAND ${cmotion_pytest} ${PROJECT_SOURCE_DIR}/examples)
+    set_tests_properties(python_module python_examples PROPERTIES
+      ENVIRONMENT "${cmotion_python_env}" TIMEOUT 900)
+  endif()
+endif()
