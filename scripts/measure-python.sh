@@ -4,8 +4,10 @@
 #  1. cmotion.animate_frames' peak memory (/usr/bin/time -v, maximum resident
 #     set) over 200 and 2 000 frames of the same case (flat: within 1.2x);
 #  2. the module's animate against `cmotion animate` on 2 threads, the same
-#     case (a 200-frame folder): wall seconds of each, best of three, and the
-#     module's animate alone (frames left in memory).
+#     case (200 frames to a folder; the photo is the stocky figure's, the
+#     reference the adult's 60-frame walk at travel 0.5): wall seconds of the
+#     CLI, of the module's animate alone (frames left in memory) and of the
+#     module's animate followed by cmotion.write, best of three.
 # Run from the repository's top folder after `make python`.
 set -euo pipefail
 build=$(realpath "${1:-build}")
@@ -16,7 +18,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 "$bin" synth --motion walk --body stocky --frames 1 --output "$work/photo" -q
-"$bin" synth --motion walk --body adult --frames 48 --background plain --output "$work/ref" -q
+"$bin" synth --motion walk --body adult --frames 60 --travel 0.5 --background plain --output "$work/ref" -q
 
 echo "animate_frames: peak resident memory"
 for n in 200 2000; do
@@ -39,7 +41,7 @@ for k in 1 2 3; do
   rm -rf "$work/cli"
   s=$(date +%s.%N)
   "$bin" animate --image "$work/photo/frame_0000.png" --mask "$work/photo/mask_0000.png" \
-    --reference "$work/ref" --frames 200 --threads 2 --output "$work/cli" -q
+    --reference "$work/ref" --frames 200 --threads 2 --output "$work/cli" -q 2>/dev/null
   echo "cli $(echo "$(date +%s.%N) - $s" | bc)"
   rm -rf "$work/py"
   "$py" -c "
