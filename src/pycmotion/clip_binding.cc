@@ -124,24 +124,26 @@ py::dict Read(const std::string& path) {
       frames = ReadVideo(path);
       for (std::size_t k = 0; k < frames.size(); ++k) indices.push_back(static_cast<int>(k));
     } else {
-      bool all_masked = true;
+      // Frames where every entry has its image, masks where every one has its mask.
+      bool all_framed = true, all_masked = true;
       for (const FrameEntry& e : ListFrameFolder(path)) {
-        if (e.image.empty()) continue;
         indices.push_back(e.index);
-        frames.push_back(ReadImage(e.image));
+        if (!e.image.empty()) frames.push_back(ReadImage(e.image));
+        all_framed = all_framed && !e.image.empty();
         if (!e.mask.empty())
           masks.push_back(ReadMask(e.mask));
-        else if (frames.back().channels() == 4)
+        else if (!e.image.empty() && frames.back().channels() == 4)
           masks.push_back(MaskFromImage(frames.back()));
         else
           all_masked = false;
       }
+      if (!all_framed) frames.clear();
       if (!all_masked) masks.clear();
     }
   }
   py::dict out;
   out["indices"] = indices;
-  out["frames"] = ArrayFromImages(&frames);
+  out["frames"] = frames.empty() ? py::object(py::none()) : py::object(ArrayFromImages(&frames));
   out["masks"] = masks.empty() ? py::object(py::none()) : py::object(ArrayFromImages(&masks));
   return out;
 }
