@@ -20,8 +20,10 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The Python module alone (build/python; PYTHONPATH=build/python python3 -c 'import cmotion').
-python: configure
+# The Python module (off in the default build: this turns it on, and the
+# python tests with it; build/python; PYTHONPATH=build/python python3 -c 'import cmotion').
+python: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCMOTION_BUILD_PYTHON=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD) --target python -j $(JOBS)
 
 demo: build

@@ -1,13 +1,14 @@
-# The Python module (`import cmotion`, src/pycmotion/): built by default when
-# pybind11 and an interpreter with numpy are found; never with the
-# sanitizers (an ASan-built extension needs libasan preloaded into python).
-if(CMOTION_ENABLE_ASAN OR CMOTION_ENABLE_UBSAN)
-  set(cmotion_python_default OFF)
-else()
-  set(cmotion_python_default ON)
-endif()
+# The Python module (`import cmotion`, src/pycmotion/): built with
+# -DCMOTION_BUILD_PYTHON=ON (`make python`) when pybind11 and an interpreter with
+# numpy are found; never with the sanitizers (an ASan-built extension needs libasan preloaded into python).
+# Off by default for now (`make python` turns it on): the module needs the
+# libraries compiled position-independent, and it has not yet been run against
+# the stages redesign in the default build's tests.
 option(CMOTION_BUILD_PYTHON "Build the Python module into build/python when pybind11 is found"
-       ${cmotion_python_default})
+       OFF)
+if(CMOTION_ENABLE_ASAN OR CMOTION_ENABLE_UBSAN)
+  set(CMOTION_BUILD_PYTHON OFF)
+endif()
 set(CMOTION_PYTHON OFF)
 
 # The interpreter whose numpy the module is used with: the first python3 on
