@@ -141,7 +141,8 @@ void CheckOutputTarget(const fs::path& output, const std::vector<fs::path>& inpu
   for (const fs::path& input : inputs) {
     if (input.empty()) continue;
     const fs::path in_abs = Absolute(input);
-    if (IsWithin(in_abs, out_abs) || IsWithin(out_abs, in_abs) || fs::equivalent(input, output, ec)) {
+    if (IsWithin(in_abs, out_abs) || IsWithin(out_abs, in_abs) ||
+        fs::equivalent(input, output, ec)) {
       throw InputError(output.string(),
                        "would overwrite or sit inside the input " + input.string());
     }

@@ -20,9 +20,9 @@ namespace cmotion {
 class FrameOutput {
  public:
   /// `target`: a folder (staged; CheckOutputFolder's rules, `force`), or a
-  /// .mp4/.avi/.gif file at `fps` (CheckOutputFile's rules, `force`). A folder's PNGs are encoded on
-  /// ThreadCount(threads) threads beside the caller, a few queued at most
-  /// (one thread: each as it comes); a video's frames in order.
+  /// .mp4/.avi/.gif file at `fps` (CheckOutputFile's rules, `force`). A folder's PNGs are encoded
+  /// on ThreadCount(threads) threads beside the caller, a few queued at most (one thread: each as
+  /// it comes); a video's frames in order.
   FrameOutput(const std::filesystem::path& target, const std::vector<std::filesystem::path>& inputs,
               bool force, double fps, int threads);
   ~FrameOutput();

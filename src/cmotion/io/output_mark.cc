@@ -143,9 +143,11 @@ bool CarriesMark(const fs::path& path) {
     return HasTaggedMark(head, "ISFT");
   if (head.compare(4, 4, "ftyp") == 0) {
     // The comment's atom (©cmt) holds a data atom: size, "data", type, locale, text.
-    const std::string tail = ReadSpan(in, std::max<std::streamoff>(0, size - kSearchSpan),
-                                      std::min(size, kSearchSpan));
-    const std::string atom = "\xa9" "cmt";
+    const std::string tail =
+        ReadSpan(in, std::max<std::streamoff>(0, size - kSearchSpan), std::min(size, kSearchSpan));
+    const std::string atom =
+        "\xa9"
+        "cmt";
     for (const std::string* bytes : {&tail, &head}) {
       for (std::size_t at = bytes->find(atom); at != std::string::npos;
            at = bytes->find(atom, at + 1)) {

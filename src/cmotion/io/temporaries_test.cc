@@ -34,7 +34,8 @@ long DeadPid() {
 }
 
 TEST(TemporariesTest, ADeadRunsTemporariesGoTheLivingStay) {
-  const fs::path dir = fs::temp_directory_path() / ("cmotion_temporaries_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("cmotion_temporaries_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string dead = std::to_string(DeadPid());

@@ -6,8 +6,7 @@ namespace cmotion::repair {
 namespace {
 
 TEST(GapsOf, RunsOfMissingFramesInOrder) {
-  const std::vector<FrameSpan> gaps =
-      GapsOf({true, false, false, true, true, true, false, true});
+  const std::vector<FrameSpan> gaps = GapsOf({true, false, false, true, true, true, false, true});
   ASSERT_EQ(gaps.size(), 3u);
   EXPECT_EQ(gaps[0], (FrameSpan{0, 0}));
   EXPECT_EQ(gaps[1], (FrameSpan{3, 5}));
