@@ -91,8 +91,8 @@ py::dict Manifold(const py::handle& masks_value, int points, int dims, const std
     manifold.emplace(traj, mo);
   }
   const auto stack = [](const std::vector<Points2>& frames) {
-    py::array_t<double> a(std::vector<py::ssize_t>{static_cast<py::ssize_t>(frames.size()),
-                                                   frames[0].cols(), 2});
+    py::array_t<double> a(
+        std::vector<py::ssize_t>{static_cast<py::ssize_t>(frames.size()), frames[0].cols(), 2});
     auto at = a.mutable_unchecked<3>();
     for (std::size_t t = 0; t < frames.size(); ++t)
       for (Eigen::Index i = 0; i < frames[t].cols(); ++i)
@@ -145,8 +145,7 @@ py::dict Evaluate(const py::handle& pred_value, const py::handle& truth_value,
       frames[k].scores = CompareMasks(pred[k], truth[k], tolerance);
       if (pred_frames.empty()) continue;
       CheckSameSize(pred_frames[k], truth_frames[k].size(), where);
-      frames[k].texture_error =
-          TextureError(pred_frames[k], truth_frames[k], pred[k], truth[k]);
+      frames[k].texture_error = TextureError(pred_frames[k], truth_frames[k], pred[k], truth[k]);
     }
   }
   // The mean as EvaluateFolders takes it: scores averaged, areas summed,

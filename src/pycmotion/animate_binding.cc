@@ -6,8 +6,8 @@
 
 #include <pybind11/stl.h>
 
-#include "arrays.h"
 #include "animate_request.h"
+#include "arrays.h"
 #include "bindings.h"
 #include "cmotion/core/error.h"
 #include "cmotion/io/cropped_masks.h"
@@ -68,14 +68,14 @@ std::shared_ptr<AnimateJob> PrepareAnimate(const py::handle& image, const py::ha
 // frames to `sink`; returns run.json's text.
 std::string RunAnimateJob(AnimateJob& job, const FrameSink& sink) {
   AnimateOptions& options = job.request.options;
-  const cv::Mat mask = PhotoPersonMask(job.image, job.inputs.image, job.mask,
-                                       job.request.bbox, &job.inputs.person);
+  const cv::Mat mask =
+      PhotoPersonMask(job.image, job.inputs.image, job.mask, job.request.bbox, &job.inputs.person);
   ReferenceMotion ref;
   if (job.reference_masks.empty()) {
-    ref = LoadReference(job.inputs.reference, job.request.reference,
-                        options.reference_colour_weight > 0 ? ColourFrames::kLater
-                                                            : ColourFrames::kNone,
-                        job.quiet, options.threads);
+    ref = LoadReference(
+        job.inputs.reference, job.request.reference,
+        options.reference_colour_weight > 0 ? ColourFrames::kLater : ColourFrames::kNone, job.quiet,
+        options.threads);
   } else {
     ref.masks = CroppedMasks(job.reference_masks);
     job.reference_masks.clear();

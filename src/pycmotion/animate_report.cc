@@ -75,9 +75,9 @@ void AddPoseMatch(const AnimateResult& result, nlohmann::json* run) {
 nlohmann::json SelfCheck(const AnimateResult& result) {
   nlohmann::json checked = nlohmann::json::array(), found = nlohmann::json::array();
   const auto figures = [](const SilhouetteFigures& f) {
-    return nlohmann::json{{"area", f.area},   {"components", f.components}, {"holes", f.holes},
-                          {"top", f.top},     {"bottom", f.bottom},
-                          {"at_border", f.at_border}};
+    return nlohmann::json{{"area", f.area},     {"components", f.components},
+                          {"holes", f.holes},   {"top", f.top},
+                          {"bottom", f.bottom}, {"at_border", f.at_border}};
   };
   for (const FrameCheck& c : result.checks)
     checked.push_back({{"ours", figures(c.ours)}, {"reference", figures(c.reference)}});

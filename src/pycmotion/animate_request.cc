@@ -25,8 +25,7 @@ void AddAnimateFlags(CLI::App& app, AnimateRequest* r, std::string* start, bool*
   app.add_option("--segment-window", o.synthesis.window)->check(CLI::Range(1, 1000));
   app.add_option("--anchor-weight", o.synthesis.anchor_weight)->check(CLI::PositiveNumber);
   app.add_flag("--no-segment-scale", flags[1]);
-  app.add_option("--trajectories", r->chain)
-      ->check(CLI::IsMember({"anchored", "own", "tracked"}));
+  app.add_option("--trajectories", r->chain)->check(CLI::IsMember({"anchored", "own", "tracked"}));
   app.add_option("--trajectory-smoothing", o.trajectory_smoothing)->check(CLI::Range(0.0, 100.0));
   app.add_option("--width-turn", o.synthesis.width_turn)->check(CLI::Range(0.0, 1.0));
   app.add_option("--reference-colours", o.reference_colour_weight)->check(CLI::Range(0.0, 100.0));
@@ -129,8 +128,10 @@ cv::Mat PhotoPersonMask(const cv::Mat& image, const std::string& image_name, con
       throw InputError("--bbox", cut.problem +
                                      "; draw the box around the whole person with a margin of "
                                      "background, or give --mask");
-    *how = {{"from", "bbox"}, {"box", {r.x, r.y, r.width, r.height}},
-            {"grabcut_iterations", cut.iterations}, {"box_share", cut.box_share}};
+    *how = {{"from", "bbox"},
+            {"box", {r.x, r.y, r.width, r.height}},
+            {"grabcut_iterations", cut.iterations},
+            {"box_share", cut.box_share}};
     return cut.mask;
   }
   if (image.channels() == 4) {
@@ -153,10 +154,13 @@ cv::Mat PhotoPersonMask(const cv::Mat& image, const std::string& image_name, con
     for (const PersonDetection& q : people)
       found.push_back(
           {{"detector", q.detector}, {"box", {q.box.x, q.box.y, q.box.width, q.box.height}}});
-    *how = {{"from", "detected"}, {"detector", p.detector},
+    *how = {{"from", "detected"},
+            {"detector", p.detector},
             {"box", {p.box.x, p.box.y, p.box.width, p.box.height}},
-            {"people_found", people.size()}, {"found", found},
-            {"grabcut_iterations", cut.iterations}, {"box_share", cut.box_share}};
+            {"people_found", people.size()},
+            {"found", found},
+            {"grabcut_iterations", cut.iterations},
+            {"box_share", cut.box_share}};
     return cut.mask;
   }
   throw InputError(image_name, "found " + std::to_string(people.size()) +

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <pybind11/pybind11.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <pybind11/pybind11.h>
 
 #include "cmotion/exe/reference_input.h"
 #include "cmotion/pipeline/animate.h"

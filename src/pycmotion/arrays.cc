@@ -18,7 +18,8 @@ std::string ShapeText(const py::array& a) {
 
 cv::Mat ImageFromArray(const py::handle& handle, const std::string& what) {
   if (!py::isinstance<py::array>(handle))
-    throw InputError(what, "expected a numpy array, got " + std::string(py::str(handle.get_type())));
+    throw InputError(what,
+                     "expected a numpy array, got " + std::string(py::str(handle.get_type())));
   const py::array a = py::reinterpret_borrow<py::array>(handle);
   if (!a.dtype().is(py::dtype::of<std::uint8_t>()))
     throw InputError(what, "expected uint8 values, got " + std::string(py::str(a.dtype())));
@@ -83,8 +84,7 @@ py::array_t<std::uint8_t> ArrayFromImage(const cv::Mat& image) {
   return a;
 }
 
-ClipArray::ClipArray(int frames, cv::Size size, int channels)
-    : size_(size), channels_(channels) {
+ClipArray::ClipArray(int frames, cv::Size size, int channels) : size_(size), channels_(channels) {
   std::vector<py::ssize_t> shape = {frames, size.height, size.width};
   if (channels > 1) shape.push_back(channels);
   array_ = py::array_t<std::uint8_t>(shape);
@@ -93,8 +93,7 @@ ClipArray::ClipArray(int frames, cv::Size size, int channels)
 }
 
 void ClipArray::Set(int k, const cv::Mat& image) {
-  CMOTION_CHECK(image.size() == size_ && image.channels() == channels_ &&
-                image.depth() == CV_8U);
+  CMOTION_CHECK(image.size() == size_ && image.channels() == channels_ && image.depth() == CV_8U);
   const cv::Mat target(size_, CV_8UC(channels_), data_ + k * frame_bytes_);
   image.copyTo(target);
 }

@@ -2,8 +2,8 @@
 // `cmotion synth`), cmotion.read (a frame folder or a video, as the commands
 // read them) and cmotion.write (frames to a folder or a video, as the
 // commands write them).
-#include <nlohmann/json.hpp>
 #include <pybind11/stl.h>
+#include <nlohmann/json.hpp>
 
 #include "arrays.h"
 #include "bindings.h"

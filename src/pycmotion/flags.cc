@@ -18,7 +18,8 @@ std::vector<std::string> FlagWords(const py::dict& given, const std::set<std::st
     }
     if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
       std::string joined;
-      for (const py::handle item : value) joined += (joined.empty() ? "" : ",") + std::string(py::str(item));
+      for (const py::handle item : value)
+        joined += (joined.empty() ? "" : ",") + std::string(py::str(item));
       words.push_back(flag);
       words.push_back(joined);
       continue;
@@ -26,8 +27,9 @@ std::vector<std::string> FlagWords(const py::dict& given, const std::set<std::st
     // str() of a float is its shortest round-trip form: the same double.
     words.push_back(flag);
     words.push_back(py::isinstance<py::str>(value) ? value.cast<std::string>()
-                    : py::hasattr(value, "__fspath__") ? std::string(py::str(value.attr("__fspath__")()))
-                                                        : std::string(py::str(value)));
+                    : py::hasattr(value, "__fspath__")
+                        ? std::string(py::str(value.attr("__fspath__")()))
+                        : std::string(py::str(value)));
   }
   return words;
 }

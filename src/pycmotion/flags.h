@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <pybind11/pybind11.h>
+#include <CLI/CLI.hpp>
 
 namespace cmotion::py_module {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <thread>
 
-#include <opencv2/core.hpp>
 #include <pybind11/pybind11.h>
+#include <opencv2/core.hpp>
 
 namespace cmotion::py_module {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 namespace cmotion::py_module {
 

@@ -3,9 +3,9 @@
 // is the package around it).
 #include <malloc.h>
 
+#include <pybind11/pybind11.h>
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <pybind11/pybind11.h>
 
 #include "bindings.h"
 #include "cmotion/core/check.h"

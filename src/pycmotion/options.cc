@@ -23,9 +23,7 @@ int EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-std::string TypeName(const py::handle& value) {
-  return py::str(value.get_type().attr("__name__"));
-}
+std::string TypeName(const py::handle& value) { return py::str(value.get_type().attr("__name__")); }
 
 }  // namespace
 
@@ -94,8 +92,7 @@ std::string Keywords::Convert<std::string>(const py::handle& value, const std::s
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   // A path-like object (pathlib.Path) as its text; a number as the CLI reads it.
   if (py::hasattr(value, "__fspath__")) return py::str(value.attr("__fspath__")());
-  if (py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value))
-    return py::str(value);
+  if (py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value)) return py::str(value);
   throw InputError(FlagOf(name), "expected a string, got " + TypeName(value));
 }
 

@@ -3,8 +3,8 @@
 #include <chrono>
 #include <optional>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/stl.h>
+#include <nlohmann/json.hpp>
 
 #include "arrays.h"
 #include "bindings.h"
@@ -62,37 +62,54 @@ nlohmann::json RepairRunJson(const ClipRepairReport& report, const ClipRepairOpt
     for (const SpanChoice& s : g.spans)
       spans.push_back({{"start", s.start}, {"end", s.end}, {"rate", s.rate}, {"cost", s.cost}});
     gaps.push_back(
-        {{"first", g.gap.first}, {"last", g.gap.last}, {"before", g.before}, {"after", g.after},
-         {"method", g.method}, {"note", g.note}, {"mirrored", g.mirrored},
+        {{"first", g.gap.first},
+         {"last", g.gap.last},
+         {"before", g.before},
+         {"after", g.after},
+         {"method", g.method},
+         {"note", g.note},
+         {"mirrored", g.mirrored},
          {"linear_mix", g.linear_mix},
          {"reference_frames",
           g.reference_frames.first < 0
               ? nlohmann::json()
               : nlohmann::json{g.reference_frames.first, g.reference_frames.second}},
-         {"spans", spans}, {"templates", g.templates},
+         {"spans", spans},
+         {"templates", g.templates},
          {"seconds", {{"search", g.search_seconds}, {"synthesis", g.synthesis_seconds}}}});
   }
   nlohmann::json found = nlohmann::json::array();
   for (const MissingFrame& f : report.missing)
     found.push_back({{"index", f.index}, {"reason", f.reason}});
   const RepairOptions& o = options.repair;
-  return {{"command", "repair"}, {"video", clip.clip_name()}, {"masks", clip.masks_name()},
-          {"masks_from", report.masks_from}, {"several_people_at", report.several_people_at},
+  return {{"command", "repair"},
+          {"video", clip.clip_name()},
+          {"masks", clip.masks_name()},
+          {"masks_from", report.masks_from},
+          {"several_people_at", report.several_people_at},
           {"person", report.person_track < 0
                          ? nlohmann::json()
                          : nlohmann::json{{"track", report.person_track},
                                           {"why", report.person_why},
                                           {"frames", {report.person_first, report.person_last}},
                                           {"people", report.people}}},
-          {"reference", reference}, {"reference_source", reference_info},
-          {"frames", report.frames}, {"missing_asked", options.missing}, {"missing", found},
+          {"reference", reference},
+          {"reference_source", reference_info},
+          {"frames", report.frames},
+          {"missing_asked", options.missing},
+          {"missing", found},
           {"method", method},
           {"parameters",
-           {{"points", o.points}, {"context", o.context}, {"blend", o.blend},
-            {"mirror", o.allow_mirror}, {"height_weight", o.height_weight},
-            {"rate_weight", o.rate_weight}, {"linear_mix", {o.linear_mix_from, o.linear_mix_to}},
+           {{"points", o.points},
+            {"context", o.context},
+            {"blend", o.blend},
+            {"mirror", o.allow_mirror},
+            {"height_weight", o.height_weight},
+            {"rate_weight", o.rate_weight},
+            {"linear_mix", {o.linear_mix_from, o.linear_mix_to}},
             {"max_cost", o.max_cost}}},
-          {"gaps", gaps}, {"seconds", {{"total", total}}}};
+          {"gaps", gaps},
+          {"seconds", {{"total", total}}}};
 }
 
 py::dict Repair(const py::handle& frames, const py::handle& masks, const std::string& missing,
@@ -108,8 +125,8 @@ py::dict Repair(const py::handle& frames, const py::handle& masks, const std::st
   const std::string reference =
       reference_path.is_none() ? std::string("(arrays)") : std::string(py::str(reference_path));
   const bool self = reference == "self";
-  if (self && (!r.reference.range.empty() || !r.reference.track.empty() ||
-               r.reference.track_id >= 0))
+  if (self &&
+      (!r.reference.range.empty() || !r.reference.track.empty() || r.reference.track_id >= 0))
     throw InputError("--reference", "self takes no --reference-range, --track or --track-id");
   r.options.missing = missing;
   r.options.repair.method = RepairMethodByName(method);

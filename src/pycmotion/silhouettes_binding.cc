@@ -42,7 +42,8 @@ SilhouettesRequest SilhouettesOptions(Keywords& k, bool all) {
   if (r.video.from < 0) throw InputError("--from", "must be >= 0");
   r.video.range_flag = r.video.to >= 0 ? "--to" : "--from";
   so.threshold = k.Get("threshold", so.threshold);
-  if (!(so.threshold >= 0 && so.threshold <= 255)) throw InputError("--threshold", "must be 0..255");
+  if (!(so.threshold >= 0 && so.threshold <= 255))
+    throw InputError("--threshold", "must be 0..255");
   to.min_area = k.Get("min_area", to.min_area);
   if (to.min_area < 1 || to.min_area > 100000000)
     throw InputError("--min-area", "must be 1..100000000");
@@ -90,7 +91,8 @@ py::list Silhouettes(const py::handle& video, bool all, py::kwargs given) {
     clip.emplace(input, ThreadCount() > 1);
     if (clip->frames() < 2) throw InputError(input, "needs at least two frames");
     SilhouetteOptions& so = r.video.silhouettes;
-    if (!r.plate.empty()) so.background = ReadPlate(r.plate, "--background", so.method, clip->size());
+    if (!r.plate.empty())
+      so.background = ReadPlate(r.plate, "--background", so.method, clip->size());
     tracks = TrackVideo(*clip, r.video, progress);
     if (!all) person = ChoosePerson(*clip, tracks, r.track_id, r.seed);
   }
